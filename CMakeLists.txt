@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(Reef VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(REEF_WERROR "Treat compiler warnings as errors" OFF)
+option(REEF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REEF_BUILD_TESTS "Build the tests" ON)
+option(REEF_BUILD_BENCH "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# One place for warning and sanitizer flags, applied per target so that
+# third-party headers (CGAL, tinygltf) are included as SYSTEM and stay quiet.
+add_library(reef_flags INTERFACE)
+target_compile_options(reef_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# g++ 12 reports false -Wrestrict errors inside std::string's operator+ at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(reef_flags INTERFACE -Wno-restrict)
+endif()
+if(REEF_WERROR)
+  target_compile_options(reef_flags INTERFACE -Werror)
+endif()
+if(REEF_SANITIZE)
+  target_compile_options(reef_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(reef_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(runtime)
+add_subdirectory(compiler)
+
+if(REEF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

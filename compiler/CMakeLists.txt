@@ -1,0 +1,20 @@
+# The compiler: spec reading, validation, lowering, creature generators and reefc.
+set(REEF_SCHEMA_FILE ${PROJECT_SOURCE_DIR}/schema/reef.schema.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${REEF_SCHEMA_FILE})
+file(READ ${REEF_SCHEMA_FILE} REEF_SCHEMA_TEXT)
+configure_file(src/check/schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
+
+add_library(reef_compiler
+  src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp
+  src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
+  src/lower/access.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp
+  src/dump/tree_dump.cpp
+  src/compile.cpp
+)
+target_include_directories(reef_compiler PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(reef_compiler PUBLIC reef_runtime nlohmann_json::nlohmann_json PRIVATE reef_flags yaml-cpp)
+
+add_executable(reefc src/cli/main.cpp)
+target_link_libraries(reefc PRIVATE reef_compiler reef_flags CLI11::CLI11)
+set_target_properties(reefc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

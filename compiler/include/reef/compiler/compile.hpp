@@ -1,0 +1,46 @@
+#pragma once
+// The whole path in a few calls: spec file -> checked spec -> tree -> meshes -> glTF.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reef/compiler/lower/lower.hpp"
+#include "reef/compiler/source/diagnostic.hpp"
+#include "reef/compiler/source/reader.hpp"
+#include "reef/export/gltf.hpp"
+#include "reef/mesh/mesh_tree.hpp"
+
+namespace reef::compiler {
+
+inline constexpr const char* kReefVersion = "0.1.0";
+
+struct LoadedSpec {
+  std::optional<CompiledSpec> spec;  // set when the spec is valid
+  Diagnostics diagnostics;
+  std::string hash;                  // FNV-1a of the file's bytes, hex
+  bool io_failed = false;            // the file could not be read at all
+};
+
+// Reads, validates and lowers one spec file.
+LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits = {});
+LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits = {});
+
+struct CompileOptions {
+  std::optional<QualityPreset> quality;  // overrides the spec's preset
+  double time_limit_seconds = 0;          // 0: none
+  unsigned threads = 0;                   // scene items meshed at once; 0: hardware
+  std::function<void(const std::string& item, std::size_t evaluations)> progress;
+};
+
+struct ItemMesh {
+  std::string name;
+  MeshResult result;
+};
+
+// Meshes every scene item (in parallel across items); the order follows the spec.
+std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& options);
+
+GltfOptions gltf_options_for(const CompiledSpec& spec, const std::string& hash, QualityPreset preset);
+
+}  // namespace reef::compiler

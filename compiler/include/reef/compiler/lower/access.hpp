@@ -1,0 +1,19 @@
+#pragma once
+// Reading a schema-checked document: every key the schema defaults is present.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "reef/compiler/source/document.hpp"
+#include "reef/math.hpp"
+
+namespace reef::compiler {
+
+const Value& member(const Value& v, std::string_view key);  // an empty null when absent
+bool has(const Value& v, std::string_view key);
+double number(const Value& v, std::string_view key, double fallback = 0.0);
+std::string text(const Value& v, std::string_view key, std::string fallback = {});
+vec3 vector3(const Value& v, std::string_view key, vec3 fallback = vec3(0.0));
+std::vector<double> numbers(const Value& v, std::string_view key);
+
+}  // namespace reef::compiler

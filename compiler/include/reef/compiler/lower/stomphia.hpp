@@ -1,0 +1,13 @@
+#pragma once
+#include <string>
+
+#include "reef/compiler/lower/context.hpp"
+
+namespace reef::compiler {
+
+// The sea anemone Stomphia coccinea, as the paper's section 5.1 builds it: a body of a
+// cylinder and two tori, a mouth cut by CSG, and tentacles placed by phyllotaxis,
+// moved onto the body by surface search and bent by seeded noise.
+NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& ptr);
+
+}  // namespace reef::compiler

@@ -1,0 +1,78 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "reef/compiler/source/document.hpp"
+
+namespace reef::compiler {
+
+enum class Severity : std::uint8_t { error, warning };
+
+// Stable diagnostic codes: CI pipelines match on them, so never rename one.
+#define REEF_DIAGNOSTIC_CODES(X)                                                      \
+  X(io_error, "io-error")                 /* the file cannot be read */               \
+  X(file_too_large, "file-too-large")     /* above the size limit */                  \
+  X(syntax_error, "syntax-error")         /* not well-formed YAML or JSON */          \
+  X(too_deep, "too-deep")                 /* nesting beyond the depth limit */        \
+  X(alias_limit, "alias-limit")           /* aliases expand beyond the limit */       \
+  X(unknown_alias, "unknown-alias")       /* an alias to no anchor */                 \
+  X(unsupported_tag, "unsupported-tag")   /* a YAML tag Reef does not know */         \
+  X(duplicate_key, "duplicate-key")       /* the same key twice in one mapping */     \
+  X(not_finite, "not-finite")             /* NaN or an infinity */                    \
+  X(type_mismatch, "type-mismatch")       /* a value of the wrong type */             \
+  X(unknown_key, "unknown-key")           /* a key the schema does not define */      \
+  X(missing_key, "missing-key")           /* a required key is absent */              \
+  X(enum_mismatch, "enum-mismatch")       /* not one of the allowed values */         \
+  X(out_of_range, "out-of-range")         /* a number outside its range */            \
+  X(bad_length, "bad-length")             /* a list or string of the wrong length */  \
+  X(bad_format, "bad-format")             /* a string not in the expected form */     \
+  X(semantic, "semantic")                 /* valid by the schema, but not buildable */ \
+  X(unknown_name, "unknown-name")         /* a reference to a name that is not defined */ \
+  X(duplicate_name, "duplicate-name")     /* two nodes with one name */               \
+  X(limit, "limit")                       /* a size limit of the compiled model */    \
+  X(empty_document, "empty-document")     /* the file holds no document */
+
+enum class DiagnosticCode : std::uint8_t {
+#define REEF_X(name, text) name,
+  REEF_DIAGNOSTIC_CODES(REEF_X)
+#undef REEF_X
+};
+std::string_view code_text(DiagnosticCode code);
+
+struct Diagnostic {
+  DiagnosticCode code = DiagnosticCode::semantic;
+  Severity severity = Severity::error;
+  std::string file;
+  Position position;
+  std::string pointer;  // JSON pointer to the value, "" for the document
+  std::string message;  // what was found and what was expected
+  std::string hint;     // "did you mean ...", or empty
+};
+
+class Diagnostics {
+ public:
+  void add(Diagnostic d) { list_.push_back(std::move(d)); }
+  void error(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint = {});
+  void warning(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint = {});
+  bool has_errors() const;
+  bool empty() const { return list_.empty(); }
+  const std::vector<Diagnostic>& list() const { return list_; }
+  void set_file(const std::string& file);
+  // Sorted by position, then code: a stable order for printing and golden tests.
+  void sort();
+
+ private:
+  std::vector<Diagnostic> list_;
+};
+
+enum class DiagnosticFormat : std::uint8_t { text, json, github };
+std::string format_diagnostic(const Diagnostic& d, DiagnosticFormat format);
+
+// Edit distance, for "did you mean".
+std::size_t edit_distance(std::string_view a, std::string_view b);
+// The closest candidate within a sensible distance, or empty.
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
+
+}  // namespace reef::compiler

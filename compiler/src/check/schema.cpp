@@ -1,0 +1,297 @@
+#include "reef/compiler/check/schema.hpp"
+
+#include <cmath>
+#include <map>
+#include <regex>
+#include <set>
+
+namespace reef::compiler {
+
+using nlohmann::json;
+
+const json& schema_json() {
+  static const json schema = json::parse(schema_text());
+  return schema;
+}
+
+bool is_supported_keyword(std::string_view k) {
+  static const std::set<std::string, std::less<>> keywords{
+      "$schema", "$id", "$ref", "title", "description", "default", "definitions", "type", "const", "enum",
+      "minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "minLength", "maxLength", "pattern",
+      "items", "minItems", "maxItems", "properties", "required", "additionalProperties", "allOf", "oneOf",
+      "if", "then"};
+  return keywords.count(k) > 0;
+}
+
+namespace {
+
+std::string describe(const Value& v) {
+  switch (v.type) {
+    case Value::Type::null: return "null";
+    case Value::Type::boolean: return v.boolean ? "true" : "false";
+    case Value::Type::integer:
+    case Value::Type::number: return v.text.empty() ? std::to_string(v.number) : v.text;
+    case Value::Type::string: return "the string '" + v.text + "'";
+    case Value::Type::sequence: return "an array of " + std::to_string(v.items.size());
+    case Value::Type::mapping: return "an object";
+  }
+  return "a value";
+}
+
+std::string json_text(const json& j) {
+  if (j.is_string()) return "'" + j.get<std::string>() + "'";
+  return j.dump();
+}
+
+std::string format_number(double x) {
+  json j = x;
+  if (std::floor(x) == x && std::abs(x) < 1e15) j = static_cast<long long>(x);
+  return j.dump();
+}
+
+Value from_json(const json& j, Position pos) {
+  Value v;
+  v.position = pos;
+  v.is_default = true;
+  if (j.is_null()) v.type = Value::Type::null;
+  else if (j.is_boolean()) {
+    v.type = Value::Type::boolean;
+    v.boolean = j.get<bool>();
+  } else if (j.is_number_integer() || j.is_number_unsigned()) {
+    v.type = Value::Type::integer;
+    v.integer = j.get<std::int64_t>();
+    v.number = static_cast<double>(v.integer);
+    v.text = j.dump();
+  } else if (j.is_number()) {
+    v.type = Value::Type::number;
+    v.number = j.get<double>();
+    v.text = j.dump();
+  } else if (j.is_string()) {
+    v.type = Value::Type::string;
+    v.text = j.get<std::string>();
+  } else if (j.is_array()) {
+    v.type = Value::Type::sequence;
+    for (const json& e : j) v.items.push_back(from_json(e, pos));
+  } else {
+    v.type = Value::Type::mapping;
+    for (auto it = j.begin(); it != j.end(); ++it) v.members.push_back({it.key(), pos, from_json(it.value(), pos)});
+  }
+  return v;
+}
+
+bool is_integral(const Value& v) {
+  return v.type == Value::Type::integer || (v.type == Value::Type::number && std::floor(v.number) == v.number);
+}
+
+bool type_matches(const Value& v, std::string_view t) {
+  if (t == "object") return v.type == Value::Type::mapping;
+  if (t == "array") return v.type == Value::Type::sequence;
+  if (t == "string") return v.type == Value::Type::string;
+  if (t == "number") return v.is_number();
+  if (t == "integer") return is_integral(v);
+  if (t == "boolean") return v.type == Value::Type::boolean;
+  if (t == "null") return v.type == Value::Type::null;
+  return false;
+}
+
+bool equals(const Value& v, const json& j) {
+  if (j.is_string()) return v.type == Value::Type::string && v.text == j.get<std::string>();
+  if (j.is_number()) return v.is_number() && v.number == j.get<double>();
+  if (j.is_boolean()) return v.type == Value::Type::boolean && v.boolean == j.get<bool>();
+  if (j.is_null()) return v.type == Value::Type::null;
+  return false;
+}
+
+// What a schema expects, in a few words, for messages.
+std::string expectation(const json& schema);
+
+const json& resolve(const json& s) {
+  if (s.contains("$ref")) {
+    const std::string ref = s["$ref"].get<std::string>();
+    const std::string prefix = "#/definitions/";
+    return schema_json()["definitions"][ref.substr(prefix.size())];
+  }
+  return s;
+}
+
+std::string expectation(const json& raw) {
+  const json& s = resolve(raw);
+  if (s.contains("const")) return json_text(s["const"]);
+  if (s.contains("enum")) {
+    std::string out = "one of ";
+    for (std::size_t i = 0; i < s["enum"].size(); ++i) out += (i ? ", " : "") + json_text(s["enum"][i]);
+    return out;
+  }
+  if (s.contains("oneOf")) {
+    std::string out;
+    for (std::size_t i = 0; i < s["oneOf"].size(); ++i) out += (i ? " or " : "") + expectation(s["oneOf"][i]);
+    return out;
+  }
+  std::string out = s.contains("type") ? s["type"].get<std::string>() : "value";
+  if (out == "array" && s.contains("minItems") && s.contains("maxItems") && s["minItems"] == s["maxItems"])
+    out = "an array of " + s["minItems"].dump() + " numbers";
+  else if (out == "number" || out == "integer") {
+    out = out == "number" ? "a number" : "an integer";
+    if (s.contains("exclusiveMinimum")) out += " above " + format_number(s["exclusiveMinimum"].get<double>());
+    else if (s.contains("minimum")) out += " from " + format_number(s["minimum"].get<double>());
+    if (s.contains("exclusiveMaximum")) out += " below " + format_number(s["exclusiveMaximum"].get<double>());
+    else if (s.contains("maximum")) out += " up to " + format_number(s["maximum"].get<double>());
+  } else if (out == "object") out = "an object";
+  else if (out == "string") out = s.contains("pattern") ? "a string matching " + s["pattern"].get<std::string>() : "a string";
+  return out;
+}
+
+class Checker {
+ public:
+  Checker(Diagnostics* out, bool fill) : out_(out), fill_(fill) {}
+
+  bool check(const json& raw, Value& v, const std::string& ptr) {
+    const json& s = resolve(raw);
+    if (s.contains("const") && !equals(v, s["const"]))
+      return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + json_text(s["const"]));
+    if (s.contains("enum")) {
+      bool any = false;
+      for (const json& e : s["enum"]) any = any || equals(v, e);
+      if (!any) {
+        std::vector<std::string> names;
+        for (const json& e : s["enum"]) if (e.is_string()) names.push_back(e.get<std::string>());
+        const std::string guess = v.type == Value::Type::string ? closest_match(v.text, names) : "";
+        return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s),
+                    guess.empty() ? "" : "did you mean '" + guess + "'?");
+      }
+    }
+    if (s.contains("type") && !type_matches(v, s["type"].get<std::string>()))
+      return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s));
+    bool ok = true;
+    if (v.is_number()) ok = check_number(s, v, ptr) && ok;
+    if (v.type == Value::Type::string) ok = check_string(s, v, ptr) && ok;
+    if (v.type == Value::Type::sequence) ok = check_array(s, v, ptr) && ok;
+    if (v.type == Value::Type::mapping) ok = check_object(s, v, ptr) && ok;
+    if (s.contains("allOf"))
+      for (const json& sub : s["allOf"]) ok = check(sub, v, ptr) && ok;
+    if (s.contains("if")) {
+      Checker quiet(nullptr, false);
+      if (quiet.check(s["if"], v, ptr) && s.contains("then")) ok = check(s["then"], v, ptr) && ok;
+    }
+    if (s.contains("oneOf")) ok = check_one_of(s, v, ptr) && ok;
+    return ok;
+  }
+
+ private:
+  bool fail(DiagnosticCode code, const Value& v, const std::string& ptr, std::string message, std::string hint = {}) {
+    if (out_) out_->error(code, v.position, ptr, std::move(message), std::move(hint));
+    return false;
+  }
+
+  bool check_number(const json& s, const Value& v, const std::string& ptr) {
+    const double x = v.number;
+    auto range_fail = [&](const std::string& what) {
+      return fail(DiagnosticCode::out_of_range, v, ptr, "found " + describe(v) + ", expected " + what);
+    };
+    if (s.contains("minimum") && x < s["minimum"].get<double>())
+      return range_fail("at least " + format_number(s["minimum"].get<double>()));
+    if (s.contains("maximum") && x > s["maximum"].get<double>())
+      return range_fail("at most " + format_number(s["maximum"].get<double>()));
+    if (s.contains("exclusiveMinimum") && x <= s["exclusiveMinimum"].get<double>())
+      return range_fail("more than " + format_number(s["exclusiveMinimum"].get<double>()));
+    if (s.contains("exclusiveMaximum") && x >= s["exclusiveMaximum"].get<double>())
+      return range_fail("less than " + format_number(s["exclusiveMaximum"].get<double>()));
+    return true;
+  }
+
+  bool check_string(const json& s, const Value& v, const std::string& ptr) {
+    // Lengths count code points, as JSON Schema does.
+    std::size_t length = 0;
+    for (unsigned char c : v.text) length += (c & 0xc0) != 0x80 ? 1 : 0;
+    if (s.contains("minLength") && length < s["minLength"].get<std::size_t>())
+      return fail(DiagnosticCode::bad_length, v, ptr, "found an empty or too short string, expected at least " +
+                                                          s["minLength"].dump() + " characters");
+    if (s.contains("maxLength") && length > s["maxLength"].get<std::size_t>())
+      return fail(DiagnosticCode::bad_length, v, ptr, "found a string of " + std::to_string(length) +
+                                                          " characters, expected at most " + s["maxLength"].dump());
+    if (s.contains("pattern")) {
+      static std::map<std::string, std::regex> cache;
+      const std::string pattern = s["pattern"].get<std::string>();
+      auto it = cache.find(pattern);
+      if (it == cache.end()) it = cache.emplace(pattern, std::regex(pattern, std::regex::ECMAScript)).first;
+      if (!std::regex_search(v.text, it->second))
+        return fail(DiagnosticCode::bad_format, v, ptr, "found " + describe(v) + ", expected " + expectation(s));
+    }
+    return true;
+  }
+
+  bool check_array(const json& s, Value& v, const std::string& ptr) {
+    bool ok = true;
+    if (s.contains("minItems") && v.items.size() < s["minItems"].get<std::size_t>())
+      ok = fail(DiagnosticCode::bad_length, v, ptr, "found " + describe(v) + " items, expected at least " + s["minItems"].dump());
+    else if (s.contains("maxItems") && v.items.size() > s["maxItems"].get<std::size_t>())
+      ok = fail(DiagnosticCode::bad_length, v, ptr, "found " + describe(v) + " items, expected at most " + s["maxItems"].dump());
+    if (s.contains("items"))
+      for (std::size_t i = 0; i < v.items.size(); ++i) ok = check(s["items"], v.items[i], pointer_append(ptr, i)) && ok;
+    return ok;
+  }
+
+  bool check_object(const json& s, Value& v, const std::string& ptr) {
+    bool ok = true;
+    const json* props = s.contains("properties") ? &s["properties"] : nullptr;
+    if (s.contains("required"))
+      for (const json& r : s["required"]) {
+        const std::string key = r.get<std::string>();
+        if (!v.find(key)) ok = fail(DiagnosticCode::missing_key, v, ptr, "missing the required key '" + key + "'");
+      }
+    for (Member& m : v.members) {
+      if (props && props->contains(m.key)) {
+        ok = check((*props)[m.key], m.value, pointer_append(ptr, m.key)) && ok;
+      } else if (s.contains("additionalProperties") && s["additionalProperties"].is_boolean() &&
+                 !s["additionalProperties"].get<bool>()) {
+        std::vector<std::string> names;
+        if (props) for (auto it = props->begin(); it != props->end(); ++it) names.push_back(it.key());
+        const std::string guess = closest_match(m.key, names);
+        Value at;
+        at.position = m.key_position;
+        ok = fail(DiagnosticCode::unknown_key, at, pointer_append(ptr, m.key), "unknown key '" + m.key + "'",
+                  guess.empty() ? "" : "did you mean '" + guess + "'?") && ok;
+      }
+    }
+    if (fill_ && props) {
+      for (auto it = props->begin(); it != props->end(); ++it) {
+        const json& ps = it.value();
+        if (v.find(it.key()) || !ps.contains("default")) continue;
+        v.members.push_back({it.key(), v.position, from_json(ps["default"], v.position)});
+        check(ps, v.members.back().value, pointer_append(ptr, it.key()));
+      }
+    }
+    return ok;
+  }
+
+  bool check_one_of(const json& s, Value& v, const std::string& ptr) {
+    std::vector<std::size_t> matching;
+    for (std::size_t i = 0; i < s["oneOf"].size(); ++i) {
+      Checker quiet(nullptr, false);
+      Value copy = v;
+      if (quiet.check(s["oneOf"][i], copy, ptr)) matching.push_back(i);
+    }
+    if (matching.size() == 1) return check(s["oneOf"][matching[0]], v, ptr);
+    if (matching.empty()) {
+      // Report the branch whose type fits, so the message is specific.
+      for (const json& branch : s["oneOf"]) {
+        const json& b = resolve(branch);
+        if (b.contains("type") && type_matches(v, b["type"].get<std::string>())) return check(branch, v, ptr);
+      }
+      return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s));
+    }
+    return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", which fits more than one form of " + expectation(s));
+  }
+
+  Diagnostics* out_;
+  bool fill_;
+};
+
+}  // namespace
+
+bool validate_against_schema(Value& doc, Diagnostics& diagnostics) {
+  Checker checker(&diagnostics, true);
+  return checker.check(schema_json(), doc, "");
+}
+
+}  // namespace reef::compiler

@@ -1,0 +1,93 @@
+#include "reef/compiler/compile.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "reef/compiler/check/schema.hpp"
+
+namespace reef::compiler {
+
+namespace {
+std::string fnv1a(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+}  // namespace
+
+LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits) {
+  LoadedSpec out;
+  out.hash = fnv1a(text);
+  std::optional<Value> doc = read_document(text, name, out.diagnostics, limits);
+  if (!doc || out.diagnostics.has_errors()) return out;
+  Diagnostics local;
+  if (validate_against_schema(*doc, local)) {
+    LowerLimits lower_limits;
+    out.spec = lower_spec(*doc, local);
+  }
+  local.set_file(name);
+  for (const Diagnostic& d : local.list()) out.diagnostics.add(d);
+  if (out.diagnostics.has_errors()) out.spec.reset();
+  return out;
+}
+
+LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    LoadedSpec out;
+    out.io_failed = true;
+    out.diagnostics.error(DiagnosticCode::io_error, {}, "", "cannot open the file");
+    out.diagnostics.set_file(path);
+    return out;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_spec_text(ss.str(), path, limits);
+}
+
+std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& options) {
+  std::vector<ItemMesh> out(spec.items.size());
+  MeshOptions base;
+  base.quality = options.quality ? quality_for(*options.quality) : spec.quality;
+  base.max_triangles = spec.max_triangles;
+  base.time_limit_seconds = options.time_limit_seconds;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < spec.items.size(); i = next++) {
+      MeshOptions mo = base;
+      if (std::getenv("REEF_DEV_PIECES")) mo.max_components = 0;
+      const std::string name = spec.items[i].name;
+      if (options.progress) mo.progress = [&options, name](std::size_t e) { options.progress(name, e); };
+      out[i].name = name;
+      out[i].result = mesh_tree(spec.tree, spec.items[i].root, mo);
+    }
+  };
+  unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, spec.items.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+GltfOptions gltf_options_for(const CompiledSpec& spec, const std::string& hash, QualityPreset preset) {
+  GltfOptions o;
+  o.metres_per_unit = spec.tree.metres_per_unit;
+  o.generator = std::string("Reef ") + kReefVersion;
+  o.extras = {{"spec_hash", hash}, {"seed", std::to_string(spec.seed)}, {"quality", std::string(preset_name(preset))}};
+  o.roughness = spec.roughness;
+  o.transmission = spec.transmission;
+  return o;
+}
+
+}  // namespace reef::compiler

@@ -1,0 +1,198 @@
+#include "reef/compiler/lower/lower.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "reef/compiler/lower/access.hpp"
+#include "reef/compiler/lower/context.hpp"
+#include "reef/compiler/lower/stomphia.hpp"
+
+namespace reef::compiler {
+
+namespace {
+
+Kernel kernel_of(const Value& v) { return kernel_from_name(text(v, "kernel", "wyvill")).value_or(Kernel::wyvill); }
+
+SkeletalShape shape_of(const Value& v, double radius) { return {kernel_of(v), radius}; }
+
+std::vector<NodeId> lower_children(LowerContext& cx, const Value& v, const std::string& ptr) {
+  std::vector<NodeId> out;
+  const Value& list = member(v, "children");
+  for (std::size_t i = 0; i < list.items.size(); ++i)
+    out.push_back(lower_node(cx, list.items[i], pointer_append(pointer_append(ptr, "children"), i)));
+  return out;
+}
+
+NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const std::string& kind) {
+  Node node;
+  node.origin = ptr;
+  node.name = text(v, "name");
+  auto semantic = [&](const std::string& key, const std::string& message) {
+    cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
+  };
+  if (kind == "point") {
+    node.data = Point{vector3(v, "centre"), shape_of(v, number(v, "radius"))};
+  } else if (kind == "segment") {
+    node.data = Segment{vector3(v, "a"), vector3(v, "b"), shape_of(v, number(v, "radius"))};
+  } else if (kind == "cone") {
+    Cone c{vector3(v, "a"), vector3(v, "b"), number(v, "radius_a"), number(v, "radius_b"), kernel_of(v), number(v, "support")};
+    if (glm::length(c.b - c.a) <= std::abs(c.radius_a - c.radius_b))
+      semantic("b", "the cone's end spheres lie one inside the other: its length must exceed the difference of its radii");
+    if (c.support > 0 && c.support * kernel_iso_fraction(c.kernel) < std::max(c.radius_a, c.radius_b))
+      semantic("support", "the support is too small for the cone's radii: it must be at least the larger radius / " +
+                              std::to_string(kernel_iso_fraction(c.kernel)));
+    node.data = c;
+  } else if (kind == "circle") {
+    node.data = Circle{vector3(v, "centre", {0, 0, 0}), vector3(v, "normal", {0, 1, 0}), number(v, "ring_radius"),
+                       shape_of(v, number(v, "radius"))};
+  } else if (kind == "disk") {
+    const double radius = number(v, "radius"), thickness = number(v, "thickness");
+    if (thickness / 2 >= radius) semantic("thickness", "the disk is thicker than it is wide: thickness must be below 2 x radius");
+    node.data = Disk{vector3(v, "centre"), vector3(v, "normal", {0, 1, 0}), std::max(0.0, radius - thickness / 2),
+                     shape_of(v, thickness / 2)};
+  } else if (kind == "cylinder") {
+    const double h = number(v, "height"), r = number(v, "radius"), round = number(v, "rounding");
+    if (round >= r) semantic("rounding", "the rounding must be smaller than the radius");
+    if (2 * round > h) semantic("rounding", "the rounding must be at most half the height");
+    const vec3 axis = glm::length(vector3(v, "axis", {0, 1, 0})) > 0 ? glm::normalize(vector3(v, "axis", {0, 1, 0})) : vec3(0, 1, 0);
+    node.data = Cylinder{vector3(v, "base") + round * axis, axis, std::max(0.0, r - round), std::max(0.0, h - 2 * round),
+                         shape_of(v, round)};
+  } else if (kind == "sum") {
+    node.data = Sum{};
+  } else if (kind == "ricci_blend") {
+    node.data = RicciBlend{number(v, "exponent", 2.0)};
+  } else if (kind == "union") {
+    node.data = Union{};
+  } else if (kind == "intersection") {
+    node.data = Intersection{};
+  } else if (kind == "difference") {
+    node.data = Difference{};
+  } else if (kind == "bend") {
+    const std::vector<double> range = numbers(v, "range");
+    const double angle = number(v, "angle") * kPi / 180.0;
+    if (range.size() == 2 && range[1] <= range[0]) semantic("range", "the range's low end must be below its high end");
+    Bend b;
+    if (range.size() == 2 && range[1] > range[0]) b = Bend{angle / (range[1] - range[0]), range[0], range[0], range[1]};
+    node.data = b;
+  } else if (kind == "twist") {
+    node.data = Twist{number(v, "rate") * kPi / 180.0};
+  } else if (kind == "taper") {
+    node.data = Taper{number(v, "rate")};
+  }
+  if (kind == "sum" || kind == "ricci_blend" || kind == "union" || kind == "intersection" || kind == "difference")
+    node.children = lower_children(cx, v, ptr);
+  if (kind == "bend" || kind == "twist" || kind == "taper")
+    node.children = {lower_node(cx, member(v, "child"), pointer_append(ptr, "child"))};
+  if (is_primitive(kind_of(node.data))) ++cx.primitives;
+  const NodeId id = cx.tree.add(std::move(node));
+  cx.tree.finalise(id);
+  // Warps must stay invertible over what they deform.
+  const Node& n = cx.tree.node(id);
+  if (const auto* b = std::get_if<Bend>(&n.data); b && b->rate != 0) {
+    const Box child = cx.tree.node(n.children[0]).bounds;
+    const double limit = 1.0 / std::abs(b->rate);
+    const double reach = b->rate > 0 ? child.hi.z : -child.lo.z;
+    if (!child.empty() && reach >= limit)
+      semantic("angle", "the bend folds the shape onto itself: over this range its centre of curvature lies " +
+                            std::to_string(limit) + " from the axis, inside the shape (which reaches " + std::to_string(reach) +
+                            "); bend less or over a longer range");
+  }
+  if (const auto* t = std::get_if<Taper>(&n.data)) {
+    const Box child = cx.tree.node(n.children[0]).bounds;
+    if (!child.empty() && std::min(t->scale_at(child.lo.y), t->scale_at(child.hi.y)) <= 0.05)
+      semantic("rate", "the taper's scale 1 + rate * y falls to zero within the shape: reduce the rate");
+  }
+  return id;
+}
+
+Affine transform_of(const Value& t) {
+  const Value& scale = member(t, "scale");
+  vec3 s(1.0);
+  if (scale.is_number()) s = vec3(scale.number);
+  else if (scale.type == Value::Type::sequence && scale.items.size() == 3)
+    s = {scale.items[0].number, scale.items[1].number, scale.items[2].number};
+  return Affine::compose(vector3(t, "translate"), vector3(t, "rotate"), s);
+}
+
+}  // namespace
+
+NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
+  const std::string kind = text(v, "kind");
+  const std::size_t features_before = cx.features.size();
+  NodeId id = kind == "stomphia_coccinea" ? lower_stomphia(cx, v, ptr) : lower_raw(cx, v, ptr, kind);
+  if (const Value* colour = v.find("colour")) {
+    if (const auto c = colour_from_hex(colour->text)) cx.tree.node(id).colour = *c;
+  }
+  if (const Value* t = v.find("transform")) {
+    Node wrap;
+    const Affine affine = transform_of(*t);
+    // Features were placed in the node's own space: move them with it.
+    for (std::size_t i = features_before; i < cx.features.size(); ++i) {
+      Feature& f = cx.features[i];
+      f.position = deform(affine, f.position);
+      f.direction = glm::normalize(mat3(affine.forward) * f.direction);
+    }
+    wrap.data = affine;
+    wrap.children = {id};
+    wrap.origin = pointer_append(ptr, "transform");
+    id = cx.tree.add(std::move(wrap));
+    cx.tree.finalise(id);
+  }
+  if (cx.primitives > cx.limits.max_primitives && !cx.limit_reported) {
+    cx.diagnostics.error(DiagnosticCode::limit, v.position, ptr,
+                         "the model has more than " + std::to_string(cx.limits.max_primitives) + " primitives");
+    cx.limit_reported = true;
+  }
+  return id;
+}
+
+std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnostics, const LowerLimits& limits) {
+  CompiledSpec out;
+  out.units = text(spec, "units", "cm");
+  out.seed = static_cast<std::uint32_t>(number(spec, "seed", 1));
+  out.tree.metres_per_unit = out.units == "mm" ? 0.001 : out.units == "m" ? 1.0 : 0.01;
+  const Value& mesh = member(spec, "mesh");
+  out.preset = preset_from_name(text(mesh, "quality", "preview")).value_or(QualityPreset::preview);
+  out.quality = quality_for(out.preset);
+  if (has(mesh, "surface_error")) out.quality.surface_error = number(mesh, "surface_error");
+  if (has(mesh, "facet_size")) out.quality.facet_size = number(mesh, "facet_size");
+  if (has(mesh, "facet_angle")) out.quality.facet_angle = number(mesh, "facet_angle");
+  out.max_triangles = static_cast<std::size_t>(number(mesh, "max_triangles", 5e6));
+  const Value& output = member(spec, "output");
+  out.transmission = member(output, "transmission").boolean;
+  out.roughness = number(output, "roughness", 0.45);
+
+  const std::size_t errors_before = diagnostics.list().size();
+  LowerContext cx{out.tree, diagnostics, out.seed, out.features, {}, 0, limits, false};
+  const Value& scene = member(spec, "scene");
+  std::set<std::string> names;
+  std::vector<NodeId> roots;
+  for (std::size_t i = 0; i < scene.items.size(); ++i) {
+    const Value& item = scene.items[i];
+    const std::string ptr = pointer_append("/scene", i);
+    SceneItem si;
+    si.kind = text(item, "kind");
+    si.name = text(item, "name", si.kind + "_" + std::to_string(i));
+    si.pointer = ptr;
+    if (!names.insert(si.name).second)
+      diagnostics.error(DiagnosticCode::duplicate_name, member(item, "name").position, pointer_append(ptr, "name"),
+                        "two scene items are named '" + si.name + "'", "glTF node names should be unique");
+    cx.item_name = si.name;
+    si.root = lower_node(cx, item, ptr);
+    roots.push_back(si.root);
+    out.items.push_back(si);
+  }
+  Node top;
+  top.data = Union{};
+  top.children = roots;
+  top.origin = "/scene";
+  out.tree.set_root(out.tree.add(std::move(top)));
+  out.tree.finalise();
+  bool failed = false;
+  for (std::size_t i = errors_before; i < diagnostics.list().size(); ++i)
+    failed = failed || diagnostics.list()[i].severity == Severity::error;
+  if (failed) return std::nullopt;
+  return out;
+}
+
+}  // namespace reef::compiler

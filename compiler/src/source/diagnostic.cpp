@@ -1,0 +1,121 @@
+#include "reef/compiler/source/diagnostic.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <tuple>
+
+namespace reef::compiler {
+
+std::string_view code_text(DiagnosticCode code) {
+  switch (code) {
+#define REEF_X(name, text) \
+  case DiagnosticCode::name: return text;
+    REEF_DIAGNOSTIC_CODES(REEF_X)
+#undef REEF_X
+  }
+  return "unknown";
+}
+
+void Diagnostics::error(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint) {
+  list_.push_back({code, Severity::error, {}, pos, std::move(pointer), std::move(message), std::move(hint)});
+}
+
+void Diagnostics::warning(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint) {
+  list_.push_back({code, Severity::warning, {}, pos, std::move(pointer), std::move(message), std::move(hint)});
+}
+
+bool Diagnostics::has_errors() const {
+  return std::any_of(list_.begin(), list_.end(), [](const Diagnostic& d) { return d.severity == Severity::error; });
+}
+
+void Diagnostics::set_file(const std::string& file) {
+  for (Diagnostic& d : list_)
+    if (d.file.empty()) d.file = file;
+}
+
+void Diagnostics::sort() {
+  std::stable_sort(list_.begin(), list_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return std::tie(a.file, a.position.line, a.position.column, a.pointer) <
+           std::tie(b.file, b.position.line, b.position.column, b.pointer);
+  });
+}
+
+namespace {
+std::string github_escape(std::string_view s) {
+  // GitHub workflow commands: %, CR and LF must be escaped in the message.
+  std::string out;
+  for (char c : s) {
+    if (c == '%') out += "%25";
+    else if (c == '\r') out += "%0D";
+    else if (c == '\n') out += "%0A";
+    else out += c;
+  }
+  return out;
+}
+}  // namespace
+
+std::string format_diagnostic(const Diagnostic& d, DiagnosticFormat format) {
+  const std::string severity = d.severity == Severity::error ? "error" : "warning";
+  std::string message = d.message;
+  if (!d.hint.empty()) message += " (" + d.hint + ")";
+  switch (format) {
+    case DiagnosticFormat::text: {
+      std::string out = d.file;
+      if (d.position.line > 0) out += ":" + std::to_string(d.position.line) + ":" + std::to_string(d.position.column);
+      out += ": " + severity + ": ";
+      if (!d.pointer.empty()) out += d.pointer + ": ";
+      out += message + " [" + std::string(code_text(d.code)) + "]";
+      return out;
+    }
+    case DiagnosticFormat::json: {
+      nlohmann::ordered_json j;
+      j["file"] = d.file;
+      j["line"] = d.position.line;
+      j["column"] = d.position.column;
+      j["pointer"] = d.pointer;
+      j["code"] = std::string(code_text(d.code));
+      j["severity"] = severity;
+      j["message"] = d.message;
+      if (!d.hint.empty()) j["hint"] = d.hint;
+      return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+    case DiagnosticFormat::github: {
+      std::string out = "::" + severity + " file=" + d.file;
+      if (d.position.line > 0) out += ",line=" + std::to_string(d.position.line) + ",col=" + std::to_string(d.position.column);
+      out += ",title=" + std::string(code_text(d.code)) + "::";
+      if (!d.pointer.empty()) out += github_escape(d.pointer) + ": ";
+      return out + github_escape(message);
+    }
+  }
+  return message;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  // Optimal string alignment: a swapped pair of letters is one slip, not two.
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::size_t> d((n + 1) * (m + 1));
+  auto at = [&](std::size_t i, std::size_t j) -> std::size_t& { return d[i * (m + 1) + j]; };
+  for (std::size_t i = 0; i <= n; ++i) at(i, 0) = i;
+  for (std::size_t j = 0; j <= m; ++j) at(0, j) = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
+    }
+  return at(n, m);
+}
+
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const std::string& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace reef::compiler

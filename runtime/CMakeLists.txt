@@ -1,0 +1,29 @@
+# The BlobTree runtime: fields, operators, warps, attributes, evaluation, search, meshing,
+# export and previews. It never includes the compiler.
+add_library(reef_runtime
+  src/tree.cpp
+  src/field/kernel.cpp src/field/skeletal.cpp src/field/point.cpp src/field/segment.cpp
+  src/field/cone.cpp src/field/circle.cpp src/field/disk.cpp src/field/cylinder.cpp
+  src/ops/sum.cpp src/ops/ricci_blend.cpp src/ops/csg.cpp
+  src/warp/affine.cpp src/warp/bend.cpp src/warp/twist.cpp src/warp/taper.cpp
+  src/attr/colour.cpp src/attr/noise.cpp src/attr/pattern.cpp
+  src/eval/evaluate.cpp
+  src/search/surface_search.cpp
+  src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp
+  src/io/atomic_file.cpp
+  src/render/render.cpp
+)
+target_include_directories(reef_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(reef_runtime PUBLIC glm::glm PRIVATE reef_flags PkgConfig::STB reef_cgal reef_gltf)
+
+# CGAL lives in this one translation unit (about 60 s and 3 GB to compile).
+add_library(reef_cgal OBJECT src/mesh/cgal_mesher.cpp)
+target_include_directories(reef_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(reef_cgal PUBLIC CGAL::CGAL glm::glm PRIVATE reef_flags)
+set_target_properties(reef_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# tinygltf lives in this one translation unit.
+add_library(reef_gltf OBJECT src/export/gltf_io.cpp)
+target_include_directories(reef_gltf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(reef_gltf PUBLIC TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glm::glm PRIVATE reef_flags)

@@ -1,0 +1,18 @@
+#pragma once
+#include "reef/field/skeletal.hpp"
+
+namespace reef {
+
+// A torus: the skeleton is a circle of radius ring_radius around centre, in the plane
+// perpendicular to normal.
+struct Circle {
+  vec3 centre{0.0};
+  vec3 normal{0.0, 1.0, 0.0};
+  double ring_radius = 1.0;
+  SkeletalShape shape;
+};
+
+FieldSample sample(const Circle& prim, vec3 p);
+Box bounds(const Circle& prim);
+
+}  // namespace reef

@@ -1,0 +1,30 @@
+#pragma once
+#include "reef/field/kernel.hpp"
+#include "reef/math.hpp"
+
+namespace reef {
+
+// A tapered segment in the offset form of a round cone: the field is the kernel of the
+// signed distance to the hull of two end spheres, so the blend band has the same width
+// along the whole length (a scaled kernel would shrink it towards the thin end).
+struct Cone {
+  vec3 a{0.0};
+  vec3 b{0.0, 1.0, 0.0};
+  double radius_a = 0.2;  // surface radius at a
+  double radius_b = 0.1;  // surface radius at b
+  Kernel kernel = Kernel::wyvill;
+  double support = 0.0;  // kernel support R; 0 means max radius / iso fraction
+  double effective_support() const;
+};
+
+// Signed distance to the round cone and its gradient (unit outward direction).
+struct Distance {
+  double value;
+  vec3 gradient;
+};
+Distance round_cone_distance(const Cone& prim, vec3 p);
+
+FieldSample sample(const Cone& prim, vec3 p);
+Box bounds(const Cone& prim);
+
+}  // namespace reef

@@ -1,0 +1,19 @@
+#pragma once
+#include "reef/field/skeletal.hpp"
+
+namespace reef {
+
+// A rounded cylinder: the skeleton is a solid cylinder (base, unit axis, skeleton radius,
+// height); the surface lies shape.radius outside it.
+struct Cylinder {
+  vec3 base{0.0};
+  vec3 axis{0.0, 1.0, 0.0};
+  double skeleton_radius = 1.0;
+  double height = 1.0;
+  SkeletalShape shape;
+};
+
+FieldSample sample(const Cylinder& prim, vec3 p);
+Box bounds(const Cylinder& prim);
+
+}  // namespace reef

@@ -1,0 +1,17 @@
+#pragma once
+#include "reef/field/skeletal.hpp"
+
+namespace reef {
+
+// A rounded slab: the skeleton is a filled disk of radius disk_radius.
+struct Disk {
+  vec3 centre{0.0};
+  vec3 normal{0.0, 1.0, 0.0};
+  double disk_radius = 1.0;
+  SkeletalShape shape;
+};
+
+FieldSample sample(const Disk& prim, vec3 p);
+Box bounds(const Disk& prim);
+
+}  // namespace reef

@@ -1,0 +1,15 @@
+#pragma once
+#include "reef/field/skeletal.hpp"
+
+namespace reef {
+
+// A sphere: the skeleton is one point.
+struct Point {
+  vec3 centre{0.0};
+  SkeletalShape shape;
+};
+
+FieldSample sample(const Point& prim, vec3 p);
+Box bounds(const Point& prim);
+
+}  // namespace reef

@@ -1,0 +1,16 @@
+#pragma once
+#include "reef/field/skeletal.hpp"
+
+namespace reef {
+
+// A capsule: the skeleton is the line segment a-b.
+struct Segment {
+  vec3 a{0.0};
+  vec3 b{0.0, 1.0, 0.0};
+  SkeletalShape shape;
+};
+
+FieldSample sample(const Segment& prim, vec3 p);
+Box bounds(const Segment& prim);
+
+}  // namespace reef

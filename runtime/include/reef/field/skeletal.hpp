@@ -1,0 +1,18 @@
+#pragma once
+// The field of a skeleton: F = K(d^2 / R^2) with d the distance to its closest point.
+#include "reef/field/kernel.hpp"
+#include "reef/math.hpp"
+
+namespace reef {
+
+// Common to every skeletal primitive. Sizes are surface radii: the support is derived.
+struct SkeletalShape {
+  Kernel kernel = Kernel::wyvill;
+  double radius = 1.0;  // distance from the skeleton to the surface F = 0.5
+  double support() const { return support_for_surface_radius(kernel, radius); }
+};
+
+// Field and gradient from the closest skeleton point q of p.
+FieldSample skeletal_sample(Kernel kernel, double support, vec3 p, vec3 q);
+
+}  // namespace reef

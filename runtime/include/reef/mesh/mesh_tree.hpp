@@ -1,0 +1,52 @@
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <string_view>
+#include <optional>
+
+#include "reef/mesh/mesher.hpp"
+#include "reef/status.hpp"
+#include "reef/tree.hpp"
+
+namespace reef {
+
+// How finely to mesh, as bounds relative to the model's size rather than raw CGAL numbers.
+struct MeshQuality {
+  double surface_error = 0.002;  // largest facet distance to the surface, fraction of the bounds diagonal
+  double facet_size = 0.05;      // largest triangle circumradius, fraction of the bounds diagonal
+  double facet_angle = 30.0;     // smallest triangle angle, degrees
+};
+
+enum class QualityPreset : std::uint8_t { draft, preview, final };
+MeshQuality quality_for(QualityPreset preset);
+std::optional<QualityPreset> preset_from_name(std::string_view name);
+std::string_view preset_name(QualityPreset preset);
+
+struct MeshOptions {
+  MeshQuality quality;
+  std::uint32_t seed = 0x5eef;           // CGAL's random seed; fixed so output is reproducible
+  std::size_t max_triangles = 5'000'000;  // a larger mesh is an error, not an out-of-memory
+  std::size_t max_components = 1;         // a creature is one piece
+  double time_limit_seconds = 0.0;        // 0: no limit
+  std::function<void(std::size_t evaluations)> progress;  // called now and then while meshing
+};
+
+struct MeshReport {
+  MesherSettings settings;     // what CGAL was given
+  TopologyCheck raw;           // Mesh_3's facets before any repair
+  TopologyCheck final_check;   // the written mesh, checked independently of CGAL
+  std::size_t field_evaluations = 0;
+  double seconds = 0.0;
+};
+
+struct MeshResult {
+  Status status;
+  Mesh mesh;
+  MeshReport report;
+};
+
+// Meshes the subtree at `node` and checks the result; a mesh that fails a check comes
+// back with a non-ok status, never as a silent bad mesh.
+MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options);
+
+}  // namespace reef

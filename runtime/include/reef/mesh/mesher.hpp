@@ -1,0 +1,40 @@
+#pragma once
+// The one door to CGAL Mesh_3: an implicit surface in, a checked triangle mesh out.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "reef/mesh/mesh.hpp"
+#include "reef/mesh/mesh_check.hpp"
+
+namespace reef {
+
+struct MesherSettings {
+  double facet_angle = 30.0;     // lower bound on triangle angles, degrees (CGAL allows up to 30)
+  double facet_size = 1.0;       // upper bound on triangle circumradius, model units
+  double facet_distance = 0.01;  // upper bound on facet-centre to surface distance, model units
+  double relative_error = 1e-4;  // precision of the surface intersection oracle, relative to the bounding sphere
+  std::uint32_t seed = 0;        // CGAL's random generator seed: fixed for reproducible output
+  vec3 centre{0.0};              // bounding sphere that holds the whole surface strictly inside
+  double radius = 1.0;
+};
+
+// Signed function negative inside (T - F).
+using ImplicitFunction = std::function<double(vec3)>;
+// Local bound on triangle circumradius at a point; empty means the constant facet_size.
+using SizingFunction = std::function<double(vec3)>;
+
+struct MesherOutput {
+  Mesh mesh;                 // oriented, outward, positions and triangles only
+  TopologyCheck raw;         // the facets as Mesh_3 produced them, before any repair
+  std::size_t raw_vertices = 0;
+  bool closed = false;
+  bool self_intersecting = false;
+  bool outward = false;
+  std::size_t components = 0;
+};
+
+MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const SizingFunction& sizing,
+                                   const MesherSettings& settings);
+
+}  // namespace reef

@@ -1,0 +1,17 @@
+#pragma once
+#include <span>
+
+#include "reef/math.hpp"
+
+namespace reef {
+
+// Ricci's super-elliptic blend F = (sum f_i^n)^(1/n): n = 1 is the sum, large n tends
+// to the union.
+struct RicciBlend {
+  double exponent = 2.0;
+};
+
+FieldSample combine(const RicciBlend& op, std::span<const FieldSample> children);
+double attribute_weight(const RicciBlend& op, const FieldSample& child);
+
+}  // namespace reef

@@ -1,0 +1,30 @@
+#pragma once
+// Errors as values: a code and a message, never a stray exception across the API.
+#include <cstdint>
+#include <string>
+#include <utility>
+
+namespace reef {
+
+enum class StatusCode : std::uint8_t {
+  ok = 0,
+  nothing_to_mesh,     // the field never reaches the iso value
+  mesh_not_manifold,   // Mesh_3 produced facets that are not a closed 2-manifold
+  mesh_not_oriented,
+  mesh_self_intersecting,
+  mesh_components,     // more components than the model allows
+  triangle_budget,     // more triangles than allowed
+  time_limit,          // the wall-clock budget ran out
+  io_error,
+  invalid_argument,
+};
+
+struct Status {
+  StatusCode code = StatusCode::ok;
+  std::string message;
+  bool ok() const { return code == StatusCode::ok; }
+  static Status success() { return {}; }
+  static Status error(StatusCode c, std::string m) { return {c, std::move(m)}; }
+};
+
+}  // namespace reef

@@ -1,0 +1,21 @@
+#pragma once
+#include "reef/warp/warp.hpp"
+
+namespace reef {
+
+// Barr's bend of the y axis towards +z: rate k (radians per unit length), centre y0,
+// applied over [ymin, ymax]; outside the range the shape continues rigidly.
+struct Bend {
+  double rate = 0.0;
+  double centre = 0.0;
+  double range_min = 0.0;
+  double range_max = 1.0;
+  // Total bend angle in radians.
+  double angle() const { return rate * (range_max - range_min); }
+};
+
+WarpedPoint warp(const Bend& w, vec3 p);   // the inverse bend: bent space -> rest space
+vec3 deform(const Bend& w, vec3 p);        // Barr's forward bend: rest space -> bent space
+Box deform_bounds(const Bend& w, const Box& child);
+
+}  // namespace reef

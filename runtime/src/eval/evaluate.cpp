@@ -1,0 +1,134 @@
+#include "reef/eval/evaluate.hpp"
+
+#include <array>
+
+namespace reef {
+
+namespace {
+
+constexpr Colour kDefaultColour{0.8, 0.8, 0.8};
+
+// Small fixed buffers keep the common case free of allocation.
+template <typename F>
+void with_child_samples(const Tree& tree, const Node& node, vec3 p, F&& f) {
+  constexpr std::size_t kInline = 16;
+  if (node.children.size() <= kInline) {
+    std::array<FieldSample, kInline> buf;
+    for (std::size_t i = 0; i < node.children.size(); ++i) buf[i] = evaluate(tree, node.children[i], p);
+    f(std::span<const FieldSample>(buf.data(), node.children.size()));
+  } else {
+    std::vector<FieldSample> buf(node.children.size());
+    for (std::size_t i = 0; i < node.children.size(); ++i) buf[i] = evaluate(tree, node.children[i], p);
+    f(std::span<const FieldSample>(buf));
+  }
+}
+
+FieldSample warped(const Tree& tree, const Node& node, const WarpedPoint& w) {
+  const FieldSample s = evaluate(tree, node.children[0], w.point);
+  return {s.value, glm::transpose(w.jacobian) * s.gradient};
+}
+
+struct Eval {
+  const Tree& tree;
+  const Node& node;
+  vec3 p;
+  FieldSample operator()(const Point& x) const { return sample(x, p); }
+  FieldSample operator()(const Segment& x) const { return sample(x, p); }
+  FieldSample operator()(const Cone& x) const { return sample(x, p); }
+  FieldSample operator()(const Circle& x) const { return sample(x, p); }
+  FieldSample operator()(const Disk& x) const { return sample(x, p); }
+  FieldSample operator()(const Cylinder& x) const { return sample(x, p); }
+  template <typename Op>
+  FieldSample blend(const Op& op) const {
+    FieldSample out;
+    with_child_samples(tree, node, p, [&](std::span<const FieldSample> s) { out = combine(op, s); });
+    return out;
+  }
+  template <typename Op>
+  FieldSample select(const Op& op) const {
+    FieldSample out;
+    with_child_samples(tree, node, p, [&](std::span<const FieldSample> s) { out = combine(op, s).sample; });
+    return out;
+  }
+  FieldSample operator()(const Sum& x) const { return blend(x); }
+  FieldSample operator()(const RicciBlend& x) const { return blend(x); }
+  FieldSample operator()(const Union& x) const { return select(x); }
+  FieldSample operator()(const Intersection& x) const { return select(x); }
+  FieldSample operator()(const Difference& x) const { return select(x); }
+  FieldSample operator()(const Affine& w) const { return warped(tree, node, warp(w, p)); }
+  FieldSample operator()(const Bend& w) const { return warped(tree, node, warp(w, p)); }
+  FieldSample operator()(const Twist& w) const { return warped(tree, node, warp(w, p)); }
+  FieldSample operator()(const Taper& w) const { return warped(tree, node, warp(w, p)); }
+  FieldSample operator()(const std::monostate&) const { return {}; }
+};
+
+double axis_parameter(const NodeData& data, vec3 p) {
+  auto t_on = [&](vec3 a, vec3 b) {
+    const vec3 ab = b - a;
+    const double l2 = glm::dot(ab, ab);
+    return l2 > 0 ? std::clamp(glm::dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  };
+  if (const auto* c = std::get_if<Cone>(&data)) return t_on(c->a, c->b);
+  if (const auto* s = std::get_if<Segment>(&data)) return t_on(s->a, s->b);
+  if (const auto* y = std::get_if<Cylinder>(&data)) return t_on(y->base, y->base + y->height * glm::normalize(y->axis));
+  return 0.0;
+}
+
+Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
+  const Node& node = tree.node(id);
+  const NodeKind kind = kind_of(node.data);
+  if (is_primitive(kind)) {
+    if (node.pattern) return pattern_colour(*node.pattern, p, axis_parameter(node.data, p));
+    return node.colour.value_or(kDefaultColour);
+  }
+  if (node.colour) return *node.colour;
+  if (node.children.empty()) return kDefaultColour;
+  if (is_warp(kind)) {
+    vec3 q = p;
+    std::visit([&](const auto& w) {
+      using W = std::decay_t<decltype(w)>;
+      if constexpr (std::is_same_v<W, Affine> || std::is_same_v<W, Bend> || std::is_same_v<W, Twist> ||
+                    std::is_same_v<W, Taper>)
+        q = warp(w, p).point;
+    }, node.data);
+    return colour_of(tree, node.children[0], q);
+  }
+  std::vector<FieldSample> samples(node.children.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
+  auto pick = [&](std::size_t i) { return colour_of(tree, node.children[i], p); };
+  switch (kind) {
+    case NodeKind::k_union: return pick(combine(Union{}, samples).child);
+    case NodeKind::k_intersection: return pick(combine(Intersection{}, samples).child);
+    case NodeKind::k_difference: return pick(combine(Difference{}, samples).child);
+    default: break;
+  }
+  double total = 0.0;
+  Colour acc{0, 0, 0};
+  std::size_t strongest = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (samples[i].value > samples[strongest].value) strongest = i;
+    const double w = kind == NodeKind::k_ricci_blend ? attribute_weight(std::get<RicciBlend>(node.data), samples[i])
+                                                    : attribute_weight(Sum{}, samples[i]);
+    if (w <= 0.0) continue;
+    const Colour c = pick(i);
+    acc = {acc.r + w * c.r, acc.g + w * c.g, acc.b + w * c.b};
+    total += w;
+  }
+  if (total <= 0.0) return pick(strongest);
+  return {acc.r / total, acc.g / total, acc.b / total};
+}
+
+}  // namespace
+
+FieldSample evaluate(const Tree& tree, NodeId id, vec3 p) {
+  const Node& node = tree.node(id);
+  if (!node.bounds.contains(p)) return {};
+  return std::visit(Eval{tree, node, p}, node.data);
+}
+
+FieldSample evaluate(const Tree& tree, vec3 p) { return evaluate(tree, tree.root(), p); }
+
+Colour colour_at(const Tree& tree, vec3 p) { return colour_of(tree, tree.root(), p); }
+Colour colour_at(const Tree& tree, NodeId id, vec3 p) { return colour_of(tree, id, p); }
+
+}  // namespace reef

@@ -1,0 +1,75 @@
+#include "reef/field/cone.hpp"
+
+#include <cmath>
+
+namespace reef {
+
+double Cone::effective_support() const {
+  if (support > 0.0) return support;
+  return std::max(radius_a, radius_b) / kernel_iso_fraction(kernel);
+}
+
+namespace {
+vec3 unit_or(vec3 v, vec3 fallback) {
+  const double len = glm::length(v);
+  return len > 1e-300 ? v / len : fallback;
+}
+vec3 any_perpendicular(vec3 u) {
+  const vec3 t = std::abs(u.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0);
+  return glm::normalize(glm::cross(u, t));
+}
+}  // namespace
+
+// Regions follow the well-known round-cone distance (end sphere b, end sphere a, side).
+Distance round_cone_distance(const Cone& prim, vec3 p) {
+  const vec3 ba = prim.b - prim.a;
+  const double l2 = glm::dot(ba, ba);
+  const double rr = prim.radius_a - prim.radius_b;
+  const double a2 = l2 - rr * rr;
+  const vec3 pa = p - prim.a;
+  if (a2 <= 0.0) {
+    // One end sphere holds the other: the hull is the larger sphere.
+    const bool use_a = prim.radius_a >= prim.radius_b;
+    const vec3 c = use_a ? prim.a : prim.b;
+    const double r = use_a ? prim.radius_a : prim.radius_b;
+    return {glm::length(p - c) - r, unit_or(p - c, vec3(0, 1, 0))};
+  }
+  const double y = glm::dot(pa, ba);
+  const double z = y - l2;
+  const vec3 radial = pa * l2 - ba * y;
+  const double x2 = glm::dot(radial, radial);
+  const double y2 = y * y * l2;
+  const double z2 = z * z * l2;
+  const double k = (rr > 0 ? 1.0 : rr < 0 ? -1.0 : 0.0) * rr * rr * x2;
+  const double sz = z > 0 ? 1.0 : z < 0 ? -1.0 : 0.0;
+  const double sy = y > 0 ? 1.0 : y < 0 ? -1.0 : 0.0;
+  const vec3 axis = ba / std::sqrt(l2);
+  if (sz * a2 * z2 > k) return {glm::length(p - prim.b) - prim.radius_b, unit_or(p - prim.b, axis)};
+  if (sy * a2 * y2 < k) return {glm::length(p - prim.a) - prim.radius_a, unit_or(p - prim.a, -axis)};
+  const double len = std::sqrt(l2);
+  const double cos_a = std::sqrt(a2) / len;
+  const double sin_a = rr / len;
+  const vec3 radial_unit = unit_or(radial, any_perpendicular(axis));
+  const double rho = std::sqrt(x2) / l2;
+  const double t = y / len;
+  return {rho * cos_a + t * sin_a - prim.radius_a, cos_a * radial_unit + sin_a * axis};
+}
+
+FieldSample sample(const Cone& prim, vec3 p) {
+  const double support = prim.effective_support();
+  const Distance dist = round_cone_distance(prim, p);
+  const double offset = dist.value + kernel_iso_fraction(prim.kernel) * support;
+  if (offset <= 0.0) return {1.0, vec3(0.0)};
+  const double inv_r2 = 1.0 / (support * support);
+  const KernelValue k = kernel_at(prim.kernel, offset * offset * inv_r2);
+  return {k.value, (2.0 * k.derivative * offset * inv_r2) * dist.gradient};
+}
+
+Box bounds(const Cone& prim) {
+  const double reach = (1.0 - kernel_iso_fraction(prim.kernel)) * prim.effective_support();
+  Box box = Box::around(prim.a, prim.radius_a + reach);
+  box.expand(Box::around(prim.b, prim.radius_b + reach));
+  return box;
+}
+
+}  // namespace reef

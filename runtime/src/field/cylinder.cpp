@@ -1,0 +1,27 @@
+#include "reef/field/cylinder.hpp"
+
+namespace reef {
+
+FieldSample sample(const Cylinder& prim, vec3 p) {
+  const vec3 a = glm::normalize(prim.axis);
+  const vec3 rel = p - prim.base;
+  const double y = glm::dot(rel, a);
+  const vec3 v = rel - y * a;
+  const double len = glm::length(v);
+  vec3 q = prim.base + std::clamp(y, 0.0, prim.height) * a;
+  if (len > prim.skeleton_radius) q += (prim.skeleton_radius / len) * v;
+  else q += v;
+  return skeletal_sample(prim.shape.kernel, prim.shape.support(), p, q);
+}
+
+Box bounds(const Cylinder& prim) {
+  const vec3 a = glm::normalize(prim.axis);
+  const vec3 ext = prim.skeleton_radius * glm::sqrt(glm::max(vec3(0.0), vec3(1.0) - a * a));
+  Box box;
+  box.expand(Box{prim.base - ext, prim.base + ext});
+  const vec3 top = prim.base + prim.height * a;
+  box.expand(Box{top - ext, top + ext});
+  return box.grown(prim.shape.support());
+}
+
+}  // namespace reef

@@ -1,0 +1,20 @@
+#include "reef/field/disk.hpp"
+
+namespace reef {
+
+FieldSample sample(const Disk& prim, vec3 p) {
+  const vec3 n = glm::normalize(prim.normal);
+  const vec3 rel = p - prim.centre;
+  const vec3 v = rel - glm::dot(rel, n) * n;
+  const double len = glm::length(v);
+  const vec3 q = len <= prim.disk_radius ? prim.centre + v : prim.centre + (prim.disk_radius / len) * v;
+  return skeletal_sample(prim.shape.kernel, prim.shape.support(), p, q);
+}
+
+Box bounds(const Disk& prim) {
+  const vec3 n = glm::normalize(prim.normal);
+  const vec3 ext = prim.disk_radius * glm::sqrt(glm::max(vec3(0.0), vec3(1.0) - n * n));
+  return Box{prim.centre - ext, prim.centre + ext}.grown(prim.shape.support());
+}
+
+}  // namespace reef

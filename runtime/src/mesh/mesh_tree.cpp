@@ -1,0 +1,150 @@
+#include "reef/mesh/mesh_tree.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "reef/eval/evaluate.hpp"
+
+namespace reef {
+
+MeshQuality quality_for(QualityPreset preset) {
+  switch (preset) {
+    case QualityPreset::draft: return {0.004, 0.08, 25.0};
+    case QualityPreset::preview: return {0.002, 0.05, 30.0};
+    case QualityPreset::final: return {0.001, 0.03, 30.0};
+  }
+  return {};
+}
+
+std::optional<QualityPreset> preset_from_name(std::string_view name) {
+  if (name == "draft") return QualityPreset::draft;
+  if (name == "preview") return QualityPreset::preview;
+  if (name == "final") return QualityPreset::final;
+  return std::nullopt;
+}
+
+std::string_view preset_name(QualityPreset preset) {
+  switch (preset) {
+    case QualityPreset::draft: return "draft";
+    case QualityPreset::preview: return "preview";
+    case QualityPreset::final: return "final";
+  }
+  return "preview";
+}
+
+namespace {
+
+struct Abort : std::runtime_error {
+  StatusCode code;
+  Abort(StatusCode c, const std::string& m) : std::runtime_error(m), code(c) {}
+};
+
+vec3 face_normal(const Mesh& m, const std::array<std::uint32_t, 3>& t) {
+  return glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
+}
+
+void shade(const Tree& tree, NodeId node, Mesh& mesh) {
+  std::vector<vec3> face_sum(mesh.positions.size(), vec3(0.0));
+  for (const auto& t : mesh.triangles)
+    for (std::uint32_t v : t) face_sum[v] += face_normal(mesh, t);
+  mesh.normals.resize(mesh.positions.size());
+  mesh.colours.resize(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const FieldSample s = evaluate(tree, node, mesh.positions[i]);
+    const double g = glm::length(s.gradient);
+    // The field gradient is the true normal; a flat spot (g = 0) falls back to the faces.
+    if (g > 1e-12) mesh.normals[i] = -s.gradient / g;
+    else if (glm::length(face_sum[i]) > 0) mesh.normals[i] = glm::normalize(face_sum[i]);
+    else mesh.normals[i] = vec3(0, 1, 0);
+  }
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) mesh.colours[i] = colour_at(tree, node, mesh.positions[i]);
+}
+
+}  // namespace
+
+MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) {
+  MeshResult result;
+  const auto start = std::chrono::steady_clock::now();
+  const Box box = tree.node(node).bounds;
+  if (box.empty()) {
+    result.status = Status::error(StatusCode::nothing_to_mesh, "nothing to mesh: the model's field is zero everywhere");
+    return result;
+  }
+  const double diag = box.diagonal();
+  MesherSettings& s = result.report.settings;
+  s.facet_angle = options.quality.facet_angle;
+  s.facet_distance = options.quality.surface_error * diag;
+  s.facet_size = options.quality.facet_size * diag;
+  s.seed = options.seed;
+  s.centre = box.centre();
+  s.radius = 0.5 * diag * 1.05;
+
+  // Mesh_3 finds the surface from a few random rays: check first that the field reaches T.
+  {
+    bool found = false;
+    const int n = 24;
+    for (int i = 0; i <= n && !found; ++i)
+      for (int j = 0; j <= n && !found; ++j)
+        for (int k = 0; k <= n && !found; ++k) {
+          const vec3 p = box.lo + box.size() * vec3(i, j, k) / double(n);
+          found = evaluate(tree, node, p).value > kIso;
+        }
+    if (!found) {
+      result.status = Status::error(StatusCode::nothing_to_mesh,
+                                    "nothing to mesh: the field never reaches the iso value 0.5 (are the radii too small?)");
+      return result;
+    }
+  }
+
+  std::size_t evaluations = 0;
+  const auto deadline = start + std::chrono::duration<double>(options.time_limit_seconds);
+  const ImplicitFunction fn = [&](vec3 p) {
+    ++evaluations;
+    if ((evaluations & 0xffff) == 0) {
+      if (options.progress) options.progress(evaluations);
+      if (options.time_limit_seconds > 0 && std::chrono::steady_clock::now() > deadline)
+        throw Abort(StatusCode::time_limit, "time limit of " + std::to_string(options.time_limit_seconds) + " s reached while meshing");
+    }
+    return kIso - evaluate(tree, node, p).value;
+  };
+  MesherOutput out;
+  try {
+    out = mesh_implicit_surface(fn, {}, s);
+  } catch (const Abort& a) {
+    result.status = Status::error(a.code, a.what());
+    return result;
+  }
+  result.report.field_evaluations = evaluations;
+  result.report.raw = out.raw;
+  result.mesh = std::move(out.mesh);
+  result.report.final_check = check_topology(result.mesh.positions.size(), result.mesh.triangles, true);
+  const TopologyCheck& fin = result.report.final_check;
+
+  auto fail = [&](StatusCode c, const std::string& m) {
+    result.status = Status::error(c, m);
+    return result;
+  };
+  if (result.mesh.triangles.empty()) return fail(StatusCode::nothing_to_mesh, "nothing to mesh: the mesher found no surface");
+  if (!out.raw.manifold() || out.raw.components == 0)
+    return fail(StatusCode::mesh_not_manifold, "the mesher's raw facets are not a 2-manifold: " + out.raw.describe());
+  if (out.raw_vertices != result.mesh.positions.size())
+    return fail(StatusCode::mesh_not_manifold, "orienting the facets split " +
+                                                   std::to_string(result.mesh.positions.size() - out.raw_vertices) + " vertices");
+  if (!out.closed || !fin.manifold()) return fail(StatusCode::mesh_not_manifold, "the mesh is not closed: " + fin.describe());
+  if (!out.outward || !fin.oriented() || signed_volume(result.mesh) <= 0)
+    return fail(StatusCode::mesh_not_oriented, "the mesh is not consistently outward-oriented: " + fin.describe());
+  if (out.self_intersecting) return fail(StatusCode::mesh_self_intersecting, "the mesh intersects itself");
+  if (options.max_components > 0 && fin.components > options.max_components)
+    return fail(StatusCode::mesh_components, "the mesh has " + std::to_string(fin.components) +
+                                                 " separate pieces where " + std::to_string(options.max_components) +
+                                                 " was expected: parts of the model do not touch");
+  if (result.mesh.triangles.size() > options.max_triangles)
+    return fail(StatusCode::triangle_budget, "the mesh has " + std::to_string(result.mesh.triangles.size()) +
+                                                 " triangles, over the budget of " + std::to_string(options.max_triangles));
+  shade(tree, node, result.mesh);
+  result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace reef

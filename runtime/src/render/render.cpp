@@ -1,0 +1,166 @@
+#include "reef/render/render.hpp"
+
+#include <stb_image_write.h>
+
+#include <cmath>
+#include <limits>
+
+#include "reef/io/atomic_file.hpp"
+
+namespace reef {
+
+std::optional<View> view_from_name(std::string_view name) {
+  if (name == "three_quarter" || name == "3/4") return View::three_quarter;
+  if (name == "front") return View::front;
+  if (name == "top") return View::top;
+  if (name == "side") return View::side;
+  if (name == "iso") return View::iso;
+  return std::nullopt;
+}
+
+std::array<std::uint8_t, 3> background_at(int y, int height) {
+  const double t = height > 1 ? double(y) / (height - 1) : 0.0;
+  auto ch = [&](double top, double bottom) { return static_cast<std::uint8_t>(std::lround(top + (bottom - top) * t)); };
+  return {ch(218, 176), ch(222, 181), ch(228, 190)};
+}
+
+namespace {
+
+struct Camera {
+  vec3 forward, right, up;  // forward points from the eye into the scene
+};
+
+Camera camera_for(View v) {
+  vec3 eye_dir;  // from the model towards the eye
+  vec3 up_hint{0, 1, 0};
+  switch (v) {
+    case View::front: eye_dir = {0, 0, 1}; break;
+    case View::side: eye_dir = {1, 0, 0}; break;
+    case View::top: eye_dir = {0, 1, 0}; up_hint = {0, 0, -1}; break;
+    case View::iso: eye_dir = glm::normalize(vec3{1, 1, 1}); break;
+    case View::three_quarter: eye_dir = glm::normalize(vec3{std::sin(0.6), 0.45, std::cos(0.6)}); break;
+  }
+  Camera c;
+  c.forward = -eye_dir;
+  c.right = glm::normalize(glm::cross(c.forward, up_hint));
+  c.up = glm::cross(c.right, c.forward);
+  return c;
+}
+
+struct Target {
+  int w, h;
+  std::vector<double> depth;
+  std::vector<vec3> colour;
+};
+
+void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, int w, int h) {
+  const Camera cam = camera_for(view);
+  Box box;
+  for (const Mesh& m : meshes) box.expand(m.bounds());
+  if (box.empty()) return;
+  // Fit the model's bounding sphere, so every view of a model has the same scale.
+  const vec3 centre = box.centre();
+  const double radius = std::max(0.5 * box.diagonal(), 1e-12);
+  const double scale = 0.92 * 0.5 * std::min(w, h) / radius;
+  const vec3 light_key = glm::normalize(-cam.forward * 0.6 + cam.up * 0.7 + cam.right * -0.4);
+  const vec3 light_fill = glm::normalize(-cam.forward * 0.8 + cam.right * 0.6 - cam.up * 0.2);
+  for (const Mesh& m : meshes) {
+    std::vector<vec3> screen(m.positions.size());
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      const vec3 d = m.positions[i] - centre;
+      screen[i] = {x0 + 0.5 * w + scale * glm::dot(d, cam.right), y0 + 0.5 * h - scale * glm::dot(d, cam.up),
+                   glm::dot(d, cam.forward)};
+    }
+    auto shade = [&](std::uint32_t v) {
+      vec3 n = v < m.normals.size() ? m.normals[v] : vec3(0, 1, 0);
+      if (glm::dot(n, cam.forward) > 0) n = -n;  // inner walls seen through a cut
+      const Colour c = v < m.colours.size() ? m.colours[v] : Colour{};
+      const double key = std::max(0.0, glm::dot(n, light_key));
+      const double fill = std::max(0.0, glm::dot(n, light_fill));
+      const double sky = 0.5 + 0.5 * glm::dot(n, vec3(0, 1, 0));
+      const double light = 0.22 + 0.18 * sky + 0.62 * key + 0.18 * fill;
+      return vec3(c.r, c.g, c.b) * light;
+    };
+    for (const auto& tri : m.triangles) {
+      const vec3 a = screen[tri[0]], b = screen[tri[1]], c = screen[tri[2]];
+      const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+      if (std::abs(area) < 1e-18) continue;
+      const int minx = std::max(x0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
+      const int maxx = std::min(x0 + w - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
+      const int miny = std::max(y0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
+      const int maxy = std::min(y0 + h - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
+      if (minx > maxx || miny > maxy) continue;
+      const vec3 ca = shade(tri[0]), cb = shade(tri[1]), cc = shade(tri[2]);
+      for (int y = miny; y <= maxy; ++y)
+        for (int x = minx; x <= maxx; ++x) {
+          const double px = x + 0.5, py = y + 0.5;
+          const double w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area;
+          const double w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area;
+          const double w2 = 1.0 - w0 - w1;
+          if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+          const double z = w0 * a.z + w1 * b.z + w2 * c.z;
+          const std::size_t idx = std::size_t(y) * std::size_t(t.w) + std::size_t(x);
+          if (z >= t.depth[idx]) continue;
+          t.depth[idx] = z;
+          t.colour[idx] = w0 * ca + w1 * cb + w2 * cc;
+        }
+    }
+  }
+}
+
+}  // namespace
+
+Image render(std::span<const Mesh> meshes, const RenderSettings& s) {
+  const int ss = std::max(1, s.supersample);
+  Target t{s.width * ss, s.height * ss, {}, {}};
+  t.depth.assign(std::size_t(t.w) * std::size_t(t.h), std::numeric_limits<double>::infinity());
+  t.colour.assign(t.depth.size(), vec3(-1.0));
+  if (s.sheet) {
+    const int hw = t.w / 2, hh = t.h / 2;
+    draw(t, meshes, View::front, 0, 0, hw, hh);
+    draw(t, meshes, View::side, hw, 0, t.w - hw, hh);
+    draw(t, meshes, View::top, 0, hh, hw, t.h - hh);
+    draw(t, meshes, View::iso, hw, hh, t.w - hw, t.h - hh);
+  } else {
+    draw(t, meshes, s.view, 0, 0, t.w, t.h);
+  }
+  Image img{s.width, s.height, std::vector<std::uint8_t>(std::size_t(s.width) * std::size_t(s.height) * 3)};
+  for (int y = 0; y < s.height; ++y) {
+    const auto bg = background_at(y, s.height);
+    for (int x = 0; x < s.width; ++x) {
+      vec3 sum(0.0);
+      int covered = 0;
+      for (int sy = 0; sy < ss; ++sy)
+        for (int sx = 0; sx < ss; ++sx) {
+          const vec3 c = t.colour[std::size_t(y * ss + sy) * std::size_t(t.w) + std::size_t(x * ss + sx)];
+          if (c.x < 0) continue;
+          sum += glm::clamp(c, 0.0, 1.0) * 255.0;
+          ++covered;
+        }
+      const double cover = double(covered) / (ss * ss);
+      const std::size_t i = 3 * (std::size_t(y) * std::size_t(s.width) + std::size_t(x));
+      for (int k = 0; k < 3; ++k) {
+        const double model = covered ? sum[k] / covered : 0.0;
+        img.rgb[i + k] = static_cast<std::uint8_t>(std::lround(cover * model + (1 - cover) * bg[k]));
+      }
+    }
+  }
+  return img;
+}
+
+namespace {
+void collect(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<unsigned char>*>(context);
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  out->insert(out->end(), bytes, bytes + size);
+}
+}  // namespace
+
+Status write_png(const Image& image, const std::string& path) {
+  std::vector<unsigned char> bytes;
+  if (!stbi_write_png_to_func(collect, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
+    return Status::error(StatusCode::io_error, "cannot encode PNG");
+  return write_file_atomically(path, bytes);
+}
+
+}  // namespace reef

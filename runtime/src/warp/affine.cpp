@@ -1,0 +1,40 @@
+#include "reef/warp/affine.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace reef {
+
+Affine Affine::from_matrix(const mat4& m) { return {m, glm::inverse(m)}; }
+
+Affine Affine::compose(vec3 translate, vec3 rotate_degrees_xyz, vec3 scale) {
+  // Scale first, then rotate about x, y, z in that order, then translate.
+  mat4 m = glm::translate(mat4(1.0), translate);
+  m = glm::rotate(m, glm::radians(rotate_degrees_xyz.z), vec3(0, 0, 1));
+  m = glm::rotate(m, glm::radians(rotate_degrees_xyz.y), vec3(0, 1, 0));
+  m = glm::rotate(m, glm::radians(rotate_degrees_xyz.x), vec3(1, 0, 0));
+  m = glm::scale(m, scale);
+  return from_matrix(m);
+}
+
+WarpedPoint warp(const Affine& w, vec3 p) {
+  return {vec3(w.inverse * glm::dvec4(p, 1.0)), mat3(w.inverse)};
+}
+
+vec3 deform(const Affine& w, vec3 p) { return vec3(w.forward * glm::dvec4(p, 1.0)); }
+
+Box deform_bounds(const Affine& w, const Box& child) {
+  if (child.empty()) return child;
+  Box out;
+  for (const vec3& c : child.corners()) out.expand(deform(w, c));
+  return out;
+}
+
+double jacobian_bound(const Affine& w) {
+  // Frobenius norm bounds the spectral norm of the inverse's linear part.
+  const mat3 j(w.inverse);
+  double s = 0.0;
+  for (int c = 0; c < 3; ++c) s += glm::dot(j[c], j[c]);
+  return std::sqrt(s);
+}
+
+}  // namespace reef

@@ -1,0 +1,109 @@
+#include "reef/warp/bend.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace reef {
+
+namespace {
+// Jacobian of the forward bend at rest point p.
+mat3 forward_jacobian(const Bend& w, vec3 p) {
+  const double yh = std::clamp(p.y, w.range_min, w.range_max);
+  const double theta = w.rate * (yh - w.centre);
+  const double c = std::cos(theta), s = std::sin(theta);
+  const bool inside = p.y > w.range_min && p.y < w.range_max;
+  const double a = inside ? 1.0 - w.rate * p.z : 1.0;
+  // glm is column-major: m[col][row].
+  mat3 m(1.0);
+  m[1][1] = c * a;   // dY/dy
+  m[1][2] = s * a;   // dZ/dy
+  m[2][1] = -s;      // dY/dz
+  m[2][2] = c;       // dZ/dz
+  return m;
+}
+}  // namespace
+
+vec3 deform(const Bend& w, vec3 p) {
+  if (w.rate == 0.0) return p;
+  const double k = w.rate;
+  const double yh = std::clamp(p.y, w.range_min, w.range_max);
+  const double theta = k * (yh - w.centre);
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double d = p.y - yh;
+  return {p.x, -s * (p.z - 1.0 / k) + w.centre + c * d, c * (p.z - 1.0 / k) + 1.0 / k + s * d};
+}
+
+WarpedPoint warp(const Bend& w, vec3 p) {
+  if (w.rate == 0.0) return {p, mat3(1.0)};
+  const double k = w.rate;
+  const double u = p.y - w.centre;
+  const double v = 1.0 / k - p.z;
+  // For k < 0 the centre of curvature lies below: flip both so theta stays continuous.
+  const double theta0 = k > 0 ? std::atan2(u, v) : std::atan2(-u, -v);
+  const double t_min = k * (w.range_min - w.centre);
+  const double t_max = k * (w.range_max - w.centre);
+  const double lo = std::min(t_min, t_max), hi = std::max(t_min, t_max);
+  vec3 rest{0.0};
+  bool found = false;
+  // Bends past 180 degrees need the angle unwrapped into the range.
+  for (int m = -2; m <= 2 && !found; ++m) {
+    const double theta = theta0 + 2.0 * kPi * m;
+    if (theta < lo || theta > hi) continue;
+    const double r = std::sqrt(u * u + v * v);
+    rest = {p.x, w.centre + theta / k, 1.0 / k - (k > 0 ? r : -r)};
+    found = true;
+  }
+  if (!found) {
+    // Past the range the shape continued rigidly from one end; the end whose rigid
+    // continuation runs outwards (D >= 0 past ymax, D <= 0 before ymin) made p.
+    double best_violation = std::numeric_limits<double>::infinity();
+    for (int end = 0; end < 2; ++end) {
+      const double yh = end == 0 ? w.range_max : w.range_min;
+      const double t = k * (yh - w.centre);
+      const double c = std::cos(t), s = std::sin(t);
+      const double d = c * u - s * v;
+      const double violation = end == 0 ? std::max(0.0, -d) : std::max(0.0, d);
+      if (violation < best_violation) {
+        best_violation = violation;
+        rest = {p.x, yh + d, 1.0 / k - (s * u + c * v)};
+      }
+    }
+  }
+  return {rest, glm::inverse(forward_jacobian(w, rest))};
+}
+
+Box deform_bounds(const Bend& w, const Box& child) {
+  if (child.empty() || w.rate == 0.0) return child;
+  Box out;
+  const double k = w.rate;
+  // Parts below and above the range move rigidly: their corners bound them exactly.
+  auto rigid_part = [&](double y0, double y1) {
+    if (y0 > y1) return;
+    const Box part{{child.lo.x, y0, child.lo.z}, {child.hi.x, y1, child.hi.z}};
+    for (const vec3& c : part.corners()) out.expand(deform(w, c));
+  };
+  rigid_part(child.lo.y, std::min(child.hi.y, w.range_min));
+  rigid_part(std::max(child.lo.y, w.range_max), child.hi.y);
+  // The part inside the range lies in an annular sector around the centre of curvature.
+  const double y0 = std::max(child.lo.y, w.range_min), y1 = std::min(child.hi.y, w.range_max);
+  if (y0 <= y1) {
+    const double t0 = k * (y0 - w.centre), t1 = k * (y1 - w.centre);
+    std::vector<double> angles{t0, t1};
+    const double lo = std::min(t0, t1), hi = std::max(t0, t1);
+    for (int m = static_cast<int>(std::floor(lo / (kPi / 2))); m <= static_cast<int>(std::ceil(hi / (kPi / 2))); ++m) {
+      const double a = m * (kPi / 2);
+      if (a > lo && a < hi) angles.push_back(a);
+    }
+    for (double wz : {child.lo.z - 1.0 / k, child.hi.z - 1.0 / k}) {
+      for (double a : angles) {
+        const double yy = w.centre - std::sin(a) * wz;
+        const double zz = 1.0 / k + std::cos(a) * wz;
+        out.expand(vec3{child.lo.x, yy, zz});
+        out.expand(vec3{child.hi.x, yy, zz});
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace reef

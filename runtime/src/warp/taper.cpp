@@ -1,0 +1,29 @@
+#include "reef/warp/taper.hpp"
+
+namespace reef {
+
+vec3 deform(const Taper& w, vec3 p) {
+  const double s = w.scale_at(p.y);
+  return {p.x * s, p.y, p.z * s};
+}
+
+WarpedPoint warp(const Taper& w, vec3 p) {
+  const double s = w.scale_at(p.y);
+  const vec3 q{p.x / s, p.y, p.z / s};
+  mat3 j(1.0);  // column-major: j[col][row]
+  j[0][0] = 1.0 / s;
+  j[2][2] = 1.0 / s;
+  j[1][0] = -q.x * w.rate / s;
+  j[1][2] = -q.z * w.rate / s;
+  return {q, j};
+}
+
+Box deform_bounds(const Taper& w, const Box& child) {
+  if (child.empty()) return child;
+  // x * s(y) is bilinear in (x, y): its extremes over a box lie at the corners.
+  Box out;
+  for (const vec3& c : child.corners()) out.expand(deform(w, c));
+  return out;
+}
+
+}  // namespace reef

@@ -1,0 +1,114 @@
+#include "reef/compiler/check/schema.hpp"
+
+#include <gtest/gtest.h>
+
+#include "reef/compiler/compile.hpp"
+#include "reef/compiler/source/reader.hpp"
+
+namespace reef::compiler {
+namespace {
+
+void collect_keywords(const nlohmann::json& s, bool in_properties, std::vector<std::string>& bad) {
+  if (!s.is_object()) return;
+  for (auto it = s.begin(); it != s.end(); ++it) {
+    // Under properties and definitions the keys are names, not keywords.
+    const bool names = it.key() == "properties" || it.key() == "definitions";
+    if (!in_properties && !is_supported_keyword(it.key())) bad.push_back(it.key());
+    if (it.key() == "default" || it.key() == "enum" || it.key() == "const" || it.key() == "required") continue;
+    if (it.value().is_array())
+      for (const auto& e : it.value()) collect_keywords(e, false, bad);
+    else if (names)
+      for (auto p = it.value().begin(); p != it.value().end(); ++p) collect_keywords(p.value(), false, bad);
+    else
+      collect_keywords(it.value(), false, bad);
+  }
+  (void)in_properties;
+}
+
+TEST(Schema, UsesOnlyKeywordsTheValidatorImplements) {
+  std::vector<std::string> bad;
+  collect_keywords(schema_json(), false, bad);
+  EXPECT_TRUE(bad.empty()) << bad.front();
+}
+
+TEST(Schema, EveryPropertyHasADescription) {
+  std::vector<std::string> missing;
+  std::function<void(const nlohmann::json&, const std::string&)> walk = [&](const nlohmann::json& s, const std::string& at) {
+    if (!s.is_object()) return;
+    if (s.contains("properties"))
+      for (auto p = s["properties"].begin(); p != s["properties"].end(); ++p) {
+        if (!p.value().contains("description")) missing.push_back(at + "/" + p.key());
+        walk(p.value(), at + "/" + p.key());
+      }
+    if (s.contains("definitions"))
+      for (auto d = s["definitions"].begin(); d != s["definitions"].end(); ++d) walk(d.value(), "#" + d.key());
+  };
+  walk(schema_json(), "");
+  EXPECT_TRUE(missing.empty()) << missing.front();
+}
+
+LoadedSpec load(const std::string& text) { return load_spec_text(text, "t.yaml"); }
+
+TEST(Schema, AcceptsAMinimalSpecAndFillsDefaults) {
+  Diagnostics d;
+  auto doc = read_document("version: 1\nscene:\n  - kind: point\n    radius: 1\n", "t.yaml", d);
+  ASSERT_TRUE(doc);
+  ASSERT_TRUE(validate_against_schema(*doc, d)) << format_diagnostic(d.list()[0], DiagnosticFormat::text);
+  EXPECT_EQ(doc->find("units")->text, "cm");
+  EXPECT_TRUE(doc->find("units")->is_default);
+  EXPECT_EQ(doc->find("mesh")->find("quality")->text, "preview");
+  EXPECT_EQ(doc->find("scene")->items[0].find("kernel")->text, "wyvill");
+}
+
+TEST(Schema, ReportsEveryErrorWithPointerAndHint) {
+  const LoadedSpec s = load(
+      "version: 1\n"
+      "unts: cm\n"
+      "scene:\n"
+      "  - kind: piont\n"
+      "  - kind: point\n"
+      "    radius: -1\n"
+      "    centre: [1, 2]\n");
+  EXPECT_FALSE(s.spec);
+  const auto& list = s.diagnostics.list();
+  ASSERT_EQ(list.size(), 4u);
+  EXPECT_EQ(list[0].code, DiagnosticCode::unknown_key);
+  EXPECT_EQ(list[0].pointer, "/unts");
+  EXPECT_EQ(list[0].hint, "did you mean 'units'?");
+  EXPECT_EQ(list[0].position.line, 2);
+  EXPECT_EQ(list[1].code, DiagnosticCode::enum_mismatch);
+  EXPECT_EQ(list[1].pointer, "/scene/0/kind");
+  EXPECT_EQ(list[1].hint, "did you mean 'point'?");
+  EXPECT_EQ(list[2].code, DiagnosticCode::out_of_range);
+  EXPECT_EQ(list[2].pointer, "/scene/1/radius");
+  EXPECT_EQ(list[2].position.line, 6);
+  EXPECT_EQ(list[2].position.column, 13);
+  EXPECT_EQ(list[3].code, DiagnosticCode::bad_length);
+  EXPECT_EQ(list[3].pointer, "/scene/1/centre");
+}
+
+TEST(Schema, MissingKeysAndWrongTypes) {
+  const LoadedSpec s = load("version: 1\nscene:\n  - kind: segment\n    a: [0, 0, 0]\n    radius: big\n");
+  ASSERT_EQ(s.diagnostics.list().size(), 2u);
+  EXPECT_EQ(s.diagnostics.list()[0].code, DiagnosticCode::missing_key);
+  EXPECT_NE(s.diagnostics.list()[0].message.find("'b'"), std::string::npos);
+  EXPECT_EQ(s.diagnostics.list()[1].code, DiagnosticCode::type_mismatch);
+  EXPECT_EQ(s.diagnostics.list()[1].pointer, "/scene/0/radius");
+}
+
+TEST(Schema, SemanticRulesPastTheSchema) {
+  const LoadedSpec s = load(
+      "version: 1\nscene:\n  - kind: cylinder\n    height: 1\n    radius: 0.5\n    rounding: 0.6\n"
+      "  - kind: stomphia_coccinea\n    body: {column_radius: 3}\n");
+  EXPECT_FALSE(s.spec);
+  std::vector<std::string> pointers;
+  for (const auto& d : s.diagnostics.list()) {
+    EXPECT_EQ(d.code, DiagnosticCode::semantic);
+    pointers.push_back(d.pointer);
+  }
+  EXPECT_NE(std::find(pointers.begin(), pointers.end(), "/scene/0/rounding"), pointers.end());
+  EXPECT_NE(std::find(pointers.begin(), pointers.end(), "/scene/1/body/column_radius"), pointers.end());
+}
+
+}  // namespace
+}  // namespace reef::compiler

@@ -1,0 +1,128 @@
+// reefc as a user and a CI pipeline meet it: exit codes, streams, formats, no stray files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/helpers.hpp"
+
+namespace reef {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int code = -1;
+  std::string out;  // stdout; stderr goes to err
+  std::string err;
+};
+
+CommandResult reefc(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("reef_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string("CI=true ") + REEF_REEFC + " " + args + " 2>" + err_file.string();
+  CommandResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  fs::remove(err_file);
+  return r;
+}
+
+std::string write_spec(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("reef_cli_" + name);
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+const std::string kValid = "version: 1\nscene:\n  - kind: point\n    name: ball\n    radius: 1\n";
+const std::string kInvalid = "version: 1\nscene:\n  - kind: point\n    radus: 1\n";
+
+TEST(Cli, VersionAndHelp) {
+  const CommandResult v = reefc("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.out.find("reefc 0.1.0"), std::string::npos);
+  for (const char* sub : {"compile", "validate", "tree", "render", "schema"}) {
+    const CommandResult h = reefc(std::string(sub) + " --help");
+    EXPECT_EQ(h.code, 0) << sub;
+    EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(reefc("").code, 2);
+  EXPECT_EQ(reefc("frobnicate").code, 2);
+}
+
+TEST(Cli, ValidateExitCodes) {
+  EXPECT_EQ(reefc("validate " + write_spec("ok.yaml", kValid)).code, 0);
+  const CommandResult bad = reefc("validate " + write_spec("bad.yaml", kInvalid));
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.out.find("reef_cli_bad.yaml:4:5: error: /scene/0/radus: unknown key 'radus' (did you mean 'radius'?)"),
+            std::string::npos)
+      << bad.out;
+  EXPECT_EQ(reefc("validate /nonexistent/spec.yaml").code, 2);
+  // Several files: the worst result wins, and every file is reported.
+  const CommandResult both = reefc("validate " + write_spec("ok.yaml", kValid) + " " + write_spec("bad.yaml", kInvalid));
+  EXPECT_EQ(both.code, 1);
+}
+
+TEST(Cli, ValidateJsonAndGithubFormats) {
+  const std::string bad = write_spec("bad.yaml", kInvalid);
+  const CommandResult j = reefc("validate --format json " + bad);
+  EXPECT_EQ(j.code, 1);
+  const auto lines = nlohmann::json::parse(j.out.substr(0, j.out.find('\n')));
+  EXPECT_EQ(lines["line"], 4);
+  EXPECT_EQ(lines["column"], 5);
+  EXPECT_EQ(lines["pointer"], "/scene/0/radus");
+  EXPECT_EQ(lines["code"], "unknown-key");
+  EXPECT_EQ(lines["severity"], "error");
+  const CommandResult g = reefc("validate --format github " + bad);
+  EXPECT_EQ(g.out.rfind("::error file=", 0), 0u) << g.out;
+  EXPECT_NE(g.out.find(",line=4,col=5"), std::string::npos);
+  EXPECT_EQ(reefc("validate --format xml " + bad).code, 2);
+}
+
+TEST(Cli, TreeIsCanonicalJson) {
+  const CommandResult t = reefc("tree " + write_spec("ok.yaml", kValid));
+  EXPECT_EQ(t.code, 0);
+  const auto j = nlohmann::json::parse(t.out);
+  EXPECT_EQ(j["format"], "reef-tree");
+  EXPECT_EQ(j["items"][0]["name"], "ball");
+  EXPECT_EQ(t.out, reefc("tree " + write_spec("ok.yaml", kValid)).out);
+}
+
+TEST(Cli, CompileWritesAGlbAndAFailureWritesNothing) {
+  const fs::path out = fs::temp_directory_path() / "reef_cli_out.glb";
+  fs::remove(out);
+  const CommandResult ok = reefc("compile " + write_spec("ok.yaml", kValid) + " -o " + out.string() + " --json");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(out));
+  const auto summary = nlohmann::json::parse(ok.out);
+  EXPECT_GT(summary["items"][0]["triangles"].get<int>(), 100);
+  EXPECT_EQ(summary["output"], out.string());
+  // Progress stays off in CI mode: stderr holds no progress bar.
+  EXPECT_EQ(ok.err.find('\r'), std::string::npos);
+
+  const fs::path failed = fs::temp_directory_path() / "reef_cli_failed.glb";
+  fs::remove(failed);
+  const CommandResult bad = reefc("compile " + write_spec("bad.yaml", kInvalid) + " -o " + failed.string());
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_FALSE(fs::exists(failed));
+  EXPECT_NE(bad.err.find("error:"), std::string::npos);
+}
+
+TEST(Cli, SchemaPrintsTheCommittedSchema) {
+  const CommandResult s = reefc("schema");
+  EXPECT_EQ(s.code, 0);
+  std::ifstream in(test::source_dir() + "/schema/reef.schema.json");
+  const std::string committed((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(s.out, committed);
+}
+
+}  // namespace
+}  // namespace reef

@@ -1,0 +1,74 @@
+// Golden tree dumps: one per example in tests/golden/. REEF_UPDATE_GOLDEN=1 rewrites them.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "reef/compiler/compile.hpp"
+#include "reef/compiler/dump/tree_dump.hpp"
+#include "support/helpers.hpp"
+
+namespace reef::compiler {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// The first differing line with a little context, so a failure reads like a diff.
+std::string first_difference(const std::string& want, const std::string& got) {
+  const auto a = lines_of(want), b = lines_of(got);
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  std::ostringstream os;
+  os << "first difference at line " << i + 1 << ":\n";
+  for (std::size_t k = i >= 2 ? i - 2 : 0; k < std::min(std::max(a.size(), b.size()), i + 3); ++k) {
+    if (k < a.size() && (k >= b.size() || a[k] != b[k])) os << "- " << a[k] << "\n";
+    if (k < b.size() && (k >= a.size() || a[k] != b[k])) os << "+ " << b[k] << "\n";
+    if (k < a.size() && k < b.size() && a[k] == b[k]) os << "  " << a[k] << "\n";
+  }
+  return os.str();
+}
+
+TEST(Golden, EveryExampleMatchesItsTreeDump) {
+  const fs::path examples = fs::path(test::source_dir()) / "examples";
+  const fs::path golden = fs::path(test::source_dir()) / "tests" / "golden";
+  const bool update = std::getenv("REEF_UPDATE_GOLDEN") != nullptr;
+  std::vector<fs::path> specs;
+  for (const auto& e : fs::directory_iterator(examples))
+    if (e.path().extension() == ".yaml" || e.path().extension() == ".json") specs.push_back(e.path());
+  std::sort(specs.begin(), specs.end());
+  ASSERT_FALSE(specs.empty());
+  for (const fs::path& spec : specs) {
+    SCOPED_TRACE(spec.filename().string());
+    const LoadedSpec loaded = load_spec(spec.string());
+    ASSERT_TRUE(loaded.spec);
+    const std::string dump = dump_tree(*loaded.spec);
+    EXPECT_EQ(dump, dump_tree(*load_spec(spec.string()).spec)) << "the dump is not deterministic";
+    const fs::path file = golden / (spec.stem().string() + ".tree.json");
+    if (update) {
+      std::ofstream(file, std::ios::binary) << dump;
+      continue;
+    }
+    ASSERT_TRUE(fs::exists(file)) << file << " is missing: run with REEF_UPDATE_GOLDEN=1";
+    const std::string want = read_all(file);
+    EXPECT_TRUE(want == dump) << spec.filename() << " no longer matches " << file.filename() << "\n"
+                              << first_difference(want, dump) << "(REEF_UPDATE_GOLDEN=1 rewrites it)";
+  }
+}
+
+}  // namespace
+}  // namespace reef::compiler
