@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "support/helpers.hpp"
 
@@ -75,7 +76,14 @@ TEST(Cli, ValidateJsonAndGithubFormats) {
   const std::string bad = write_spec("bad.yaml", kInvalid);
   const CommandResult j = reefc("validate --format json " + bad);
   EXPECT_EQ(j.code, 1);
-  const auto lines = nlohmann::json::parse(j.out.substr(0, j.out.find('\n')));
+  // One object per line; find the unknown key's.
+  nlohmann::json lines;
+  std::istringstream in(j.out);
+  for (std::string line; std::getline(in, line);) {
+    const auto d = nlohmann::json::parse(line);
+    for (const char* k : {"file", "line", "column", "pointer", "code", "severity", "message"}) EXPECT_TRUE(d.contains(k)) << k;
+    if (d["code"] == "unknown-key") lines = d;
+  }
   EXPECT_EQ(lines["line"], 4);
   EXPECT_EQ(lines["column"], 5);
   EXPECT_EQ(lines["pointer"], "/scene/0/radus");

@@ -18,11 +18,18 @@ void expect_inverse(const W& w, const Box& rest, double tol = 1e-9) {
 
 TEST(Warp, BendInvertsWithinItsRange) {
   const double pi = kPi;
-  // 90, 180 and 270 degrees over [0, 2], the shape kept inside the centre of curvature.
-  for (double angle : {pi / 2, pi, 1.5 * pi, -pi / 2, -1.5 * pi}) {
+  // Up to 180 degrees, over [0, 2], with rigid parts before and after the range.
+  for (double angle : {pi / 2, pi, -pi / 2, -pi}) {
     const Bend b{angle / 2.0, 0.0, 0.0, 2.0};
     const double limit = 1.0 / std::abs(b.rate);
     expect_inverse(b, Box{{-1, -0.5, -0.8 * limit}, {1, 2.5, 0.8 * limit}});
+  }
+  // At 270 degrees long rigid ends would come round onto the start of the range (the
+  // shape would overlap itself in space), so the ends stay short.
+  for (double angle : {1.5 * pi, -1.5 * pi}) {
+    const Bend b{angle / 2.0, 0.0, 0.0, 2.0};
+    const double limit = 1.0 / std::abs(b.rate);
+    expect_inverse(b, Box{{-1, -0.1, -0.5 * limit}, {1, 2.1, 0.5 * limit}});
   }
 }
 

@@ -93,7 +93,9 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
 
   // The body: the root hierarchy, a cylinder blended with two tori (figure 5, left).
   const std::string op = pointer_append(bp, "parts");
-  const double base_tube = std::min(0.5, 0.45 * height / 3.5 + 0.05);
+  // The base torus is flattened into a broad adherent foot that reaches under the column.
+  const double base_tube = std::max(0.3, 0.5 * (base_r - column_r) + 0.15);
+  const double base_flat = 0.45;
   const double disk_tube = std::min(0.35, 0.3 * disk_r);
   const double rounding = std::min(0.4, 0.35 * column_r);
   std::vector<NodeId> parts;
@@ -101,7 +103,9 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   base_node.data = Circle{{0, base_tube, 0}, {0, 1, 0}, base_r - base_tube, {Kernel::wyvill, base_tube}};
   base_node.pattern = mottle(pal.column, pal.column_patch, 1.3, 0.28, mix_seed(seed, 1));
   base_node.origin = pointer_append(op, "base");
-  parts.push_back(tree.add(std::move(base_node)));
+  const NodeId base_ring = tree.add(std::move(base_node));
+  tree.finalise(base_ring);
+  parts.push_back(add(tree, Affine::compose({0, 0, 0}, {0, 0, 0}, {1, base_flat, 1}), {base_ring}, pointer_append(op, "base_flatten")));
   // A slightly irregular base: lumps of seeded size around the rim.
   Pcg32 rng(seed, 11);
   const int lumps = 9;
@@ -109,8 +113,8 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     const double a = 2 * kPi * (i + rng.uniform(-0.3, 0.3)) / lumps;
     const double rr = base_r - base_tube * rng.uniform(0.6, 1.1);
     Node lump;
-    lump.data = Point{{rr * std::cos(a), base_tube * 0.8, rr * std::sin(a)},
-                      {Kernel::wyvill, base_tube * irregular * rng.uniform(4.0, 7.0)}};
+    lump.data = Point{{rr * std::cos(a), base_tube * base_flat * 0.8, rr * std::sin(a)},
+                      {Kernel::wyvill, base_tube * base_flat * irregular * rng.uniform(5.0, 8.0)}};
     lump.pattern = mottle(pal.column, pal.column_patch, 1.3, 0.28, mix_seed(seed, 1));
     lump.origin = pointer_append(op, "base_lump") + "/" + std::to_string(i);
     parts.push_back(tree.add(std::move(lump)));
@@ -134,7 +138,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   slit.data = Segment{{-mouth_len / 2, height + 0.25 * mouth_w, 0}, {mouth_len / 2, height + 0.25 * mouth_w, 0},
                       {Kernel::wyvill, mouth_w}};
   slit.colour = pal.mouth;
-  slit.origin = pointer_append(ptr, "mouth");
+  slit.origin = pointer_append(pointer_append(ptr, "mouth"), "slit");
   const NodeId slit_id = tree.add(std::move(slit));
   tree.finalise(slit_id);
   const NodeId with_mouth = add(tree, Difference{}, {body_sum, slit_id}, pointer_append(ptr, "mouth"));
@@ -210,13 +214,13 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     double angle = 0, azimuth = 0;
     const int from_outside = n_cycles - 1 - pl.cycle;
     if (from_outside == 0) {
-      angle = number(tent, "margin_bend", 95) * (1 + 0.25 * irr * nv);
+      angle = number(tent, "margin_bend", 120) * (1 + 0.25 * irr * nv);
       azimuth = 0.25 * irr * trng.uniform(-1, 1);
     } else if (pl.cycle == 0 && n_cycles > 1) {
       angle = number(tent, "inner_bend", 70) * (1 + 0.25 * irr * nv);
       azimuth = kPi + 0.2 * trng.uniform(-1, 1);
     } else if (from_outside == 1 && n_cycles >= 4) {
-      angle = 0.6 * number(tent, "margin_bend", 95) * (1 + 0.3 * nv);
+      angle = 0.6 * number(tent, "margin_bend", 120) * (1 + 0.3 * nv);
       azimuth = 0.6 * trng.uniform(-1, 1);
     } else {
       angle = number(tent, "random_bend", 45) * (0.3 + 0.7 * std::abs(nv) + 0.3 * trng.uniform());
@@ -271,7 +275,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   const Value& gb = member(spec, "bend");
   const double bend_deg = number(gb, "angle", 0);
   if (bend_deg != 0) {
-    const double lo = base_tube * 1.6, hi = height - disk_tube;
+    const double lo = 2 * base_tube * base_flat, hi = height - disk_tube;
     const double rate = bend_deg * kPi / 180.0 / (hi - lo);
     if (std::abs(rate) * column_r * 1.15 >= 1.0)
       semantic(member(gb, "angle"), pointer_append(pointer_append(ptr, "bend"), "angle"),

@@ -40,7 +40,31 @@ struct SizeField {
   K::FT operator()(const Point3& p, int, const Index&) const { return (*sizing)(vec3{p.x(), p.y(), p.z()}); }
 };
 
-C3t3 run_mesh_3(const Domain& domain, const SizingFunction& sizing, const MesherSettings& s) {
+// Mesh_3 finds the surface from random rays out of the bounding sphere's centre and can
+// miss a piece those rays never cross: the seeds add a crossing on every piece.
+class SeededDomain : public Domain {
+ public:
+  SeededDomain(const Domain& base, const std::vector<std::pair<vec3, vec3>>& seeds) : Domain(base), seeds_(seeds) {}
+
+  struct Construct_initial_points {
+    const SeededDomain& domain;
+    template <typename OutputIterator>
+    OutputIterator operator()(OutputIterator pts, const int n = 20) const {
+      const auto intersect = domain.construct_intersection_object();
+      for (const auto& [a, b] : domain.seeds_) {
+        const auto x = intersect(K::Segment_3(Point3(a.x, a.y, a.z), Point3(b.x, b.y, b.z)));
+        if (std::get<2>(x) != 0) *pts++ = std::make_pair(std::get<0>(x), std::get<1>(x));
+      }
+      return domain.Domain::construct_initial_points_object()(pts, n);
+    }
+  };
+  Construct_initial_points construct_initial_points_object() const { return {*this}; }
+
+ private:
+  const std::vector<std::pair<vec3, vec3>>& seeds_;
+};
+
+C3t3 run_mesh_3(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s) {
   if (sizing) {
     Criteria criteria(params::facet_angle = s.facet_angle, params::facet_size = SizeField{&sizing},
                       params::facet_distance = s.facet_distance);
@@ -59,9 +83,10 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
     return function(vec3{p.x(), p.y(), p.z()});
   };
   CGAL::Random rng(s.seed);
-  const Domain domain = Domain::create_implicit_mesh_domain(
-      fn, K::Sphere_3(Point3(s.centre.x, s.centre.y, s.centre.z), s.radius * s.radius),
-      params::relative_error_bound = s.relative_error, params::p_rng = &rng);
+  const SeededDomain domain(Domain::create_implicit_mesh_domain(
+                                 fn, K::Sphere_3(Point3(s.centre.x, s.centre.y, s.centre.z), s.radius * s.radius),
+                                 params::relative_error_bound = s.relative_error, params::p_rng = &rng),
+                             s.seeds);
   const C3t3 c3t3 = run_mesh_3(domain, sizing, s);
 
   MesherOutput out;

@@ -80,21 +80,35 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   s.centre = box.centre();
   s.radius = 0.5 * diag * 1.05;
 
-  // Mesh_3 finds the surface from a few random rays: check first that the field reaches T.
+  // A grid over the bounds: it tells whether there is anything to mesh at all, and its
+  // inside-outside edges seed Mesh_3 on every piece larger than a grid cell.
   {
-    bool found = false;
     const int n = 24;
-    for (int i = 0; i <= n && !found; ++i)
-      for (int j = 0; j <= n && !found; ++j)
-        for (int k = 0; k <= n && !found; ++k) {
-          const vec3 p = box.lo + box.size() * vec3(i, j, k) / double(n);
-          found = evaluate(tree, node, p).value > kIso;
+    auto at = [&](int i, int j, int k) { return box.lo + box.size() * vec3(i, j, k) / double(n); };
+    std::vector<char> inside(std::size_t(n + 1) * (n + 1) * (n + 1));
+    auto idx = [&](int i, int j, int k) { return (std::size_t(i) * (n + 1) + std::size_t(j)) * (n + 1) + std::size_t(k); };
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n; ++j)
+        for (int k = 0; k <= n; ++k) inside[idx(i, j, k)] = evaluate(tree, node, at(i, j, k)).value > kIso;
+    std::vector<std::pair<vec3, vec3>> crossings;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          const bool a = inside[idx(i, j, k)];
+          const int nb[3][3] = {{i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}};
+          for (const auto& q : nb) {
+            if (a == bool(inside[idx(q[0], q[1], q[2])])) continue;
+            const vec3 pa = at(i, j, k), pb = at(q[0], q[1], q[2]);
+            crossings.push_back(a ? std::pair{pa, pb} : std::pair{pb, pa});
+          }
         }
-    if (!found) {
+    if (crossings.empty()) {
       result.status = Status::error(StatusCode::nothing_to_mesh,
                                     "nothing to mesh: the field never reaches the iso value 0.5 (are the radii too small?)");
       return result;
     }
+    const std::size_t want = 64, stride = std::max<std::size_t>(1, crossings.size() / want);
+    for (std::size_t i = 0; i < crossings.size(); i += stride) s.seeds.push_back(crossings[i]);
   }
 
   std::size_t evaluations = 0;

@@ -56,16 +56,21 @@ WarpedPoint warp(const Bend& w, vec3 p) {
   if (!found) {
     // Past the range the shape continued rigidly from one end; the end whose rigid
     // continuation runs outwards (D >= 0 past ymax, D <= 0 before ymin) made p.
-    double best_violation = std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity();
     for (int end = 0; end < 2; ++end) {
       const double yh = end == 0 ? w.range_max : w.range_min;
       const double t = k * (yh - w.centre);
       const double c = std::cos(t), s = std::sin(t);
-      const double d = c * u - s * v;
-      const double violation = end == 0 ? std::max(0.0, -d) : std::max(0.0, d);
-      if (violation < best_violation) {
-        best_violation = violation;
-        rest = {p.x, yh + d, 1.0 / k - (s * u + c * v)};
+      const double d = c * u - s * v;       // distance past the end along the axis
+      const double depth = s * u + c * v;   // 1/k - z: positive on the valid side for k > 0
+      const double violation = (end == 0 ? std::max(0.0, -d) : std::max(0.0, d)) +
+                               std::max(0.0, -(k > 0 ? depth : -depth));
+      // Between two consistent ends, the one nearer in angle made p.
+      const double turn = std::abs(std::remainder(theta0 - t, 2.0 * kPi));
+      const double score = violation + 1e-9 * turn;
+      if (score < best) {
+        best = score;
+        rest = {p.x, yh + d, 1.0 / k - depth};
       }
     }
   }

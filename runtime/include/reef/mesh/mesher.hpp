@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "reef/mesh/mesh.hpp"
 #include "reef/mesh/mesh_check.hpp"
@@ -17,6 +19,9 @@ struct MesherSettings {
   std::uint32_t seed = 0;        // CGAL's random generator seed: fixed for reproducible output
   vec3 centre{0.0};              // bounding sphere that holds the whole surface strictly inside
   double radius = 1.0;
+  // Segments from a point inside the surface to one outside it. Mesh_3 starts from
+  // their crossings as well as from its own random rays, so no piece is missed.
+  std::vector<std::pair<vec3, vec3>> seeds;
 };
 
 // Signed function negative inside (T - F).
