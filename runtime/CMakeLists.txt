@@ -4,7 +4,7 @@ add_library(reef_runtime
   src/tree.cpp
   src/field/kernel.cpp src/field/skeletal.cpp src/field/point.cpp src/field/segment.cpp
   src/field/cone.cpp src/field/circle.cpp src/field/disk.cpp src/field/cylinder.cpp
-  src/ops/sum.cpp src/ops/ricci_blend.cpp src/ops/csg.cpp
+  src/ops/sum.cpp src/ops/ricci_blend.cpp src/ops/csg.cpp src/ops/controlled_blend.cpp src/ops/precise_contact.cpp
   src/warp/affine.cpp src/warp/bend.cpp src/warp/twist.cpp src/warp/taper.cpp
   src/attr/colour.cpp src/attr/noise.cpp src/attr/pattern.cpp
   src/eval/evaluate.cpp

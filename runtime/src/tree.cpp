@@ -63,6 +63,9 @@ struct BoundsOf {
     return b;
   }
   Box operator()(const Difference&) const { return first_child(); }
+  Box operator()(const ControlledBlend&) const { return children_union(); }
+  // Contact only moves surfaces by less than the band: the union of supports holds them.
+  Box operator()(const PreciseContact&) const { return children_union(); }
   Box operator()(const Affine& w) const { return deform_bounds(w, first_child()); }
   Box operator()(const Bend& w) const { return deform_bounds(w, first_child()); }
   Box operator()(const Twist& w) const { return deform_bounds(w, first_child()); }

@@ -81,8 +81,11 @@ TEST(Colour, BlendsByFieldWeight) {
 
 TEST(Operators, GradientsMatchCentralDifferences) {
   Pcg32 rng(3);
+  ControlledBlend cb;
+  cb.edges = {{0, 1}};
+  cb.prepare(2);
   for (NodeData op : {NodeData{Sum{}}, NodeData{RicciBlend{3}}, NodeData{Union{}}, NodeData{Intersection{}},
-                      NodeData{Difference{}}}) {
+                      NodeData{Difference{}}, NodeData{cb}, NodeData{PreciseContact{0.2}}}) {
     const Tree t = two_spheres(op);
     int checked = 0;
     for (int i = 0; i < 500; ++i) {
@@ -93,12 +96,169 @@ TEST(Operators, GradientsMatchCentralDifferences) {
       const double fa = evaluate(t, t.node(t.root()).children[0], p).value;
       const double fb = evaluate(t, t.node(t.root()).children[1], p).value;
       if (std::abs(fa - fb) < 1e-3 || std::abs(fa - (1 - fb)) < 1e-3) continue;
+      // ... and next to the contact term's kinks (f = T, f = T - w).
+      bool kink = false;
+      for (double f : {fa, fb}) kink = kink || std::abs(f - kIso) < 1e-3 || std::abs(f - (kIso - 0.2)) < 1e-3;
+      if (kink) continue;
       const vec3 g = test::numeric_gradient([&](vec3 q) { return evaluate(t, q).value; }, p);
       EXPECT_NEAR(glm::length(s.gradient - g), 0.0, 1e-4 * (1 + glm::length(g)));
       ++checked;
     }
     EXPECT_GT(checked, 20);
   }
+}
+
+}  // namespace
+}  // namespace reef
+
+namespace reef {
+namespace {
+
+// Three spheres in a row, A - B - C, with B touching both.
+Tree chain(NodeData op) {
+  Tree t;
+  Node top;
+  top.data = std::move(op);
+  for (double x : {-1.0, 0.0, 1.0}) {
+    Node n;
+    n.data = Point{{x, 0, 0}, {Kernel::wyvill, 0.55}};
+    top.children.push_back(t.add(n));
+  }
+  t.set_root(t.add(top));
+  t.finalise();
+  return t;
+}
+
+TEST(ControlledBlend, OnlyNeighboursBlend) {
+  ControlledBlend cb;
+  cb.edges = {{0, 1}, {1, 2}};
+  cb.prepare(3);
+  const Tree controlled = chain(cb);
+  const Tree sum = chain(Sum{});
+  const Tree uni = chain(Union{});
+  // Between neighbours A and B it is their sum; C adds nothing there.
+  const vec3 ab{-0.5, 0, 0};
+  const double fa = evaluate(sum, sum.node(sum.root()).children[0], ab).value;
+  const double fb = evaluate(sum, sum.node(sum.root()).children[1], ab).value;
+  EXPECT_NEAR(evaluate(controlled, ab).value, fa + fb, 1e-12);
+  // A and C are not neighbours: with B removed from the graph they join as a union.
+  ControlledBlend apart;
+  apart.edges = {{0, 1}};
+  apart.prepare(3);
+  const Tree ac = chain(apart);
+  const vec3 c_side{1.2, 0, 0};
+  EXPECT_NEAR(evaluate(ac, c_side).value, evaluate(uni, c_side).value, 1e-12);
+}
+
+TEST(ControlledBlend, IsNotTransitive) {
+  // With edges A-B and B-C, A and C never blend: at B's centre the field is B plus the
+  // larger neighbour, not the sum of all three.
+  Tree t;
+  Node top;
+  ControlledBlend cb;
+  cb.edges = {{0, 1}, {1, 2}};
+  cb.prepare(3);
+  top.data = cb;
+  for (double x : {-0.6, 0.0, 0.6}) {
+    Node n;
+    n.data = Point{{x, 0, 0}, {Kernel::wyvill, 0.5}};
+    top.children.push_back(t.add(n));
+  }
+  t.set_root(t.add(top));
+  t.finalise();
+  const vec3 p{-0.3, 0.3, 0};
+  double f[3];
+  for (int i = 0; i < 3; ++i) f[i] = evaluate(t, t.node(t.root()).children[i], p).value;
+  const double expected = std::max({f[0] + f[1], f[0] + f[1] + f[2], f[1] + f[2]});
+  EXPECT_NEAR(evaluate(t, p).value, expected, 1e-12);  // B's neighbourhood holds all three
+  ControlledBlend line;
+  line.edges = {{0, 1}, {1, 2}};
+  line.prepare(3);
+  // From A's side, A's own neighbourhood is A + B only.
+  std::vector<FieldSample> s{{0.6, vec3(0)}, {0.3, vec3(0)}, {0.0, vec3(0)}};
+  EXPECT_NEAR(combine(line, s).sample.value, 0.9, 1e-12);
+  std::vector<FieldSample> ends{{0.4, vec3(0)}, {0.0, vec3(0)}, {0.4, vec3(0)}};
+  EXPECT_NEAR(combine(line, ends).sample.value, 0.4, 1e-12);  // A and C alone: a union
+}
+
+TEST(ControlledBlend, IsContinuous) {
+  ControlledBlend cb;
+  cb.edges = {{0, 1}, {1, 2}};
+  cb.prepare(3);
+  const Tree t = chain(cb);
+  Pcg32 rng(23);
+  for (int i = 0; i < 2000; ++i) {
+    const vec3 p = test::random_point(rng, t.bounds());
+    const vec3 q = p + vec3(1e-7, -1e-7, 1e-7);
+    ASSERT_NEAR(evaluate(t, p).value, evaluate(t, q).value, 1e-5);
+  }
+}
+
+Tree pressed_spheres(double band) {
+  Tree t;
+  Node top;
+  top.data = PreciseContact{band};
+  for (double x : {-0.4, 0.4}) {
+    Node n;
+    n.data = Point{{x, 0, 0}, {Kernel::wyvill, 0.6}};
+    top.children.push_back(t.add(n));
+  }
+  t.set_root(t.add(top));
+  t.finalise();
+  return t;
+}
+
+TEST(PreciseContact, SurfacesMeetWithNoGapAndNoOverlap) {
+  const Tree t = pressed_spheres(0.2);
+  const NodeId a = t.node(t.root()).children[0], b = t.node(t.root()).children[1];
+  const PreciseContact op{0.2};
+  Pcg32 rng(29);
+  int checked = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const vec3 p = test::random_point(rng, t.bounds());
+    const double fa = evaluate(t, a, p).value, fb = evaluate(t, b, p).value;
+    if (fa <= kIso || fb <= kIso) continue;  // the interpenetration region
+    // Deformed A: f_a + T - f_b, which is T exactly on the contact surface f_a = f_b,
+    // above T on A's side and below it on B's side: the two never overlap.
+    const double a_deformed = fa + contact_term(op, fb).value;
+    const double b_deformed = fb + contact_term(op, fa).value;
+    EXPECT_NEAR(a_deformed - kIso, fa - fb, 1e-12);
+    EXPECT_NEAR(b_deformed - kIso, fb - fa, 1e-12);
+    EXPECT_FALSE(a_deformed > kIso && b_deformed > kIso);
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+  // On the contact plane the surface lies exactly at T: no gap.
+  EXPECT_NEAR(evaluate(t, {0, 0.1, 0}).value, kIso, 1e-12);
+}
+
+TEST(PreciseContact, BulgesAroundTheContactAndIsC1AtItsBorder) {
+  const PreciseContact op{0.2};
+  // Continuous and with continuous slope where compression meets the bulge (a = T),
+  // and zero with zero slope where the band ends (a = T - w).
+  const double e = 1e-7;
+  EXPECT_NEAR(contact_term(op, kIso - e).value, contact_term(op, kIso + e).value, 1e-6);
+  EXPECT_NEAR(contact_term(op, kIso - e).derivative, contact_term(op, kIso + e).derivative, 1e-5);
+  EXPECT_NEAR(contact_term(op, kIso - 0.2 + e).value, 0.0, 1e-9);
+  EXPECT_NEAR(contact_term(op, kIso - 0.2 + e).derivative, 0.0, 1e-5);
+  for (double a = kIso - 0.19; a < kIso; a += 0.01) EXPECT_GT(contact_term(op, a).value, 0.0) << a;
+  // Derivative matches the value by finite differences across the band.
+  for (double a = 0.31; a < 0.8; a += 0.03) {
+    const double h = 1e-6;
+    EXPECT_NEAR(contact_term(op, a).derivative, (contact_term(op, a + h).value - contact_term(op, a - h).value) / (2 * h), 1e-5);
+  }
+  // The spheres bulge: just outside the contact, beside it, the field is above the plain union.
+  const Tree t = pressed_spheres(0.2);
+  const NodeId a = t.node(t.root()).children[0], b = t.node(t.root()).children[1];
+  int bulged = 0;
+  for (double y = 0; y < 1.2; y += 0.01) {
+    const vec3 beside{-0.15, y, 0};
+    const double fb = evaluate(t, b, beside).value;
+    if (fb <= kIso - 0.18 || fb >= kIso - 0.02) continue;  // inside B's propagation band
+    EXPECT_GT(evaluate(t, beside).value, evaluate(t, a, beside).value);
+    ++bulged;
+  }
+  EXPECT_GT(bulged, 2);
 }
 
 }  // namespace

@@ -57,6 +57,12 @@ struct Params {
   json operator()(const Union&) const { return json::object(); }
   json operator()(const Intersection&) const { return json::object(); }
   json operator()(const Difference&) const { return json::object(); }
+  json operator()(const ControlledBlend& x) const {
+    json edges = json::array();
+    for (const auto& [a, b] : x.edges) edges.push_back(json::array({a, b}));
+    return {{"edges", edges}};
+  }
+  json operator()(const PreciseContact& x) const { return {{"band", x.band}}; }
   json operator()(const Affine& x) const { return {{"matrix", matrix(x.forward)}}; }
   json operator()(const Bend& x) const {
     return {{"rate", x.rate}, {"centre", x.centre}, {"range", json::array({x.range_min, x.range_max})}};

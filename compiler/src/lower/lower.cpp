@@ -67,6 +67,26 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
     node.data = Intersection{};
   } else if (kind == "difference") {
     node.data = Difference{};
+  } else if (kind == "controlled_blend") {
+    ControlledBlend cb;
+    const Value& edges = member(v, "edges");
+    const std::size_t n = member(v, "children").items.size();
+    for (std::size_t i = 0; i < edges.items.size(); ++i) {
+      const Value& e = edges.items[i];
+      const auto a = static_cast<std::uint32_t>(e.items[0].integer), b = static_cast<std::uint32_t>(e.items[1].integer);
+      const std::string ep = pointer_append(pointer_append(ptr, "edges"), i);
+      if (a >= n || b >= n)
+        cx.diagnostics.error(DiagnosticCode::unknown_name, e.position, ep,
+                             "the edge names child " + std::to_string(std::max(a, b)) + " but there are only " +
+                                 std::to_string(n) + " children (numbered from 0)");
+      else if (a == b)
+        cx.diagnostics.error(DiagnosticCode::semantic, e.position, ep, "an edge must join two different children");
+      cb.edges.emplace_back(a, b);
+    }
+    cb.prepare(n);
+    node.data = cb;
+  } else if (kind == "precise_contact") {
+    node.data = PreciseContact{number(v, "band", 0.2)};
   } else if (kind == "bend") {
     const std::vector<double> range = numbers(v, "range");
     const double angle = number(v, "angle") * kPi / 180.0;
@@ -79,7 +99,8 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
   } else if (kind == "taper") {
     node.data = Taper{number(v, "rate")};
   }
-  if (kind == "sum" || kind == "ricci_blend" || kind == "union" || kind == "intersection" || kind == "difference")
+  if (kind == "sum" || kind == "ricci_blend" || kind == "union" || kind == "intersection" || kind == "difference" ||
+      kind == "controlled_blend" || kind == "precise_contact")
     node.children = lower_children(cx, v, ptr);
   if (kind == "bend" || kind == "twist" || kind == "taper")
     node.children = {lower_node(cx, member(v, "child"), pointer_append(ptr, "child"))};

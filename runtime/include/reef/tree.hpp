@@ -15,7 +15,9 @@
 #include "reef/field/disk.hpp"
 #include "reef/field/point.hpp"
 #include "reef/field/segment.hpp"
+#include "reef/ops/controlled_blend.hpp"
 #include "reef/ops/csg.hpp"
+#include "reef/ops/precise_contact.hpp"
 #include "reef/ops/ricci_blend.hpp"
 #include "reef/ops/sum.hpp"
 #include "reef/warp/affine.hpp"
@@ -39,6 +41,8 @@ namespace reef {
   X(union, Union, 34)           \
   X(intersection, Intersection, 35) \
   X(difference, Difference, 36) \
+  X(controlled_blend, ControlledBlend, 37) \
+  X(precise_contact, PreciseContact, 38) \
   X(affine, Affine, 64)         \
   X(bend, Bend, 65)             \
   X(twist, Twist, 66)           \

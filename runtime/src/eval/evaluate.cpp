@@ -55,6 +55,8 @@ struct Eval {
   FieldSample operator()(const Union& x) const { return select(x); }
   FieldSample operator()(const Intersection& x) const { return select(x); }
   FieldSample operator()(const Difference& x) const { return select(x); }
+  FieldSample operator()(const ControlledBlend& x) const { return select(x); }
+  FieldSample operator()(const PreciseContact& x) const { return select(x); }
   FieldSample operator()(const Affine& w) const { return warped(tree, node, warp(w, p)); }
   FieldSample operator()(const Bend& w) const { return warped(tree, node, warp(w, p)); }
   FieldSample operator()(const Twist& w) const { return warped(tree, node, warp(w, p)); }
@@ -100,7 +102,26 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
     case NodeKind::k_union: return pick(combine(Union{}, samples).child);
     case NodeKind::k_intersection: return pick(combine(Intersection{}, samples).child);
     case NodeKind::k_difference: return pick(combine(Difference{}, samples).child);
+    case NodeKind::k_precise_contact: return pick(combine(std::get<PreciseContact>(node.data), samples).child);
     default: break;
+  }
+  if (kind == NodeKind::k_controlled_blend) {
+    // The winning neighbourhood's members, weighted by their fields.
+    const auto& op = std::get<ControlledBlend>(node.data);
+    const std::size_t c = combine(op, samples).centre;
+    std::vector<std::size_t> members{c};
+    if (c < op.neighbours.size()) members.insert(members.end(), op.neighbours[c].begin(), op.neighbours[c].end());
+    double total = 0.0;
+    Colour acc{0, 0, 0};
+    for (std::size_t i : members) {
+      const double w = samples[i].value;
+      if (w <= 0.0) continue;
+      const Colour col = pick(i);
+      acc = {acc.r + w * col.r, acc.g + w * col.g, acc.b + w * col.b};
+      total += w;
+    }
+    if (total <= 0.0) return pick(c);
+    return {acc.r / total, acc.g / total, acc.b / total};
   }
   double total = 0.0;
   Colour acc{0, 0, 0};

@@ -1,0 +1,31 @@
+#pragma once
+#include <span>
+
+#include "reef/math.hpp"
+
+namespace reef {
+
+// Precise contact after Cani-Gascuel (1993): each child deforms as f_i' = f_i + sum over
+// the others of g(f_j), and the deformed children join as a union. Inside another object
+// (f_j >= T) g = T - f_j, so both surfaces meet on f_i = f_j with no gap and no overlap;
+// in the band T - w < f_j < T around it g is a bulge w x (1 - x)^2, x = (T - f_j) / w,
+// which meets the compression with the same slope (C1) and fades to 0 with zero slope.
+struct PreciseContact {
+  double band = 0.2;  // w: the propagation band's width, in field units (0 < w <= T)
+};
+
+struct ContactResult {
+  FieldSample sample;
+  std::size_t child;  // the deformed child that holds the point
+};
+
+// g and dg/df_j for the other object's field value a.
+struct ContactTerm {
+  double value;
+  double derivative;
+};
+ContactTerm contact_term(const PreciseContact& op, double a);
+
+ContactResult combine(const PreciseContact& op, std::span<const FieldSample> children);
+
+}  // namespace reef
