@@ -7,7 +7,7 @@ add_library(reef_runtime
   src/ops/sum.cpp src/ops/ricci_blend.cpp src/ops/csg.cpp src/ops/controlled_blend.cpp src/ops/precise_contact.cpp
   src/warp/affine.cpp src/warp/bend.cpp src/warp/twist.cpp src/warp/taper.cpp
   src/attr/colour.cpp src/attr/noise.cpp src/attr/pattern.cpp
-  src/eval/evaluate.cpp
+  src/eval/evaluate.cpp src/eval/flat_field.cpp
   src/search/surface_search.cpp
   src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp
   src/io/atomic_file.cpp

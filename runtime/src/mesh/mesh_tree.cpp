@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "reef/eval/evaluate.hpp"
+#include "reef/eval/flat_field.hpp"
 
 namespace reef {
 
@@ -44,14 +45,14 @@ vec3 face_normal(const Mesh& m, const std::array<std::uint32_t, 3>& t) {
   return glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
 }
 
-void shade(const Tree& tree, NodeId node, Mesh& mesh) {
+void shade(const Tree& tree, NodeId node, const FlatField& field, Mesh& mesh) {
   std::vector<vec3> face_sum(mesh.positions.size(), vec3(0.0));
   for (const auto& t : mesh.triangles)
     for (std::uint32_t v : t) face_sum[v] += face_normal(mesh, t);
   mesh.normals.resize(mesh.positions.size());
   mesh.colours.resize(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const FieldSample s = evaluate(tree, node, mesh.positions[i]);
+    const FieldSample s = field.sample(mesh.positions[i]);
     const double g = glm::length(s.gradient);
     // The field gradient is the true normal; a flat spot (g = 0) falls back to the faces.
     if (g > 1e-12) mesh.normals[i] = -s.gradient / g;
@@ -72,6 +73,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     return result;
   }
   const double diag = box.diagonal();
+  const FlatField field(tree, node);
   MesherSettings& s = result.report.settings;
   s.facet_angle = options.quality.facet_angle;
   s.facet_distance = options.quality.surface_error * diag;
@@ -89,7 +91,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     auto idx = [&](int i, int j, int k) { return (std::size_t(i) * (n + 1) + std::size_t(j)) * (n + 1) + std::size_t(k); };
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j)
-        for (int k = 0; k <= n; ++k) inside[idx(i, j, k)] = evaluate(tree, node, at(i, j, k)).value > kIso;
+        for (int k = 0; k <= n; ++k) inside[idx(i, j, k)] = field.value(at(i, j, k)) > kIso;
     std::vector<std::pair<vec3, vec3>> crossings;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
@@ -120,7 +122,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
       if (options.time_limit_seconds > 0 && std::chrono::steady_clock::now() > deadline)
         throw Abort(StatusCode::time_limit, "time limit of " + std::to_string(options.time_limit_seconds) + " s reached while meshing");
     }
-    return kIso - evaluate(tree, node, p).value;
+    return kIso - field.value(p);
   };
   MesherOutput out;
   try {
@@ -156,7 +158,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   if (result.mesh.triangles.size() > options.max_triangles)
     return fail(StatusCode::triangle_budget, "the mesh has " + std::to_string(result.mesh.triangles.size()) +
                                                  " triangles, over the budget of " + std::to_string(options.max_triangles));
-  shade(tree, node, result.mesh);
+  shade(tree, node, field, result.mesh);
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -5,23 +5,6 @@
 
 namespace reef {
 
-namespace {
-// Jacobian of the forward bend at rest point p.
-mat3 forward_jacobian(const Bend& w, vec3 p) {
-  const double yh = std::clamp(p.y, w.range_min, w.range_max);
-  const double theta = w.rate * (yh - w.centre);
-  const double c = std::cos(theta), s = std::sin(theta);
-  const bool inside = p.y > w.range_min && p.y < w.range_max;
-  const double a = inside ? 1.0 - w.rate * p.z : 1.0;
-  // glm is column-major: m[col][row].
-  mat3 m(1.0);
-  m[1][1] = c * a;   // dY/dy
-  m[1][2] = s * a;   // dZ/dy
-  m[2][1] = -s;      // dY/dz
-  m[2][2] = c;       // dZ/dz
-  return m;
-}
-}  // namespace
 
 vec3 deform(const Bend& w, vec3 p) {
   if (w.rate == 0.0) return p;
@@ -34,7 +17,28 @@ vec3 deform(const Bend& w, vec3 p) {
 }
 
 WarpedPoint warp(const Bend& w, vec3 p) {
-  if (w.rate == 0.0) return {p, mat3(1.0)};
+  const vec3 rest = unbend(w, p);
+  return {rest, inverse_jacobian(w, rest)};
+}
+
+mat3 inverse_jacobian(const Bend& w, vec3 rest) {
+  if (w.rate == 0.0) return mat3(1.0);
+  // The forward Jacobian is [[1,0,0],[0,C a,-S],[0,S a,C]] with det a: invert it in closed form.
+  const double yh = std::clamp(rest.y, w.range_min, w.range_max);
+  const double theta = w.rate * (yh - w.centre);
+  const double c = std::cos(theta), s = std::sin(theta);
+  const bool inside = rest.y > w.range_min && rest.y < w.range_max;
+  const double a = inside ? 1.0 - w.rate * rest.z : 1.0;
+  mat3 m(1.0);  // column-major: m[col][row]
+  m[1][1] = c / a;
+  m[2][1] = s / a;
+  m[1][2] = -s;
+  m[2][2] = c;
+  return m;
+}
+
+vec3 unbend(const Bend& w, vec3 p) {
+  if (w.rate == 0.0) return p;
   const double k = w.rate;
   const double u = p.y - w.centre;
   const double v = 1.0 / k - p.z;
@@ -74,7 +78,7 @@ WarpedPoint warp(const Bend& w, vec3 p) {
       }
     }
   }
-  return {rest, glm::inverse(forward_jacobian(w, rest))};
+  return rest;
 }
 
 Box deform_bounds(const Bend& w, const Box& child) {

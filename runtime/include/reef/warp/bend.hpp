@@ -15,6 +15,8 @@ struct Bend {
 };
 
 WarpedPoint warp(const Bend& w, vec3 p);   // the inverse bend: bent space -> rest space
+vec3 unbend(const Bend& w, vec3 p);        // the same point without the Jacobian
+mat3 inverse_jacobian(const Bend& w, vec3 rest);  // d(unbend)/dp, given the rest point
 vec3 deform(const Bend& w, vec3 p);        // Barr's forward bend: rest space -> bent space
 Box deform_bounds(const Bend& w, const Box& child);
 

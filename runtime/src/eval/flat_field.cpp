@@ -1,0 +1,204 @@
+#include "reef/eval/flat_field.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace reef {
+
+namespace {
+template <typename T>
+std::uint32_t push(std::vector<T>& v, const T& x) {
+  v.push_back(x);
+  return static_cast<std::uint32_t>(v.size() - 1);
+}
+}  // namespace
+
+FlatField::FlatField(const Tree& tree, NodeId root, const FlatFieldSettings& settings) : settings_(settings) {
+  nodes_.reserve(tree.size());
+  flatten(tree, root);
+  if (settings_.grids)
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+      const NodeKind k = nodes_[i].kind;
+      if ((k == NodeKind::k_sum || k == NodeKind::k_ricci_blend || k == NodeKind::k_union) &&
+          nodes_[i].child_count >= settings_.grid_min_children)
+        build_grid(i);
+    }
+}
+
+std::uint32_t FlatField::flatten(const Tree& tree, NodeId id) {
+  const Node& n = tree.node(id);
+  const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.push_back({kind_of(n.data), 0, 0, 0, -1, n.bounds});
+  std::uint32_t param = 0;
+  std::visit([&](const auto& d) {
+    using D = std::decay_t<decltype(d)>;
+    if constexpr (std::is_same_v<D, Point>) param = push(points_, d);
+    else if constexpr (std::is_same_v<D, Segment>) param = push(segments_, d);
+    else if constexpr (std::is_same_v<D, Cone>) param = push(cones_, d);
+    else if constexpr (std::is_same_v<D, Circle>) param = push(circles_, d);
+    else if constexpr (std::is_same_v<D, Disk>) param = push(disks_, d);
+    else if constexpr (std::is_same_v<D, Cylinder>) param = push(cylinders_, d);
+    else if constexpr (std::is_same_v<D, RicciBlend>) param = push(riccis_, d);
+    else if constexpr (std::is_same_v<D, ControlledBlend>) param = push(controlled_, d);
+    else if constexpr (std::is_same_v<D, PreciseContact>) param = push(contacts_, d);
+    else if constexpr (std::is_same_v<D, Affine>) param = push(affines_, d);
+    else if constexpr (std::is_same_v<D, Bend>) param = push(bends_, d);
+    else if constexpr (std::is_same_v<D, Twist>) param = push(twists_, d);
+    else if constexpr (std::is_same_v<D, Taper>) param = push(tapers_, d);
+  }, n.data);
+  // Children sit side by side so a node's slots are one range.
+  const std::uint32_t first = static_cast<std::uint32_t>(children_.size());
+  children_.resize(children_.size() + n.children.size());
+  for (std::size_t i = 0; i < n.children.size(); ++i) {
+    const std::uint32_t c = flatten(tree, n.children[i]);
+    children_[first + i] = c;
+  }
+  nodes_[index].param = param;
+  nodes_[index].first_child = first;
+  nodes_[index].child_count = static_cast<std::uint32_t>(n.children.size());
+  return index;
+}
+
+void FlatField::build_grid(std::uint32_t node) {
+  FlatNode& fn = nodes_[node];
+  Grid g;
+  g.box = fn.bounds;
+  if (g.box.empty()) return;
+  const vec3 size = glm::max(g.box.size(), vec3(1e-12));
+  // About two children per cell along the longest axis, cells roughly cubic.
+  const double target = std::cbrt(double(fn.child_count) * 8.0);
+  const double cell = std::max({size.x, size.y, size.z}) / std::min<double>(target, settings_.grid_max_cells);
+  for (int k = 0; k < 3; ++k) {
+    g.n[k] = std::clamp(static_cast<int>(std::ceil(size[k] / cell)), 1, settings_.grid_max_cells);
+    g.inverse_cell[k] = g.n[k] / size[k];
+  }
+  const std::size_t cells = std::size_t(g.n[0]) * g.n[1] * g.n[2];
+  std::vector<std::vector<std::uint32_t>> lists(cells);
+  for (std::uint32_t slot = 0; slot < fn.child_count; ++slot) {
+    const Box& b = nodes_[children_[fn.first_child + slot]].bounds;
+    if (b.empty()) continue;
+    int lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::clamp(static_cast<int>(std::floor((b.lo[k] - g.box.lo[k]) * g.inverse_cell[k])), 0, g.n[k] - 1);
+      hi[k] = std::clamp(static_cast<int>(std::floor((b.hi[k] - g.box.lo[k]) * g.inverse_cell[k])), 0, g.n[k] - 1);
+    }
+    for (int x = lo[0]; x <= hi[0]; ++x)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int z = lo[2]; z <= hi[2]; ++z) lists[(std::size_t(x) * g.n[1] + y) * g.n[2] + z].push_back(slot);
+  }
+  g.start.reserve(cells + 1);
+  for (const auto& l : lists) {
+    g.start.push_back(static_cast<std::uint32_t>(g.items.size()));
+    g.items.insert(g.items.end(), l.begin(), l.end());
+  }
+  g.start.push_back(static_cast<std::uint32_t>(g.items.size()));
+  fn.grid = static_cast<std::int32_t>(grids_.size());
+  grids_.push_back(std::move(g));
+}
+
+template <bool Gradient>
+FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
+  const FlatNode& n = nodes_[index];
+  if (settings_.cull && !n.bounds.contains(p)) return {};
+  const std::uint32_t* kids = children_.data() + n.first_child;
+  auto warped = [&](vec3 q, const mat3& j) {
+    FieldSample s = eval<Gradient>(kids[0], q);
+    if constexpr (Gradient) s.gradient = glm::transpose(j) * s.gradient;
+    return s;
+  };
+  // The slots a blend must look at: its grid cell's list, or all of them.
+  auto for_slots = [&](auto&& f) {
+    if (n.grid >= 0) {
+      const Grid& g = grids_[n.grid];
+      int c[3];
+      for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - g.box.lo[k]) * g.inverse_cell[k]), 0, g.n[k] - 1);
+      const std::size_t cell = (std::size_t(c[0]) * g.n[1] + c[1]) * g.n[2] + c[2];
+      for (std::uint32_t i = g.start[cell]; i < g.start[cell + 1]; ++i) f(g.items[i]);
+    } else {
+      for (std::uint32_t i = 0; i < n.child_count; ++i) f(i);
+    }
+  };
+  switch (n.kind) {
+    case NodeKind::k_point: return reef::sample(points_[n.param], p);
+    case NodeKind::k_segment: return reef::sample(segments_[n.param], p);
+    case NodeKind::k_cone: return reef::sample(cones_[n.param], p);
+    case NodeKind::k_circle: return reef::sample(circles_[n.param], p);
+    case NodeKind::k_disk: return reef::sample(disks_[n.param], p);
+    case NodeKind::k_cylinder: return reef::sample(cylinders_[n.param], p);
+    case NodeKind::k_sum: {
+      FieldSample out;
+      for_slots([&](std::uint32_t i) {
+        const FieldSample s = eval<Gradient>(kids[i], p);
+        out.value += s.value;
+        if constexpr (Gradient) out.gradient += s.gradient;
+      });
+      return out;
+    }
+    case NodeKind::k_union: {
+      FieldSample out;
+      for_slots([&](std::uint32_t i) {
+        const FieldSample s = eval<Gradient>(kids[i], p);
+        if (s.value > out.value) out = s;
+      });
+      return out;
+    }
+    case NodeKind::k_ricci_blend: {
+      const double e = riccis_[n.param].exponent;
+      double total = 0.0;
+      vec3 grad(0.0);
+      for_slots([&](std::uint32_t i) {
+        const FieldSample s = eval<Gradient>(kids[i], p);
+        if (s.value <= 0.0) return;
+        const double pw = std::pow(s.value, e - 1.0);
+        total += pw * s.value;
+        if constexpr (Gradient) grad += pw * s.gradient;
+      });
+      if (total <= 0.0) return {};
+      const double f = std::pow(total, 1.0 / e);
+      return {f, Gradient ? (f / total) * grad : vec3(0.0)};
+    }
+    case NodeKind::k_intersection:
+    case NodeKind::k_difference:
+    case NodeKind::k_controlled_blend:
+    case NodeKind::k_precise_contact: {
+      constexpr std::size_t kInline = 16;
+      std::array<FieldSample, kInline> buf;
+      std::vector<FieldSample> heap;
+      FieldSample* s = buf.data();
+      if (n.child_count > kInline) {
+        heap.resize(n.child_count);
+        s = heap.data();
+      }
+      for (std::uint32_t i = 0; i < n.child_count; ++i) s[i] = eval<Gradient>(kids[i], p);
+      const std::span<const FieldSample> span(s, n.child_count);
+      if (n.kind == NodeKind::k_intersection) return combine(Intersection{}, span).sample;
+      if (n.kind == NodeKind::k_difference) return combine(Difference{}, span).sample;
+      if (n.kind == NodeKind::k_controlled_blend) return combine(controlled_[n.param], span).sample;
+      return combine(contacts_[n.param], span).sample;
+    }
+    case NodeKind::k_affine: {
+      const Affine& a = affines_[n.param];
+      return warped(vec3(a.inverse * glm::dvec4(p, 1.0)), mat3(a.inverse));
+    }
+    case NodeKind::k_bend: {
+      const Bend& b = bends_[n.param];
+      const vec3 rest = unbend(b, p);
+      if constexpr (Gradient) return warped(rest, inverse_jacobian(b, rest));
+      else return eval<false>(kids[0], rest);
+    }
+    case NodeKind::k_twist: {
+      const WarpedPoint w = warp(twists_[n.param], p);
+      return warped(w.point, w.jacobian);
+    }
+    case NodeKind::k_taper: {
+      const WarpedPoint w = warp(tapers_[n.param], p);
+      return warped(w.point, w.jacobian);
+    }
+  }
+  return {};
+}
+
+double FlatField::value(vec3 p) const { return eval<false>(0, p).value; }
+FieldSample FlatField::sample(vec3 p) const { return eval<true>(0, p); }
+
+}  // namespace reef
