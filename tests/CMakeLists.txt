@@ -18,7 +18,8 @@ reef_test(reef_runtime_tests
   runtime/surface_search_test.cpp runtime/mesh_check_test.cpp runtime/mesher_test.cpp runtime/gltf_test.cpp
   runtime/render_test.cpp)
 reef_test(reef_compiler_tests
-  compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp)
+  compiler/flat_field_test.cpp compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp
+  compiler/invalid_specs_test.cpp)
 reef_test(reef_golden_tests e2e/golden_test.cpp)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
 add_dependencies(reef_cli_tests reefc)
@@ -41,3 +42,15 @@ foreach(spec ${REEF_EXAMPLES})
   set_tests_properties(e2e.manifold.${name} e2e.validator.${name} PROPERTIES FIXTURES_REQUIRED e2e_${name})
 endforeach()
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
+
+# The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
+# example and reject every invalid spec that expected.json marks "schema": true.
+add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
+  $<TARGET_FILE:reef_compiler_tests> --gtest_filter=AjvAgreement.*)
+
+if(REEF_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench bench/reef_bench.cpp)
+  target_link_libraries(bench PRIVATE reef_compiler reef_runtime reef_flags benchmark::benchmark)
+  target_compile_definitions(bench PRIVATE REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

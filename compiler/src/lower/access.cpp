@@ -33,3 +33,21 @@ std::vector<double> numbers(const Value& v, std::string_view key) {
 }
 
 }  // namespace reef::compiler
+
+#include "reef/attr/random.hpp"
+
+namespace reef::compiler {
+
+double varying(const Value& v, std::string_view key, Pcg32& rng, double fallback) {
+  const Value& m = member(v, key);
+  // Draw even for plain numbers, so adding a range to one parameter leaves the others alone.
+  const double u = rng.uniform();
+  if (m.is_number()) return m.number;
+  if (m.type == Value::Type::mapping) {
+    const double lo = number(m, "min", fallback), hi = number(m, "max", fallback);
+    return lo + (hi - lo) * u;
+  }
+  return fallback;
+}
+
+}  // namespace reef::compiler

@@ -5,6 +5,7 @@
 #include "reef/attr/noise.hpp"
 #include "reef/attr/random.hpp"
 #include "reef/compiler/lower/access.hpp"
+#include "reef/compiler/lower/builder.hpp"
 #include "reef/compiler/lower/phyllotaxis.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "reef/search/surface_search.hpp"
@@ -26,41 +27,6 @@ Palette palette_of(const Value& c) {
           colour_or(c, "disk", {0.95, 0.87, 0.78}),   colour_or(c, "disk_patch", {0.92, 0.48, 0.23}),
           colour_or(c, "tentacle", {0.97, 0.95, 0.93}), colour_or(c, "ring", {0.89, 0.34, 0.18}),
           colour_or(c, "spot", {1, 1, 1}),              colour_or(c, "mouth", {0.72, 0.28, 0.16})};
-}
-
-NodeId add(Tree& tree, NodeData data, std::vector<NodeId> children, std::string origin) {
-  Node n;
-  n.data = std::move(data);
-  n.children = std::move(children);
-  n.origin = std::move(origin);
-  const NodeId id = tree.add(std::move(n));
-  tree.finalise(id);
-  return id;
-}
-
-Mottle mottle(Colour base, Colour blotch, double frequency, double threshold, std::uint64_t seed) {
-  Mottle m;
-  m.base = base;
-  m.blotch = blotch;
-  m.outline = blotch;
-  m.frequency = frequency;
-  m.threshold = threshold;
-  m.seed = seed;
-  return m;
-}
-
-// Rotation whose columns carry local x, y, z to x_axis, y_axis, z_axis.
-mat4 frame_matrix(vec3 origin, vec3 x_axis, vec3 y_axis, vec3 z_axis) {
-  mat4 m(1.0);
-  m[0] = glm::dvec4(x_axis, 0);
-  m[1] = glm::dvec4(y_axis, 0);
-  m[2] = glm::dvec4(z_axis, 0);
-  m[3] = glm::dvec4(origin, 1);
-  return m;
-}
-
-vec3 rotate_about(vec3 v, vec3 axis, double angle) {
-  return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) + axis * glm::dot(axis, v) * (1 - std::cos(angle));
 }
 
 }  // namespace
@@ -105,7 +71,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   base_node.origin = pointer_append(op, "base");
   const NodeId base_ring = tree.add(std::move(base_node));
   tree.finalise(base_ring);
-  parts.push_back(add(tree, Affine::compose({0, 0, 0}, {0, 0, 0}, {1, base_flat, 1}), {base_ring}, pointer_append(op, "base_flatten")));
+  parts.push_back(add_node(tree, Affine::compose({0, 0, 0}, {0, 0, 0}, {1, base_flat, 1}), {base_ring}, pointer_append(op, "base_flatten")));
   // A slightly irregular base: lumps of seeded size around the rim.
   Pcg32 rng(seed, 11);
   const int lumps = 9;
@@ -131,7 +97,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   parts.push_back(tree.add(std::move(disk)));
   for (NodeId id : parts) tree.finalise(id);
   cx.primitives += parts.size() + 1;
-  const NodeId body_sum = add(tree, Sum{}, parts, bp);
+  const NodeId body_sum = add_node(tree, Sum{}, parts, bp);
 
   // The mouth: a CSG hierarchy taking a line primitive from the body (figure 5, right).
   Node slit;
@@ -141,7 +107,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   slit.origin = pointer_append(pointer_append(ptr, "mouth"), "slit");
   const NodeId slit_id = tree.add(std::move(slit));
   tree.finalise(slit_id);
-  const NodeId with_mouth = add(tree, Difference{}, {body_sum, slit_id}, pointer_append(ptr, "mouth"));
+  const NodeId with_mouth = add_node(tree, Difference{}, {body_sum, slit_id}, pointer_append(ptr, "mouth"));
 
   // Tentacles: the third layer, placed on the disk plane by phyllotaxis.
   std::vector<int> cycles;
@@ -250,7 +216,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     tree.finalise(main_id);
     tree.finalise(tip_id);
     cx.primitives += 2;
-    NodeId t = add(tree, Union{}, {main_id, tip_id}, tptr);
+    NodeId t = add_node(tree, Union{}, {main_id, tip_id}, tptr);
     // Seeded bend: angle, centre and range along the tentacle.
     const double centre = total_len * trng.uniform(0.3, 0.55);
     const double width = total_len * trng.uniform(0.55, 0.9);
@@ -259,9 +225,9 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     Bend bend{rad / (hi - lo), lo, lo, hi};
     // Never fold a tentacle onto itself: keep its radius inside the centre of curvature.
     if (std::abs(bend.rate) * r0 * 1.2 > 1.0) bend.rate = (bend.rate > 0 ? 1 : -1) / (1.2 * r0);
-    t = add(tree, bend, {t}, tptr + "/bend");
+    t = add_node(tree, bend, {t}, tptr + "/bend");
     const Affine place = Affine::from_matrix(frame_matrix(origin, x_axis, n, bend_dir));
-    t = add(tree, place, {t}, tptr + "/place");
+    t = add_node(tree, place, {t}, tptr + "/place");
     layer.push_back(t);
     cx.features.push_back({cx.item_name, "tentacle_base", pl.cycle, hit->point, n, r0, length});
     const vec3 tip_local = deform(bend, vec3{0, total_len, 0});
@@ -269,7 +235,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     cx.features.push_back({cx.item_name, "tentacle_tip", pl.cycle, deform(place, tip_local),
                            glm::normalize(mat3(place.forward) * tip_dir), rt, length});
   }
-  NodeId creature = add(tree, Sum{}, layer, ptr);
+  NodeId creature = add_node(tree, Sum{}, layer, ptr);
 
   // Global deformation (figure 8): a bend of the whole anemone above its tentacles.
   const Value& gb = member(spec, "bend");
@@ -282,7 +248,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
                "a bend of " + std::to_string(bend_deg) + " degrees over this column would fold it onto itself: the column radius must stay below " +
                    std::to_string(1.0 / (std::abs(rate) * 1.15)) + " (make the column taller or thinner)");
     const Bend whole{rate, lo, lo, hi};
-    creature = add(tree, whole, {creature}, pointer_append(ptr, "bend"));
+    creature = add_node(tree, whole, {creature}, pointer_append(ptr, "bend"));
     for (Feature& f : cx.features) {
       if (f.item != cx.item_name) continue;
       const vec3 moved = deform(whole, f.position);

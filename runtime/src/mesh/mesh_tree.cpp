@@ -6,6 +6,7 @@
 
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
+#include "reef/mesh/sizing.hpp"
 
 namespace reef {
 
@@ -126,7 +127,17 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   };
   MesherOutput out;
   try {
-    out = mesh_implicit_surface(fn, {}, s);
+    SizingFunction size_fn;
+    std::optional<SizingField> sizing;
+    if (options.quality.sizing) {
+      SizingSettings ss;
+      ss.radius_factor = options.quality.radius_factor;
+      ss.max_size = s.facet_size;
+      ss.min_size = 0.02 * s.facet_size;
+      sizing.emplace(tree, node, ss);
+      size_fn = [&sizing](vec3 p) { return (*sizing)(p); };
+    }
+    out = mesh_implicit_surface(fn, size_fn, s);
   } catch (const Abort& a) {
     result.status = Status::error(a.code, a.what());
     return result;

@@ -15,6 +15,8 @@ struct MeshQuality {
   double surface_error = 0.002;  // largest facet distance to the surface, fraction of the bounds diagonal
   double facet_size = 0.05;      // largest triangle circumradius, fraction of the bounds diagonal
   double facet_angle = 30.0;     // smallest triangle angle, degrees
+  double radius_factor = 1.5;    // triangles at most this many local surface radii across (the sizing field)
+  bool sizing = true;            // follow the skeleton radii; off: one global facet size
 };
 
 enum class QualityPreset : std::uint8_t { draft, preview, final };

@@ -17,3 +17,15 @@ vec3 vector3(const Value& v, std::string_view key, vec3 fallback = vec3(0.0));
 std::vector<double> numbers(const Value& v, std::string_view key);
 
 }  // namespace reef::compiler
+
+namespace reef {
+class Pcg32;
+}
+
+namespace reef::compiler {
+
+// A shape parameter given as a number, or as {min, max}: a seeded draw from the range,
+// so one spec and a list of seeds give a family of distinct creatures.
+double varying(const Value& v, std::string_view key, Pcg32& rng, double fallback);
+
+}  // namespace reef::compiler

@@ -27,7 +27,10 @@ struct Feature {
   vec3 position{0.0};   // world space
   vec3 direction{0.0};  // the surface normal there, or the feature's axis
   double radius = 0.0;
-  double length = 0.0;  // a tentacle's length along its axis
+  double length = 0.0;  // a tentacle's or an arm's length along its axis
+  double depth = 0.0;   // how far below the surface a bump's centre was pushed
+  double angle_degrees = 0.0;  // an arm's azimuth
+  double area = 0.0;    // the surface area a bump grid covered (on the first bump of an arm)
 };
 
 struct CompiledSpec {

@@ -1,0 +1,35 @@
+#pragma once
+// A sizing field from the skeleton radii: triangles no larger than a multiple of the
+// local surface radius, so thin tentacle tips and bumps keep their length at every
+// preset while broad surfaces get large triangles.
+#include <vector>
+
+#include "reef/tree.hpp"
+
+namespace reef {
+
+struct SizingSettings {
+  double radius_factor = 1.5;  // largest triangle circumradius as a multiple of the local surface radius
+  double min_size = 0.0;       // never finer than this (model units)
+  double max_size = 1.0;       // never coarser than this: the preset's facet size
+  int resolution = 48;         // cells along the longest axis of the lookup grid
+};
+
+class SizingField {
+ public:
+  SizingField(const Tree& tree, NodeId root, const SizingSettings& settings);
+  double operator()(vec3 p) const;
+  double smallest_radius() const { return smallest_; }
+  std::size_t features() const { return features_; }
+
+ private:
+  SizingSettings settings_;
+  Box box_;
+  int n_[3] = {1, 1, 1};
+  vec3 inverse_cell_{0.0};
+  std::vector<double> cells_;  // the smallest surface radius reaching each cell
+  double smallest_ = 0.0;
+  std::size_t features_ = 0;
+};
+
+}  // namespace reef

@@ -1,0 +1,120 @@
+#include "reef/mesh/sizing.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace reef {
+
+namespace {
+
+struct Piece {
+  Box box;        // world space
+  double radius;  // local surface radius there, in world units
+};
+
+using Chain = std::vector<const NodeData*>;  // warps from the root down
+
+Box to_world(Box b, const Chain& chain) {
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    std::visit([&](const auto& w) {
+      using W = std::decay_t<decltype(w)>;
+      if constexpr (std::is_same_v<W, Affine> || std::is_same_v<W, Bend> || std::is_same_v<W, Twist> ||
+                    std::is_same_v<W, Taper>)
+        b = deform_bounds(w, b);
+    }, **it);
+  }
+  return b;
+}
+
+// How much the warps above shrink lengths at most (affine scales; the rest keep lengths).
+double shrink(const Chain& chain) {
+  double s = 1.0;
+  for (const NodeData* d : chain)
+    if (const auto* a = std::get_if<Affine>(d)) {
+      const mat3 m(a->forward);
+      double smallest = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < 3; ++c) smallest = std::min(smallest, glm::length(m[c]));
+      s *= smallest;
+    }
+  return s;
+}
+
+void collect(const Tree& tree, NodeId id, Chain& chain, std::vector<Piece>& out) {
+  const Node& n = tree.node(id);
+  const double scale = shrink(chain);
+  auto skeletal = [&](const Box& skeleton_box, const SkeletalShape& shape) {
+    out.push_back({to_world(skeleton_box.grown(shape.radius), chain), shape.radius * scale});
+  };
+  if (const auto* p = std::get_if<Point>(&n.data)) skeletal(Box::around(p->centre, 0), p->shape);
+  else if (const auto* s = std::get_if<Segment>(&n.data)) {
+    Box b;
+    b.expand(s->a);
+    b.expand(s->b);
+    skeletal(b, s->shape);
+  } else if (const auto* c = std::get_if<Circle>(&n.data)) skeletal(bounds(*c).grown(-c->shape.support()), c->shape);
+  else if (const auto* d = std::get_if<Disk>(&n.data)) skeletal(bounds(*d).grown(-d->shape.support()), d->shape);
+  else if (const auto* y = std::get_if<Cylinder>(&n.data)) skeletal(bounds(*y).grown(-y->shape.support()), y->shape);
+  else if (const auto* k = std::get_if<Cone>(&n.data)) {
+    // Pieces along the cone, each with its own radius, so a tip is fine and a base coarse.
+    const int pieces = 4;
+    for (int i = 0; i < pieces; ++i) {
+      const double t0 = double(i) / pieces, t1 = double(i + 1) / pieces;
+      const vec3 a = k->a + t0 * (k->b - k->a), b = k->a + t1 * (k->b - k->a);
+      const double ra = k->radius_a + t0 * (k->radius_b - k->radius_a), rb = k->radius_a + t1 * (k->radius_b - k->radius_a);
+      Box box = Box::around(a, ra);
+      box.expand(Box::around(b, rb));
+      out.push_back({to_world(box, chain), std::min(ra, rb) * scale});
+    }
+  }
+  const bool warp = is_warp(kind_of(n.data));
+  if (warp) chain.push_back(&n.data);
+  for (NodeId c : n.children) collect(tree, c, chain, out);
+  if (warp) chain.pop_back();
+}
+
+}  // namespace
+
+SizingField::SizingField(const Tree& tree, NodeId root, const SizingSettings& settings) : settings_(settings) {
+  std::vector<Piece> pieces;
+  Chain chain;
+  collect(tree, root, chain, pieces);
+  features_ = pieces.size();
+  box_ = tree.node(root).bounds;
+  smallest_ = std::numeric_limits<double>::infinity();
+  for (const Piece& p : pieces) smallest_ = std::min(smallest_, p.radius);
+  if (box_.empty()) return;
+  const vec3 size = glm::max(box_.size(), vec3(1e-12));
+  const double cell = std::max({size.x, size.y, size.z}) / settings_.resolution;
+  for (int k = 0; k < 3; ++k) {
+    n_[k] = std::clamp(static_cast<int>(std::ceil(size[k] / cell)), 1, settings_.resolution);
+    inverse_cell_[k] = n_[k] / size[k];
+  }
+  cells_.assign(std::size_t(n_[0]) * n_[1] * n_[2], std::numeric_limits<double>::infinity());
+  for (const Piece& p : pieces) {
+    // Only where the surface is: the piece's box grown by its radius covers its surface.
+    const Box b = p.box.grown(p.radius);
+    int lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::clamp(static_cast<int>(std::floor((b.lo[k] - box_.lo[k]) * inverse_cell_[k])), 0, n_[k] - 1);
+      hi[k] = std::clamp(static_cast<int>(std::floor((b.hi[k] - box_.lo[k]) * inverse_cell_[k])), 0, n_[k] - 1);
+    }
+    for (int x = lo[0]; x <= hi[0]; ++x)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int z = lo[2]; z <= hi[2]; ++z) {
+          double& c = cells_[(std::size_t(x) * n_[1] + y) * n_[2] + z];
+          c = std::min(c, p.radius);
+        }
+  }
+}
+
+double SizingField::operator()(vec3 p) const {
+  double r = std::numeric_limits<double>::infinity();
+  if (!cells_.empty()) {
+    int c[3];
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - box_.lo[k]) * inverse_cell_[k]), 0, n_[k] - 1);
+    r = cells_[(std::size_t(c[0]) * n_[1] + c[1]) * n_[2] + c[2]];
+  }
+  return std::clamp(settings_.radius_factor * r, settings_.min_size, settings_.max_size);
+}
+
+}  // namespace reef

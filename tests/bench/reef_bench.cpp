@@ -1,0 +1,140 @@
+// Reef's benchmarks: each stage of the pipeline on the 72-tentacle anemone. Speed is
+// measured here, never asserted by a test. Run with tests/bench/run.sh.
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "reef/attr/random.hpp"
+#include "reef/compiler/check/schema.hpp"
+#include "reef/compiler/compile.hpp"
+#include "reef/compiler/source/reader.hpp"
+#include "reef/eval/evaluate.hpp"
+#include "reef/eval/flat_field.hpp"
+#include "reef/export/gltf.hpp"
+
+namespace {
+
+using namespace reef;
+using namespace reef::compiler;
+
+std::string example_text(const std::string& name = "stomphia_coccinea_72.yaml") {
+  std::ifstream in(std::string(REEF_SOURCE_DIR) + "/examples/" + name);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const CompiledSpec& anemone() {
+  static const CompiledSpec spec = *load_spec_text(example_text(), "bench.yaml").spec;
+  return spec;
+}
+
+// Query points inside the anemone's bounds, fixed so every run sees the same ones.
+const std::vector<vec3>& queries() {
+  static const std::vector<vec3> pts = [] {
+    const Box b = anemone().tree.bounds();
+    Pcg32 rng(99);
+    std::vector<vec3> out(4096);
+    for (vec3& p : out) p = {rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y), rng.uniform(b.lo.z, b.hi.z)};
+    return out;
+  }();
+  return pts;
+}
+
+void BM_ParseValidate(benchmark::State& state) {
+  const std::string text = example_text();
+  for (auto _ : state) {
+    Diagnostics d;
+    auto doc = read_document(text, "bench.yaml", d);
+    benchmark::DoNotOptimize(validate_against_schema(*doc, d));
+  }
+}
+BENCHMARK(BM_ParseValidate)->Unit(benchmark::kMicrosecond);
+
+void BM_CompileTree(benchmark::State& state) {
+  const std::string text = example_text();
+  for (auto _ : state) benchmark::DoNotOptimize(load_spec_text(text, "bench.yaml").spec->tree.size());
+}
+BENCHMARK(BM_CompileTree)->Unit(benchmark::kMillisecond);
+
+template <typename F>
+void field_loop(benchmark::State& state, F&& f) {
+  const auto& pts = queries();
+  std::size_t i = 0;
+  double sum = 0;
+  for (auto _ : state) {
+    sum += f(pts[i++ & 4095]);
+  }
+  benchmark::DoNotOptimize(sum);
+  state.counters["ns_per_eval"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// Naive: every node of the flat form visited, no bounds test and no grid.
+void BM_FieldNaive(benchmark::State& state) {
+  FlatFieldSettings s;
+  s.cull = false;
+  s.grids = false;
+  const FlatField f(anemone().tree, anemone().items[0].root, s);
+  field_loop(state, [&](vec3 p) { return f.value(p); });
+}
+BENCHMARK(BM_FieldNaive);
+
+// The tree walked directly, with its bounds culling: the first implementation.
+void BM_FieldTreeCulled(benchmark::State& state) {
+  const Tree& t = anemone().tree;
+  const NodeId root = anemone().items[0].root;
+  field_loop(state, [&](vec3 p) { return evaluate(t, root, p).value; });
+}
+BENCHMARK(BM_FieldTreeCulled);
+
+// Accelerated: flat form, culled, grids on wide blends; value only, as the mesher asks.
+void BM_FieldAccelerated(benchmark::State& state) {
+  const FlatField f(anemone().tree, anemone().items[0].root);
+  field_loop(state, [&](vec3 p) { return f.value(p); });
+}
+BENCHMARK(BM_FieldAccelerated);
+
+void BM_FieldAcceleratedGradient(benchmark::State& state) {
+  const FlatField f(anemone().tree, anemone().items[0].root);
+  field_loop(state, [&](vec3 p) { return f.sample(p).value; });
+}
+BENCHMARK(BM_FieldAcceleratedGradient);
+
+void BM_Mesh(benchmark::State& state) {
+  const auto preset = static_cast<QualityPreset>(state.range(0));
+  MeshOptions o;
+  o.quality = quality_for(preset);
+  MeshResult r;
+  for (auto _ : state) {
+    r = mesh_tree(anemone().tree, anemone().items[0].root, o);
+    benchmark::DoNotOptimize(r.mesh.triangles.size());
+  }
+  state.SetLabel(std::string(preset_name(preset)));
+  state.counters["triangles"] = double(r.mesh.triangles.size());
+  state.counters["evals_per_triangle"] = double(r.report.field_evaluations) / double(std::max<std::size_t>(1, r.mesh.triangles.size()));
+  state.counters["surface_error_rel"] = r.report.settings.facet_distance / anemone().tree.node(anemone().items[0].root).bounds.diagonal();
+}
+BENCHMARK(BM_Mesh)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Pipeline(benchmark::State& state) {
+  const std::string text = example_text();
+  const auto preset = static_cast<QualityPreset>(state.range(0));
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const LoadedSpec loaded = load_spec_text(text, "bench.yaml");
+    CompileOptions opt;
+    opt.quality = preset;
+    const auto meshes = mesh_spec(*loaded.spec, opt);
+    std::vector<NamedMesh> named;
+    for (const auto& m : meshes) named.push_back({m.name, m.result.mesh});
+    bytes = encode_gltf(named, gltf_options_for(*loaded.spec, loaded.hash, preset), true).main.size();
+  }
+  state.SetLabel(std::string(preset_name(preset)));
+  state.counters["glb_bytes"] = double(bytes);
+}
+BENCHMARK(BM_Pipeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,5 @@
+# enum: 'stomphia_cocinea' misses a 'c' of 'stomphia_coccinea'
+version: 1
+scene:
+  - kind: stomphia_cocinea
+    name: anemone

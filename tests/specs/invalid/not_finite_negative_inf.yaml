@@ -1,0 +1,8 @@
+# not finite: the taper rate is -.inf
+version: 1
+scene:
+  - kind: taper
+    rate: -.inf
+    child:
+      kind: point
+      radius: 1

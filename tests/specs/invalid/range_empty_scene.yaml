@@ -1,0 +1,3 @@
+# length: the scene list is empty
+version: 1
+scene: []

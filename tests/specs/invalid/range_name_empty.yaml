@@ -1,0 +1,6 @@
+# length: an empty name
+version: 1
+scene:
+  - kind: point
+    name: ""
+    radius: 1
