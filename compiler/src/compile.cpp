@@ -80,6 +80,22 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
   return out;
 }
 
+Coverage feature_coverage(const Mesh& mesh, const std::vector<Feature>& features, const std::string& item,
+                          const std::string& kind, double slack) {
+  Coverage c;
+  for (const Feature& f : features) {
+    if (f.item != item || f.kind != kind) continue;
+    ++c.total;
+    const double reach = slack * f.radius;
+    for (const vec3& v : mesh.positions)
+      if (glm::dot(v - f.position, v - f.position) <= reach * reach) {
+        ++c.present;
+        break;
+      }
+  }
+  return c;
+}
+
 GltfOptions gltf_options_for(const CompiledSpec& spec, const std::string& hash, QualityPreset preset) {
   GltfOptions o;
   o.metres_per_unit = spec.tree.metres_per_unit;

@@ -241,12 +241,17 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   const Value& gb = member(spec, "bend");
   const double bend_deg = number(gb, "angle", 0);
   if (bend_deg != 0) {
-    const double lo = 2 * base_tube * base_flat, hi = height - disk_tube;
+    // The bend takes the top of the column into the tightest curl that never folds it
+    // (centre of curvature 1.4 column radii away); base and disk, wider than that,
+    // move rigidly, and the column below the curl stays upright.
+    const double hi = height - 2 * disk_tube - 0.1;
+    const double lo = std::max(2 * base_tube * base_flat + 0.1, hi - std::abs(bend_deg) * kPi / 180.0 * 1.4 * column_r);
     const double rate = bend_deg * kPi / 180.0 / (hi - lo);
     if (std::abs(rate) * column_r * 1.15 >= 1.0)
       semantic(member(gb, "angle"), pointer_append(pointer_append(ptr, "bend"), "angle"),
-               "a bend of " + std::to_string(bend_deg) + " degrees over this column would fold it onto itself: the column radius must stay below " +
-                   std::to_string(1.0 / (std::abs(rate) * 1.15)) + " (make the column taller or thinner)");
+               "a bend of " + std::to_string(bend_deg) + " degrees would fold this column onto itself: it needs a column at least " +
+                   std::to_string(std::abs(bend_deg) * kPi / 180.0 * 1.15 * column_r + (height - hi) + lo) +
+                   " cm tall for its radius (make the column taller or thinner)");
     const Bend whole{rate, lo, lo, hi};
     creature = add_node(tree, whole, {creature}, pointer_append(ptr, "bend"));
     for (Feature& f : cx.features) {

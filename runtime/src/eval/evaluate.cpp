@@ -58,7 +58,16 @@ struct Eval {
   FieldSample operator()(const ControlledBlend& x) const { return select(x); }
   FieldSample operator()(const PreciseContact& x) const { return select(x); }
   FieldSample operator()(const Affine& w) const { return warped(tree, node, warp(w, p)); }
-  FieldSample operator()(const Bend& w) const { return warped(tree, node, warp(w, p)); }
+  FieldSample operator()(const Bend& w) const {
+    std::array<vec3, 4> rest;
+    const int count = bend_preimages(w, p, rest);
+    FieldSample best;
+    for (int i = 0; i < count; ++i) {
+      const FieldSample s = warped(tree, node, {rest[i], inverse_jacobian(w, rest[i])});
+      if (i == 0 || s.value > best.value) best = s;
+    }
+    return best;
+  }
   FieldSample operator()(const Twist& w) const { return warped(tree, node, warp(w, p)); }
   FieldSample operator()(const Taper& w) const { return warped(tree, node, warp(w, p)); }
   FieldSample operator()(const std::monostate&) const { return {}; }
@@ -93,6 +102,19 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
                     std::is_same_v<W, Taper>)
         q = warp(w, p).point;
     }, node.data);
+    if (const auto* b = std::get_if<Bend>(&node.data)) {
+      // Where the bend folds a part onto another, colour from the one that holds p.
+      std::array<vec3, 4> rest;
+      const int count = bend_preimages(*b, p, rest);
+      double best = -1.0;
+      for (int i = 0; i < count; ++i) {
+        const double v = evaluate(tree, node.children[0], rest[i]).value;
+        if (v > best) {
+          best = v;
+          q = rest[i];
+        }
+      }
+    }
     return colour_of(tree, node.children[0], q);
   }
   std::vector<FieldSample> samples(node.children.size());

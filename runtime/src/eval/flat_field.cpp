@@ -182,9 +182,19 @@ FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
     }
     case NodeKind::k_bend: {
       const Bend& b = bends_[n.param];
-      const vec3 rest = unbend(b, p);
-      if constexpr (Gradient) return warped(rest, inverse_jacobian(b, rest));
-      else return eval<false>(kids[0], rest);
+      std::array<vec3, 4> rest;
+      const int count = bend_preimages(b, p, rest);
+      FieldSample best = eval<Gradient>(kids[0], rest[0]);
+      int which = 0;
+      for (int i = 1; i < count; ++i) {
+        const FieldSample s = eval<Gradient>(kids[0], rest[i]);
+        if (s.value > best.value) {
+          best = s;
+          which = i;
+        }
+      }
+      if constexpr (Gradient) best.gradient = glm::transpose(inverse_jacobian(b, rest[which])) * best.gradient;
+      return best;
     }
     case NodeKind::k_twist: {
       const WarpedPoint w = warp(twists_[n.param], p);

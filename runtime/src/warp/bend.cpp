@@ -1,6 +1,7 @@
 #include "reef/warp/bend.hpp"
 
 #include <cmath>
+#include <array>
 #include <vector>
 
 namespace reef {
@@ -113,6 +114,42 @@ Box deform_bounds(const Bend& w, const Box& child) {
     }
   }
   return out;
+}
+
+}  // namespace reef
+
+namespace reef {
+
+int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out) {
+  if (w.rate == 0.0) {
+    out[0] = p;
+    return 1;
+  }
+  const double k = w.rate;
+  const double u = p.y - w.centre;
+  const double v = 1.0 / k - p.z;
+  const double theta0 = k > 0 ? std::atan2(u, v) : std::atan2(-u, -v);
+  const double t_min = k * (w.range_min - w.centre);
+  const double t_max = k * (w.range_max - w.centre);
+  const double lo = std::min(t_min, t_max), hi = std::max(t_min, t_max);
+  int n = 0;
+  const double r = std::sqrt(u * u + v * v);
+  for (int m = -2; m <= 2 && n < 2; ++m) {
+    const double theta = theta0 + 2.0 * kPi * m;
+    if (theta >= lo && theta <= hi) out[n++] = {p.x, w.centre + theta / k, 1.0 / k - (k > 0 ? r : -r)};
+  }
+  for (int end = 0; end < 2; ++end) {
+    const double yh = end == 0 ? w.range_max : w.range_min;
+    const double t = k * (yh - w.centre);
+    const double c = std::cos(t), s = std::sin(t);
+    const double d = c * u - s * v;
+    const double depth = s * u + c * v;
+    // Past the ends the shape moves rigidly, so any depth is valid there.
+    const bool outward = end == 0 ? d > 0 : d < 0;
+    if (outward) out[n++] = {p.x, yh + d, 1.0 / k - depth};
+  }
+  if (n == 0) out[n++] = unbend(w, p);
+  return n;
 }
 
 }  // namespace reef

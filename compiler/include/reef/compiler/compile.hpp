@@ -41,6 +41,16 @@ struct ItemMesh {
 // Meshes every scene item (in parallel across items); the order follows the spec.
 std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& options);
 
+// How many of an item's features of one kind ("tentacle_tip", "arm") the mesh keeps: a
+// feature counts when a mesh vertex lies within `slack` of its surface radii of it.
+struct Coverage {
+  std::size_t present = 0;
+  std::size_t total = 0;
+  double fraction() const { return total ? double(present) / double(total) : 1.0; }
+};
+Coverage feature_coverage(const Mesh& mesh, const std::vector<Feature>& features, const std::string& item,
+                          const std::string& kind, double slack = 3.0);
+
 GltfOptions gltf_options_for(const CompiledSpec& spec, const std::string& hash, QualityPreset preset);
 
 }  // namespace reef::compiler

@@ -1,4 +1,6 @@
 #pragma once
+#include <array>
+
 #include "reef/warp/warp.hpp"
 
 namespace reef {
@@ -17,6 +19,9 @@ struct Bend {
 WarpedPoint warp(const Bend& w, vec3 p);   // the inverse bend: bent space -> rest space
 vec3 unbend(const Bend& w, vec3 p);        // the same point without the Jacobian
 mat3 inverse_jacobian(const Bend& w, vec3 rest);  // d(unbend)/dp, given the rest point
+// Every rest point that the bend carries to p: more than one where a large bend brings a
+// part of the shape round onto another, whose field is then the largest of theirs.
+int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out);
 vec3 deform(const Bend& w, vec3 p);        // Barr's forward bend: rest space -> bent space
 Box deform_bounds(const Bend& w, const Box& child);
 

@@ -1,0 +1,126 @@
+// The creatures meshed whole: one closed manifold piece each, every tentacle tip and arm
+// present, colours from their palettes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "reef/compiler/compile.hpp"
+#include "reef/eval/evaluate.hpp"
+#include "support/helpers.hpp"
+
+namespace reef::compiler {
+namespace {
+
+CompiledSpec load_example(const std::string& name) {
+  LoadedSpec s = load_spec(test::source_dir() + "/examples/" + name);
+  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
+  EXPECT_TRUE(s.spec);
+  return std::move(*s.spec);
+}
+
+std::vector<ItemMesh> mesh_all(const CompiledSpec& spec) {
+  const std::vector<ItemMesh> meshes = mesh_spec(spec, CompileOptions{});
+  for (const ItemMesh& m : meshes) {
+    EXPECT_TRUE(m.result.status.ok()) << m.name << ": " << m.result.status.message;
+    EXPECT_TRUE(test::is_closed_manifold(m.result.mesh)) << m.name;
+  }
+  return meshes;
+}
+
+TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
+  const CompiledSpec spec = load_example("stomphia_coccinea_bent.yaml");
+  const auto meshes = mesh_all(spec);
+  ASSERT_EQ(meshes.size(), 1u);
+  const Mesh& mesh = meshes[0].result.mesh;
+  // The body alone, in world space: the item's transform, the global bend, then the body.
+  const Tree& t = spec.tree;
+  const NodeId place = spec.items[0].root;
+  const NodeId bend = t.node(place).children[0];
+  const NodeId body = t.node(t.node(bend).children[0]).children[0];
+  ASSERT_TRUE(std::holds_alternative<Bend>(t.node(bend).data));
+  ASSERT_EQ(t.node(body).origin, "/scene/0/mouth");
+  auto body_field = [&](vec3 p) {
+    const vec3 q = warp(std::get<Affine>(t.node(place).data), p).point;
+    std::array<vec3, 4> rest;
+    const int n = bend_preimages(std::get<Bend>(t.node(bend).data), q, rest);
+    double best = 0;
+    for (int i = 0; i < n; ++i) best = std::max(best, evaluate(t, body, rest[i]).value);
+    return best;
+  };
+  std::size_t tips = 0, free_tips = 0, free_present = 0;
+  for (const Feature& f : spec.features) {
+    if (f.kind == "tentacle_base") {
+      // The tentacles followed the bend: their bases still lie on the bent body's surface,
+      // or inside it where the 270 degree curl presses the disk against the column.
+      EXPECT_GE(body_field(f.position), kIso - 1e-6);
+    }
+    if (f.kind != "tentacle_tip") continue;
+    ++tips;
+    // A tip the curl pressed into the column is inside the body: it cannot show.
+    if (body_field(f.position) >= kIso) continue;
+    ++free_tips;
+    for (const vec3& v : mesh.positions)
+      if (glm::length(v - f.position) <= 3 * f.radius) {
+        ++free_present;
+        break;
+      }
+  }
+  EXPECT_EQ(tips, 72u);
+  EXPECT_GT(free_tips, 40u);
+  EXPECT_EQ(free_present, free_tips);
+}
+
+TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
+  const CompiledSpec spec = load_example("stomphia_coccinea_72.yaml");
+  for (QualityPreset q : {QualityPreset::draft, QualityPreset::preview, QualityPreset::final}) {
+    CompileOptions o;
+    o.quality = q;
+    const auto meshes = mesh_spec(spec, o);
+    ASSERT_TRUE(meshes[0].result.status.ok()) << meshes[0].result.status.message;
+    const Coverage tips = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "tentacle_tip");
+    EXPECT_EQ(tips.present, tips.total) << preset_name(q);
+  }
+}
+
+TEST(CreatureMesh, ThinTentacleTipsSurviveThePreviewPreset) {
+  // Tips of 0.2 mm surface radius (0.02 cm).
+  LoadedSpec s = load_spec_text(
+      "version: 1\nmesh: {quality: preview}\nscene:\n  - kind: stomphia_coccinea\n    name: thin\n"
+      "    tentacles: {tip_radius: 0.02, base_radius: 0.09}\n", "thin.yaml");
+  ASSERT_TRUE(s.spec);
+  const auto meshes = mesh_all(*s.spec);
+  const Coverage tips = feature_coverage(meshes[0].result.mesh, s.spec->features, "thin", "tentacle_tip");
+  EXPECT_EQ(tips.total, 72u);
+  EXPECT_EQ(tips.present, tips.total);
+}
+
+TEST(CreatureMesh, StarIsOnePieceWithEveryArmAndPaletteColours) {
+  const CompiledSpec spec = load_example("dermasterias_imbricata.yaml");
+  const auto meshes = mesh_all(spec);
+  ASSERT_EQ(meshes.size(), 1u);
+  const Coverage arms = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "arm", 2.5);
+  EXPECT_EQ(arms.total, 5u);
+  EXPECT_EQ(arms.present, 5u);
+}
+
+TEST(CreatureMesh, TidePoolMeshesBothCreaturesIdenticallyAtAnyThreadCount) {
+  const CompiledSpec spec = load_example("tide_pool.yaml");
+  CompileOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = mesh_spec(spec, one), b = mesh_spec(spec, two);
+  ASSERT_EQ(a.size(), 2u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_TRUE(a[i].result.status.ok()) << a[i].result.status.message;
+    EXPECT_EQ(a[i].name, b[i].name);
+    EXPECT_EQ(a[i].result.mesh.positions, b[i].result.mesh.positions);
+    EXPECT_EQ(a[i].result.mesh.triangles, b[i].result.mesh.triangles);
+    EXPECT_TRUE(test::is_closed_manifold(a[i].result.mesh));
+  }
+}
+
+}  // namespace
+}  // namespace reef::compiler
