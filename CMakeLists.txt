@@ -13,6 +13,7 @@ option(REEF_WERROR "Treat compiler warnings as errors" OFF)
 option(REEF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REEF_BUILD_TESTS "Build the tests" ON)
 option(REEF_BUILD_BENCH "Build the benchmarks" ON)
+option(REEF_FUZZ "Build the libFuzzer spec fuzzer (clang only); instruments every library with ASan and UBSan" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -34,6 +35,10 @@ if(REEF_SANITIZE)
   target_compile_options(reef_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(reef_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(REEF_FUZZ)
+  target_compile_options(reef_flags INTERFACE -fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(reef_flags INTERFACE -fsanitize=address,undefined)
+endif()
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -45,6 +50,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+include(GNUInstallDirs)
 add_subdirectory(runtime)
 add_subdirectory(compiler)
 
@@ -52,3 +58,23 @@ if(REEF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(REEF_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+# Reef as a library: `cmake --install build --prefix P` installs reefc, the static
+# libraries with their public headers, the schema and a CMake package, so that another
+# project can find_package(Reef) and link Reef::compiler (or Reef::runtime alone).
+include(CMakePackageConfigHelpers)
+set(REEF_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Reef)
+if(REEF_SANITIZE OR REEF_FUZZ)
+  # Instrumented libraries need the sanitizer runtimes wherever they are linked.
+  target_link_options(reef_runtime INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+endif()
+install(EXPORT ReefTargets NAMESPACE Reef:: DESTINATION ${REEF_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/ReefConfig.cmake.in ${PROJECT_BINARY_DIR}/ReefConfig.cmake
+  INSTALL_DESTINATION ${REEF_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ReefConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ReefConfig.cmake ${PROJECT_BINARY_DIR}/ReefConfigVersion.cmake
+  DESTINATION ${REEF_INSTALL_CMAKEDIR})
+install(FILES schema/reef.schema.json schema/REFERENCE.md DESTINATION ${CMAKE_INSTALL_DATADIR}/reef)

@@ -8,13 +8,21 @@ add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp
   src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
   src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp src/lower/dermasterias.cpp
-  src/dump/tree_dump.cpp
+  src/dump/tree_dump.cpp src/dump/reference.cpp
   src/compile.cpp
 )
 target_include_directories(reef_compiler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(reef_compiler PUBLIC reef_runtime nlohmann_json::nlohmann_json PRIVATE reef_flags yaml-cpp)
+target_link_libraries(reef_compiler PUBLIC reef_runtime nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:reef_flags> yaml-cpp)
 
 add_executable(reefc src/cli/main.cpp)
 target_link_libraries(reefc PRIVATE reef_compiler reef_flags CLI11::CLI11)
 set_target_properties(reefc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Installed as a library (Reef::compiler) with its public headers, and reefc.
+set_target_properties(reef_compiler PROPERTIES EXPORT_NAME compiler)
+install(TARGETS reef_compiler EXPORT ReefTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/reef/compiler DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef)
+install(TARGETS reefc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

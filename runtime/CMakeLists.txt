@@ -15,15 +15,30 @@ add_library(reef_runtime
 )
 target_include_directories(reef_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(reef_runtime PUBLIC glm::glm PRIVATE reef_flags PkgConfig::STB reef_cgal reef_gltf)
+# The object libraries' objects are inside reef_runtime itself: they and reef_flags are
+# build-only. Installed, reef_runtime links what they link (CGAL's GMP and MPFR, tinygltf),
+# link-only, so no CGAL header or flag reaches a consumer.
+target_link_libraries(reef_runtime PUBLIC glm::glm
+  PRIVATE $<BUILD_INTERFACE:reef_flags> PkgConfig::STB $<BUILD_INTERFACE:reef_cgal> $<BUILD_INTERFACE:reef_gltf>
+  INTERFACE $<INSTALL_INTERFACE:$<LINK_ONLY:CGAL::CGAL>> $<INSTALL_INTERFACE:$<LINK_ONLY:TinyGLTF::TinyGLTF>>)
 
 # CGAL lives in this one translation unit (about 60 s and 3 GB to compile).
 add_library(reef_cgal OBJECT src/mesh/cgal_mesher.cpp)
 target_include_directories(reef_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(reef_cgal PUBLIC CGAL::CGAL glm::glm PRIVATE reef_flags)
 set_target_properties(reef_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# boost::optional inside CGAL trips g++ 12's -Wmaybe-uninitialized (a known false positive) once
+# sanitizers change inlining.
+target_compile_options(reef_cgal PRIVATE -Wno-maybe-uninitialized)
 
 # tinygltf lives in this one translation unit.
 add_library(reef_gltf OBJECT src/export/gltf_io.cpp)
 target_include_directories(reef_gltf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(reef_gltf PUBLIC TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glm::glm PRIVATE reef_flags)
+
+# Installed as a library (Reef::runtime) with its public headers.
+set_target_properties(reef_runtime PROPERTIES EXPORT_NAME runtime)
+install(TARGETS reef_runtime EXPORT ReefTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/reef DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

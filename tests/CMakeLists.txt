@@ -18,10 +18,13 @@ reef_test(reef_runtime_tests
   runtime/surface_search_test.cpp runtime/mesh_check_test.cpp runtime/mesher_test.cpp runtime/gltf_test.cpp
   runtime/render_test.cpp)
 reef_test(reef_compiler_tests
-  compiler/flat_field_test.cpp compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp
-  compiler/invalid_specs_test.cpp)
+  compiler/flat_field_test.cpp compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp compiler/dermasterias_test.cpp
+  compiler/invalid_specs_test.cpp compiler/fuzz_regression_test.cpp)
 reef_test(reef_golden_tests e2e/golden_test.cpp)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
+reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
+reef_test(reef_reliability_tests e2e/reliability_test.cpp)
+add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
 
 # End to end: compile every example, then check the written file twice, with our own
@@ -32,15 +35,27 @@ find_program(NODE_EXECUTABLE node REQUIRED)
 file(GLOB REEF_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.yaml ${PROJECT_SOURCE_DIR}/examples/*.json)
 foreach(spec ${REEF_EXAMPLES})
   get_filename_component(name ${spec} NAME_WE)
-  set(glb ${PROJECT_BINARY_DIR}/e2e/${name}.glb)
-  add_test(NAME e2e.compile.${name}
-    COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${spec} -o ${glb} --quiet)
-  set_tests_properties(e2e.compile.${name} PROPERTIES FIXTURES_SETUP e2e_${name} TIMEOUT 600)
-  add_test(NAME e2e.manifold.${name} COMMAND ${CMAKE_COMMAND} -E env REEF_GLB=${glb} $<TARGET_FILE:reef_glb_check>)
-  add_test(NAME e2e.validator.${name}
-    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs ${glb})
-  set_tests_properties(e2e.manifold.${name} e2e.validator.${name} PROPERTIES FIXTURES_REQUIRED e2e_${name})
+  foreach(quality draft preview final)
+    set(glb ${PROJECT_BINARY_DIR}/e2e/${name}.${quality}.glb)
+    add_test(NAME e2e.compile.${name}.${quality}
+      COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${spec} -o ${glb} --quiet --quality ${quality})
+    set_tests_properties(e2e.compile.${name}.${quality} PROPERTIES FIXTURES_SETUP e2e_${name}_${quality} TIMEOUT 600)
+    add_test(NAME e2e.manifold.${name}.${quality} COMMAND ${CMAKE_COMMAND} -E env REEF_GLB=${glb} $<TARGET_FILE:reef_glb_check>)
+    add_test(NAME e2e.validator.${name}.${quality}
+      COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs ${glb})
+    set_tests_properties(e2e.manifold.${name}.${quality} e2e.validator.${name}.${quality}
+      PROPERTIES FIXTURES_REQUIRED e2e_${name}_${quality})
+  endforeach()
 endforeach()
+# The text form: a .gltf with its .bin beside it, checked the same two ways.
+set(gltf ${PROJECT_BINARY_DIR}/e2e/text_form/tide_pool.gltf)
+add_test(NAME e2e.compile.gltf_text
+  COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${PROJECT_SOURCE_DIR}/examples/tide_pool.yaml -o ${gltf} --quiet)
+set_tests_properties(e2e.compile.gltf_text PROPERTIES FIXTURES_SETUP e2e_gltf_text TIMEOUT 600)
+add_test(NAME e2e.manifold.gltf_text COMMAND ${CMAKE_COMMAND} -E env REEF_GLB=${gltf} $<TARGET_FILE:reef_glb_check>)
+add_test(NAME e2e.validator.gltf_text COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs ${gltf})
+set_tests_properties(e2e.manifold.gltf_text e2e.validator.gltf_text PROPERTIES FIXTURES_REQUIRED e2e_gltf_text)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/text_form)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 
 # The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
@@ -54,3 +69,16 @@ if(REEF_BUILD_BENCH)
   target_link_libraries(bench PRIVATE reef_compiler reef_runtime reef_flags benchmark::benchmark)
   target_compile_definitions(bench PRIVATE REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The docs: schema/REFERENCE.md is what `reefc schema --markdown` prints, and every
+# example has a preview in docs/images/ that the README shows.
+reef_test(reef_docs_tests e2e/docs_test.cpp)
+add_dependencies(reef_docs_tests reefc)
+
+# Reef as a library: install this build into a fresh prefix, then configure, build and run
+# tests/consumer against it with find_package(Reef).
+add_test(NAME consumer.find_package
+  COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DREEF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -DREEF_CXX=${CMAKE_CXX_COMPILER} "-DREEF_GENERATOR=${CMAKE_GENERATOR}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600)

@@ -66,7 +66,8 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
       MeshOptions mo = base;
       if (std::getenv("REEF_DEV_PIECES")) mo.max_components = 0;
       const std::string name = spec.items[i].name;
-      if (options.progress) mo.progress = [&options, name](std::size_t e) { options.progress(name, e); };
+      if (options.progress)
+        mo.progress = [&options, name](std::size_t e, std::size_t expected) { options.progress(name, e, expected); };
       out[i].name = name;
       out[i].result = mesh_tree(spec.tree, spec.items[i].root, mo);
     }

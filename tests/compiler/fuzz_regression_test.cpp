@@ -43,6 +43,56 @@ TEST_P(FuzzRegression, LoadsWithoutCrashingAndExplainsErrors) {
 
 TEST(FuzzRegressions, AreThere) { EXPECT_FALSE(regression_files().empty()); }
 
+bool has_code(const LoadedSpec& s, DiagnosticCode code) {
+  for (const Diagnostic& d : s.diagnostics.list())
+    if (d.code == code) return true;
+  return false;
+}
+
+LoadedSpec load_regression(const std::string& name) {
+  return load_spec(test::source_dir() + "/tests/fuzz/regressions/" + name);
+}
+
+TEST(FuzzRegressions, LongNumbersAreReadNotOverflowingTheStack) {
+  EXPECT_TRUE(has_code(load_regression("reader_long_integer_stack_overflow.yaml"), DiagnosticCode::not_finite));
+  EXPECT_TRUE(has_code(load_regression("reader_long_hex_stack_overflow.yaml"), DiagnosticCode::not_finite));
+  EXPECT_TRUE(has_code(load_regression("reader_integer_too_large.yaml"), DiagnosticCode::not_finite));
+  EXPECT_TRUE(has_code(load_regression("reader_hex_too_large.yaml"), DiagnosticCode::not_finite));
+  const LoadedSpec fraction = load_regression("reader_long_float_stack_overflow.yaml");  // 0.111...: a valid radius
+  ASSERT_TRUE(fraction.spec);
+  EXPECT_TRUE(fraction.diagnostics.empty());
+}
+
+TEST(FuzzRegressions, LongStringsCountTowardsTheAliasLimit) {
+  EXPECT_TRUE(has_code(load_regression("reader_alias_long_key_amplification.yaml"), DiagnosticCode::alias_limit));
+  // Short strings still count one value each: 10 x 10 aliased values are far below the limit.
+  const LoadedSpec ok = load_spec_text(
+      "version: 1\nx: &a [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\ny: [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+      "scene: [{kind: point, radius: 1}]\n",
+      "t.yaml");
+  EXPECT_FALSE(has_code(ok, DiagnosticCode::alias_limit));
+}
+
+TEST(FuzzRegressions, BendsWithNoRangeAreRefused) {
+  for (const char* name : {"lower_bend_range_denormal.yaml", "lower_stomphia_bend_empty_range.yaml",
+                           "lower_stomphia_bend_reversed_range.yaml"}) {
+    const LoadedSpec s = load_regression(name);
+    EXPECT_FALSE(s.spec) << name;
+    EXPECT_TRUE(has_code(s, DiagnosticCode::semantic)) << name;
+  }
+}
+
+TEST(FuzzRegressions, IntegersWrittenWithAFractionKeepTheirValue) {
+  const LoadedSpec s = load_regression("lower_stomphia_cycles_as_floats.yaml");
+  ASSERT_TRUE(s.spec);
+  std::size_t tips = 0;
+  for (const Feature& f : s.spec->features) tips += f.kind == "tentacle_tip" ? 1 : 0;
+  EXPECT_EQ(tips, 18u);  // 6.0 + 12
+  const LoadedSpec edge = load_regression("lower_controlled_blend_edge_2_32.yaml");
+  EXPECT_FALSE(edge.spec);
+  EXPECT_TRUE(has_code(edge, DiagnosticCode::unknown_name));
+}
+
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
   std::string name = fs::path(info.param).filename().string();
   for (char& c : name)

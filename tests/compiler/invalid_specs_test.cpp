@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
@@ -125,9 +126,14 @@ TEST_P(PinnedSpec, FirstDiagnosticIsPinned) {
                           (!a.contains("hint") || d.hint == a.at("hint").get<std::string>()));
       EXPECT_TRUE(found) << name << ": no " << a.dump() << all;
     }
+  // Every position lies in the file: never past its last line.
+  int lines = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) lines += text[i] == '\n' && i + 1 < text.size() ? 1 : 0;
+  if (!text.empty()) ++lines;
   for (const Diagnostic& d : loaded.diagnostics.list()) {
     EXPECT_FALSE(d.message.empty()) << describe(d);
     EXPECT_EQ(d.file, path.string()) << describe(d);
+    EXPECT_LE(d.position.line, std::max(lines, 1)) << describe(d);
   }
 }
 

@@ -110,5 +110,65 @@ TEST(Schema, SemanticRulesPastTheSchema) {
   EXPECT_NE(std::find(pointers.begin(), pointers.end(), "/scene/1/body/column_radius"), pointers.end());
 }
 
+TEST(Schema, MisspeltWordInAOneOfGetsDidYouMean) {
+  const LoadedSpec s = load("version: 1\nscene:\n  - kind: stomphia_coccinea\n    tentacles: {divergence_angle: gold}\n");
+  ASSERT_EQ(s.diagnostics.list().size(), 1u);
+  const Diagnostic& d = s.diagnostics.list()[0];
+  EXPECT_EQ(d.code, DiagnosticCode::enum_mismatch);
+  EXPECT_EQ(d.pointer, "/scene/0/tentacles/divergence_angle");
+  EXPECT_EQ(d.hint, "did you mean 'golden'?");
+  EXPECT_NE(d.message.find("'golden'"), std::string::npos) << d.message;
+  // A number out of range still gets the number's own message, and another type a type-mismatch.
+  const LoadedSpec range = load("version: 1\nscene:\n  - kind: stomphia_coccinea\n    tentacles: {divergence_angle: 400}\n");
+  ASSERT_FALSE(range.diagnostics.list().empty());
+  EXPECT_EQ(range.diagnostics.list()[0].code, DiagnosticCode::out_of_range);
+  const LoadedSpec type = load("version: 1\nscene:\n  - kind: stomphia_coccinea\n    tentacles: {divergence_angle: [1]}\n");
+  ASSERT_FALSE(type.diagnostics.list().empty());
+  EXPECT_EQ(type.diagnostics.list()[0].code, DiagnosticCode::type_mismatch);
+  EXPECT_TRUE(type.diagnostics.list()[0].hint.empty());
+}
+
+// The first message of a spec, for the wording tests below.
+std::string first_message(const std::string& text) {
+  const LoadedSpec s = load(text);
+  return s.diagnostics.list().empty() ? "" : s.diagnostics.list()[0].message;
+}
+
+TEST(Schema, MessagesCountAndNameThingsProperly) {
+  const std::string item = "version: 1\nscene:\n  - kind: point\n    radius: 1\n";
+  EXPECT_EQ(first_message("version: 1\nscene:\n  - {kind: difference, children: [{kind: point, radius: 1}]}\n"),
+            "found an array of 1 item, expected at least 2 items");
+  EXPECT_EQ(first_message(item + "    transform: {rotate: [0, 45]}\n"), "found an array of 2 items, expected exactly 3 numbers");
+  EXPECT_EQ(first_message(item + "    transform: {rotate: [0, 45, 0, 1]}\n"),
+            "found an array of 4 items, expected exactly 3 numbers");
+  EXPECT_EQ(first_message(item + "    name: ''\n"), "found an empty string, expected at least 1 character");
+  EXPECT_EQ(first_message("version: 1\nscene: {}\n"), "found an object, expected an array");
+  EXPECT_EQ(first_message(item + "output: {transmission: 'yes'}\n"), "found the string 'yes', expected true or false");
+  EXPECT_EQ(first_message(item + "    transform: {translate: 5}\n"), "found 5, expected an array of 3 numbers");
+  EXPECT_EQ(first_message("version: 1\nscene:\n  - kind: point\n    radius: 0x7d0\n"), "found 0x7d0, expected at most 1000");
+}
+
+TEST(Schema, SemanticMessagesNameTheValues) {
+  const std::string cylinder = "version: 1\nscene:\n  - kind: cylinder\n    radius: 0.5\n";
+  EXPECT_EQ(first_message(cylinder + "    height: 4\n    rounding: 0.75\n"),
+            "found rounding 0.75, expected less than the radius 0.5");
+  EXPECT_EQ(first_message("version: 1\nscene:\n  - kind: cylinder\n    radius: 2\n    height: 1.5\n    rounding: 1\n"),
+            "found rounding 1, expected at most half the height 1.5 (0.75)");
+  // The cone's support: the value needed, rounded up so that it is itself enough.
+  const std::string cone =
+      "version: 1\nscene:\n  - kind: cone\n    a: [0, 0, 0]\n    b: [0, 3, 0]\n    radius_a: 1\n    radius_b: 0.5\n"
+      "    support: 0.5\n";
+  const std::string m = first_message(cone);
+  EXPECT_EQ(m.find("found support 0.5"), 0u) << m;
+  const std::size_t at = m.find("expected at least ");
+  ASSERT_NE(at, std::string::npos) << m;
+  const double needed = std::stod(m.substr(at + 18));
+  EXPECT_EQ(m.find("000000"), std::string::npos) << m;
+  const LoadedSpec enough = load(cone.substr(0, cone.size() - 4) + std::to_string(needed) + "\n");
+  EXPECT_TRUE(enough.spec) << (enough.diagnostics.empty() ? "" : enough.diagnostics.list()[0].message);
+  const LoadedSpec short_of = load(cone.substr(0, cone.size() - 4) + std::to_string(needed * 0.99) + "\n");
+  EXPECT_FALSE(short_of.spec);
+}
+
 }  // namespace
 }  // namespace reef::compiler

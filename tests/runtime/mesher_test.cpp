@@ -100,3 +100,45 @@ TEST(Mesher, TriangleBudgetIsEnforced) {
 
 }  // namespace
 }  // namespace reef
+
+namespace reef {
+namespace {
+
+// The fidelity report's first-order distances against surfaces whose true distance is known.
+TEST(Fidelity, MatchesTheExactDistanceForASphereAndATorus) {
+  for (int shape = 0; shape < 2; ++shape) {
+    Tree t;
+    Node n;
+    if (shape == 0) n.data = Point{{0, 0, 0}, {Kernel::wyvill, 1.0}};
+    else n.data = Circle{{0, 0, 0}, {0, 1, 0}, 1.0, {Kernel::wyvill, 0.35}};
+    t.set_root(t.add(n));
+    t.finalise();
+    MeshOptions o;
+    o.quality = quality_for(QualityPreset::draft);
+    const MeshResult r = mesh_tree(t, t.root(), o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    auto exact = [&](vec3 p) {
+      if (shape == 0) return std::abs(glm::length(p) - 1.0);
+      return std::abs(std::hypot(std::hypot(p.x, p.z) - 1.0, p.y) - 0.35);
+    };
+    double max_v = 0, max_c = 0, mean_c = 0;
+    for (const vec3& p : r.mesh.positions) max_v = std::max(max_v, exact(p));
+    for (const auto& tri : r.mesh.triangles) {
+      const double e = exact((r.mesh.positions[tri[0]] + r.mesh.positions[tri[1]] + r.mesh.positions[tri[2]]) / 3.0);
+      max_c = std::max(max_c, e);
+      mean_c += e;
+    }
+    mean_c /= double(r.mesh.triangles.size());
+    const Fidelity& f = r.report.fidelity;
+    EXPECT_NEAR(f.max_centroid_error, max_c, 0.05 * max_c) << shape;
+    EXPECT_NEAR(f.mean_centroid_error, mean_c, 0.05 * mean_c) << shape;
+    EXPECT_LT(f.max_vertex_error, 1e-3);
+    EXPECT_LT(max_v, 1e-3);
+    EXPECT_GT(max_c, 1e-4);  // a draft mesh visibly cuts the curve
+    EXPECT_EQ(f.components, 1u);
+    EXPECT_EQ(f.genus, shape == 0 ? 0 : 1);
+  }
+}
+
+}  // namespace
+}  // namespace reef

@@ -30,9 +30,9 @@ std::string describe(const Value& v) {
     case Value::Type::null: return "null";
     case Value::Type::boolean: return v.boolean ? "true" : "false";
     case Value::Type::integer:
-    case Value::Type::number: return v.text.empty() ? std::to_string(v.number) : v.text;
+    case Value::Type::number: return v.text.empty() ? format_number(v.number) : v.text;
     case Value::Type::string: return "the string '" + v.text + "'";
-    case Value::Type::sequence: return "an array of " + std::to_string(v.items.size());
+    case Value::Type::sequence: return "an array of " + count_of(v.items.size(), "item", "items");
     case Value::Type::mapping: return "an object";
   }
   return "a value";
@@ -40,12 +40,6 @@ std::string describe(const Value& v) {
 
 std::string json_text(const json& j) {
   if (j.is_string()) return "'" + j.get<std::string>() + "'";
-  return j.dump();
-}
-
-std::string format_number(double x) {
-  json j = x;
-  if (std::floor(x) == x && std::abs(x) < 1e15) j = static_cast<long long>(x);
   return j.dump();
 }
 
@@ -105,6 +99,22 @@ bool equals(const Value& v, const json& j) {
 // What a schema expects, in a few words, for messages.
 std::string expectation(const json& schema);
 
+// An array schema of one length only (vec3: exactly 3 numbers).
+bool fixed_length(const json& s) {
+  return s.contains("minItems") && s.contains("maxItems") && s["minItems"] == s["maxItems"];
+}
+
+// "3 numbers", "1 integer", "2 items": n items of an array schema, named by their type.
+std::string item_count(const json& s, std::size_t n) {
+  std::string type;
+  if (s.contains("items") && s["items"].is_object() && s["items"].contains("type") && s["items"]["type"].is_string())
+    type = s["items"]["type"].get<std::string>();
+  if (type == "number") return count_of(n, "number", "numbers");
+  if (type == "integer") return count_of(n, "integer", "integers");
+  if (type == "string") return count_of(n, "string", "strings");
+  return count_of(n, "item", "items");
+}
+
 const json& resolve(const json& s) {
   if (s.contains("$ref")) {
     const std::string ref = s["$ref"].get<std::string>();
@@ -128,15 +138,16 @@ std::string expectation(const json& raw) {
     return out;
   }
   std::string out = s.contains("type") ? s["type"].get<std::string>() : "value";
-  if (out == "array" && s.contains("minItems") && s.contains("maxItems") && s["minItems"] == s["maxItems"])
-    out = "an array of " + s["minItems"].dump() + " numbers";
-  else if (out == "number" || out == "integer") {
+  if (out == "array") {
+    out = fixed_length(s) ? "an array of " + item_count(s, s["minItems"].get<std::size_t>()) : "an array";
+  } else if (out == "number" || out == "integer") {
     out = out == "number" ? "a number" : "an integer";
     if (s.contains("exclusiveMinimum")) out += " above " + format_number(s["exclusiveMinimum"].get<double>());
     else if (s.contains("minimum")) out += " from " + format_number(s["minimum"].get<double>());
     if (s.contains("exclusiveMaximum")) out += " below " + format_number(s["exclusiveMaximum"].get<double>());
     else if (s.contains("maximum")) out += " up to " + format_number(s["maximum"].get<double>());
   } else if (out == "object") out = "an object";
+  else if (out == "boolean") out = "true or false";
   else if (out == "string") out = s.contains("pattern") ? "a string matching " + s["pattern"].get<std::string>() : "a string";
   return out;
 }
@@ -203,12 +214,14 @@ class Checker {
     // Lengths count code points, as JSON Schema does.
     std::size_t length = 0;
     for (unsigned char c : v.text) length += (c & 0xc0) != 0x80 ? 1 : 0;
+    const auto characters = [](std::size_t n) { return count_of(n, "character", "characters"); };
+    const std::string found = length == 0 ? "an empty string" : "a string of " + characters(length);
     if (s.contains("minLength") && length < s["minLength"].get<std::size_t>())
-      return fail(DiagnosticCode::bad_length, v, ptr, "found an empty or too short string, expected at least " +
-                                                          s["minLength"].dump() + " characters");
+      return fail(DiagnosticCode::bad_length, v, ptr,
+                  "found " + found + ", expected at least " + characters(s["minLength"].get<std::size_t>()));
     if (s.contains("maxLength") && length > s["maxLength"].get<std::size_t>())
-      return fail(DiagnosticCode::bad_length, v, ptr, "found a string of " + std::to_string(length) +
-                                                          " characters, expected at most " + s["maxLength"].dump());
+      return fail(DiagnosticCode::bad_length, v, ptr,
+                  "found " + found + ", expected at most " + characters(s["maxLength"].get<std::size_t>()));
     if (s.contains("pattern")) {
       static std::map<std::string, std::regex> cache;
       const std::string pattern = s["pattern"].get<std::string>();
@@ -222,10 +235,17 @@ class Checker {
 
   bool check_array(const json& s, Value& v, const std::string& ptr) {
     bool ok = true;
-    if (s.contains("minItems") && v.items.size() < s["minItems"].get<std::size_t>())
-      ok = fail(DiagnosticCode::bad_length, v, ptr, "found " + describe(v) + " items, expected at least " + s["minItems"].dump());
-    else if (s.contains("maxItems") && v.items.size() > s["maxItems"].get<std::size_t>())
-      ok = fail(DiagnosticCode::bad_length, v, ptr, "found " + describe(v) + " items, expected at most " + s["maxItems"].dump());
+    const bool too_few = s.contains("minItems") && v.items.size() < s["minItems"].get<std::size_t>();
+    const bool too_many = s.contains("maxItems") && v.items.size() > s["maxItems"].get<std::size_t>();
+    if ((too_few || too_many) && fixed_length(s))
+      ok = fail(DiagnosticCode::bad_length, v, ptr,
+                "found " + describe(v) + ", expected exactly " + item_count(s, s["minItems"].get<std::size_t>()));
+    else if (too_few)
+      ok = fail(DiagnosticCode::bad_length, v, ptr,
+                "found " + describe(v) + ", expected at least " + item_count(s, s["minItems"].get<std::size_t>()));
+    else if (too_many)
+      ok = fail(DiagnosticCode::bad_length, v, ptr,
+                "found " + describe(v) + ", expected at most " + item_count(s, s["maxItems"].get<std::size_t>()));
     if (s.contains("items"))
       for (std::size_t i = 0; i < v.items.size(); ++i) ok = check(s["items"], v.items[i], pointer_append(ptr, i)) && ok;
     return ok;
@@ -277,6 +297,22 @@ class Checker {
       for (const json& branch : s["oneOf"]) {
         const json& b = resolve(branch);
         if (b.contains("type") && type_matches(v, b["type"].get<std::string>())) return check(branch, v, ptr);
+      }
+      // A string where some forms are fixed words ('golden'): a misspelt word, most likely.
+      if (v.type == Value::Type::string) {
+        std::vector<std::string> words;
+        for (const json& branch : s["oneOf"]) {
+          const json& b = resolve(branch);
+          if (b.contains("const") && b["const"].is_string()) words.push_back(b["const"].get<std::string>());
+          if (b.contains("enum"))
+            for (const json& e : b["enum"])
+              if (e.is_string()) words.push_back(e.get<std::string>());
+        }
+        if (!words.empty()) {
+          const std::string guess = closest_match(v.text, words);
+          return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s),
+                      guess.empty() ? "" : "did you mean '" + guess + "'?");
+        }
       }
       return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s));
     }

@@ -12,6 +12,7 @@
 
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/compile.hpp"
+#include "reef/compiler/dump/reference.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
@@ -42,9 +43,18 @@ struct Progress {
     if (live) std::fprintf(stderr, "\r\033[K");
     std::fprintf(stderr, "reefc: %-10s %7.3f s\n", name.c_str(), seconds);
   }
-  void meshing(const std::string& item, std::size_t evaluations, double elapsed) const {
+  void meshing(const std::string& item, std::size_t evaluations, std::size_t expected, double elapsed) const {
     if (!live) return;
-    std::fprintf(stderr, "\r\033[Kreefc: meshing %s: %zu k field evaluations, %.1f s", item.c_str(), evaluations / 1000, elapsed);
+    // The estimate can run short: past it the bar stays full and says "finishing".
+    const double done = expected ? std::min(1.0, double(evaluations) / double(expected)) : 0.0;
+    const int width = 24, filled = static_cast<int>(done * width);
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(width, '.');
+    if (done > 0.02 && done < 1.0)
+      std::fprintf(stderr, "\r\033[Kreefc: meshing %s [%s] %3.0f%% ~%.1f s left", item.c_str(), bar.c_str(), 100 * done,
+                   elapsed * (1 - done) / done);
+    else
+      std::fprintf(stderr, "\r\033[Kreefc: meshing %s [%s] %s", item.c_str(), bar.c_str(), done >= 1.0 ? "finishing" : "");
     std::fflush(stderr);
   }
 };
@@ -113,17 +123,31 @@ struct CompileArgs {
   unsigned threads = 0;
 };
 
-nlohmann::ordered_json report_json(const ItemMesh& m) {
+nlohmann::ordered_json report_json(const ItemMesh& m, const CompiledSpec& spec) {
   const MeshReport& r = m.result.report;
-  return {{"name", m.name},
-          {"triangles", m.result.mesh.triangles.size()},
-          {"vertices", m.result.mesh.positions.size()},
-          {"components", r.final_check.components},
-          {"genus", (2 - r.final_check.euler_characteristic) / 2},
-          {"field_evaluations", r.field_evaluations},
-          {"facet_distance", r.settings.facet_distance},
-          {"facet_size", r.settings.facet_size},
-          {"seconds", r.seconds}};
+  const Fidelity& f = r.fidelity;
+  nlohmann::ordered_json j{{"name", m.name},
+                           {"triangles", m.result.mesh.triangles.size()},
+                           {"vertices", m.result.mesh.positions.size()},
+                           {"components", f.components},
+                           {"genus", f.genus},
+                           {"max_vertex_error", f.max_vertex_error},
+                           {"mean_vertex_error", f.mean_vertex_error},
+                           {"max_centroid_error", f.max_centroid_error},
+                           {"mean_centroid_error", f.mean_centroid_error},
+                           {"max_error_relative", f.max_relative()},
+                           {"field_evaluations", r.field_evaluations},
+                           {"expected_evaluations", r.expected_evaluations},
+                           {"facet_distance", r.settings.facet_distance},
+                           {"facet_size", r.settings.facet_size},
+                           {"seconds", r.seconds},
+                           {"mesher_seconds", r.mesher_seconds},
+                           {"check_seconds", r.check_seconds}};
+  for (const char* kind : {"tentacle_tip", "arm"}) {
+    const Coverage c = feature_coverage(m.result.mesh, spec.features, m.name, kind);
+    if (c.total > 0) j[std::string(kind) + "s_present"] = {{"present", c.present}, {"total", c.total}, {"fraction", c.fraction()}};
+  }
+  return j;
 }
 
 // Compiles a spec to meshes; fills `meshes` or returns an exit code.
@@ -147,7 +171,9 @@ std::optional<int> compile_meshes(const CompileArgs& a, LoadedSpec& loaded, std:
   opt.time_limit_seconds = a.time_limit;
   opt.threads = a.threads;
   Clock mesh_clock;
-  opt.progress = [&](const std::string& item, std::size_t e) { progress.meshing(item, e, mesh_clock.seconds()); };
+  opt.progress = [&](const std::string& item, std::size_t e, std::size_t expected) {
+    progress.meshing(item, e, expected, mesh_clock.seconds());
+  };
   const std::vector<ItemMesh> results = mesh_spec(*loaded.spec, opt);
   progress.stage("mesh", mesh_clock.seconds());
   summary["stages"].push_back({{"stage", "mesh"}, {"seconds", mesh_clock.seconds()}});
@@ -158,7 +184,7 @@ std::optional<int> compile_meshes(const CompileArgs& a, LoadedSpec& loaded, std:
       std::cerr << a.spec << ": error: scene item '" << m.name << "': " << m.result.status.message << "\n";
       continue;
     }
-    summary["items"].push_back(report_json(m));
+    summary["items"].push_back(report_json(m, *loaded.spec));
     meshes.push_back({m.name, m.result.mesh});
   }
   if (failed) return kInvalid;
@@ -185,9 +211,16 @@ int cmd_compile(const CompileArgs& a) {
   summary["seconds"] = total.seconds();
   if (a.json) std::cout << summary.dump(2) << "\n";
   else if (a.report) {
-    for (const auto& item : summary["items"])
+    for (const auto& item : summary["items"]) {
       std::cerr << "reefc: " << item["name"].get<std::string>() << ": " << item["triangles"] << " triangles, "
-                << item["components"] << " component(s), genus " << item["genus"] << "\n";
+                << item["components"] << " component(s), genus " << item["genus"] << ", surface error max "
+                << item["max_error_relative"].get<double>() * 100 << " % of the diagonal (mean vertex "
+                << item["mean_vertex_error"].get<double>() << ")";
+      for (const char* kind : {"tentacle_tips_present", "arms_present"})
+        if (item.contains(kind))
+          std::cerr << ", " << kind << " " << item[kind]["present"] << "/" << item[kind]["total"];
+      std::cerr << "\n";
+    }
   }
   return kOk;
 }
@@ -306,8 +339,8 @@ int main(int argc, char** argv) {
     if (*rend) return cmd_render(ra, from, view, size, sheet);
     if (*schema) {
       if (markdown) {
-        std::cerr << "reefc schema --markdown: not built yet\n";
-        return kUsage;
+        std::cout << schema_reference_markdown();
+        return kOk;
       }
       std::cout << schema_text();
       return kOk;

@@ -72,8 +72,8 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
   const double min_length = lengths.empty() ? length : *std::min_element(lengths.begin(), lengths.end());
   if (min_length <= disk_r + tip_r)
     semantic(member(arms, "length"), pointer_append(ap, "length"),
-             "the arms must reach past the disk: length " + std::to_string(min_length) + " is not beyond the disk radius " +
-                 std::to_string(disk_r));
+             "the arms must reach past the disk: length " + format_number(min_length) + " is not beyond the disk radius " +
+                 format_number(disk_r));
   if (cx.diagnostics.has_errors()) return add_node(tree, Sum{}, {}, ptr);
 
   const Colour skin = colour_from_hex(text(colours, "skin")).value_or(Colour{0.79, 0.42, 0.2});

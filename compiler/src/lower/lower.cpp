@@ -39,22 +39,33 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
     Cone c{vector3(v, "a"), vector3(v, "b"), number(v, "radius_a"), number(v, "radius_b"), kernel_of(v), number(v, "support")};
     if (glm::length(c.b - c.a) <= std::abs(c.radius_a - c.radius_b))
       semantic("b", "the cone's end spheres lie one inside the other: its length must exceed the difference of its radii");
-    if (c.support > 0 && c.support * kernel_iso_fraction(c.kernel) < std::max(c.radius_a, c.radius_b))
-      semantic("support", "the support is too small for the cone's radii: it must be at least the larger radius / " +
-                              std::to_string(kernel_iso_fraction(c.kernel)));
+    if (c.support > 0 && c.support * kernel_iso_fraction(c.kernel) < std::max(c.radius_a, c.radius_b)) {
+      // Rounded up, so that the number printed is itself enough.
+      const double needed = std::max(c.radius_a, c.radius_b) / kernel_iso_fraction(c.kernel);
+      const double step = std::pow(10.0, std::floor(std::log10(needed)) - 3);
+      semantic("support", "found support " + format_number(c.support) + ", too small for the cone's radii: expected at least " +
+                              format_number(std::ceil(needed / step) * step) + " (the larger radius " +
+                              format_number(std::max(c.radius_a, c.radius_b)) + " / " +
+                              format_number(kernel_iso_fraction(c.kernel)) + ")");
+    }
     node.data = c;
   } else if (kind == "circle") {
     node.data = Circle{vector3(v, "centre", {0, 0, 0}), vector3(v, "normal", {0, 1, 0}), number(v, "ring_radius"),
                        shape_of(v, number(v, "radius"))};
   } else if (kind == "disk") {
     const double radius = number(v, "radius"), thickness = number(v, "thickness");
-    if (thickness / 2 >= radius) semantic("thickness", "the disk is thicker than it is wide: thickness must be below 2 x radius");
+    if (thickness / 2 >= radius)
+      semantic("thickness", "the disk is thicker than it is wide: found thickness " + format_number(thickness) +
+                                ", expected below 2 x radius = " + format_number(2 * radius));
     node.data = Disk{vector3(v, "centre"), vector3(v, "normal", {0, 1, 0}), std::max(0.0, radius - thickness / 2),
                      shape_of(v, thickness / 2)};
   } else if (kind == "cylinder") {
     const double h = number(v, "height"), r = number(v, "radius"), round = number(v, "rounding");
-    if (round >= r) semantic("rounding", "the rounding must be smaller than the radius");
-    if (2 * round > h) semantic("rounding", "the rounding must be at most half the height");
+    if (round >= r)
+      semantic("rounding", "found rounding " + format_number(round) + ", expected less than the radius " + format_number(r));
+    if (2 * round > h)
+      semantic("rounding", "found rounding " + format_number(round) + ", expected at most half the height " + format_number(h) +
+                               " (" + format_number(h / 2) + ")");
     const vec3 axis = glm::length(vector3(v, "axis", {0, 1, 0})) > 0 ? glm::normalize(vector3(v, "axis", {0, 1, 0})) : vec3(0, 1, 0);
     node.data = Cylinder{vector3(v, "base") + round * axis, axis, std::max(0.0, r - round), std::max(0.0, h - 2 * round),
                          shape_of(v, round)};
@@ -74,7 +85,9 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
     const std::size_t n = member(v, "children").items.size();
     for (std::size_t i = 0; i < edges.items.size(); ++i) {
       const Value& e = edges.items[i];
-      const auto a = static_cast<std::uint32_t>(e.items[0].integer), b = static_cast<std::uint32_t>(e.items[1].integer);
+      // From .number (6.0 is an integer too), held below 2^32 so that a huge index stays out of range.
+      const auto child_index = [](const Value& x) { return static_cast<std::uint32_t>(std::min(x.number, 4294967295.0)); };
+      const std::uint32_t a = child_index(e.items[0]), b = child_index(e.items[1]);
       const std::string ep = pointer_append(pointer_append(ptr, "edges"), i);
       if (a >= n || b >= n)
         cx.diagnostics.error(DiagnosticCode::unknown_name, e.position, ep,
@@ -94,6 +107,10 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
     if (range.size() == 2 && range[1] <= range[0]) semantic("range", "the range's low end must be below its high end");
     Bend b;
     if (range.size() == 2 && range[1] > range[0]) b = Bend{angle / (range[1] - range[0]), range[0], range[0], range[1]};
+    if (!std::isfinite(b.rate)) {  // a range too short for any double rate (1e-320 wide)
+      semantic("range", "the range is too short to bend over: its high end must exceed its low end by more");
+      b = Bend{};
+    }
     node.data = b;
   } else if (kind == "twist") {
     node.data = Twist{number(v, "rate") * kPi / 180.0};
@@ -116,7 +133,7 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
     const double reach = b->rate > 0 ? child.hi.z : -child.lo.z;
     if (!child.empty() && reach >= limit)
       semantic("angle", "the bend folds the shape onto itself: over this range its centre of curvature lies " +
-                            std::to_string(limit) + " from the axis, inside the shape (which reaches " + std::to_string(reach) +
+                            format_number(limit) + " from the axis, inside the shape (which reaches " + format_number(reach) +
                             "); bend less or over a longer range");
   }
   if (const auto* t = std::get_if<Taper>(&n.data)) {

@@ -51,7 +51,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   if (column_r >= base_r || column_r >= disk_r)
     semantic(member(body, "column_radius"), pointer_append(bp, "column_radius"),
              "the column must be narrower than both the base and the disk (paper, section 3.1): found " +
-                 std::to_string(column_r) + ", base " + std::to_string(base_r) + ", disk " + std::to_string(disk_r));
+                 format_number(column_r) + ", base " + format_number(base_r) + ", disk " + format_number(disk_r));
   const double mouth_len = number(mouth, "length", 0.7), mouth_w = number(mouth, "width", 0.12);
   if (mouth_len / 2 + mouth_w >= disk_r * 0.8)
     semantic(member(mouth, "length"), pointer_append(pointer_append(ptr, "mouth"), "length"),
@@ -111,7 +111,8 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
 
   // Tentacles: the third layer, placed on the disk plane by phyllotaxis.
   std::vector<int> cycles;
-  for (const Value& c : member(tent, "cycles").items) cycles.push_back(static_cast<int>(c.integer));
+  // .number, not .integer: the schema's integers include 6.0, whose .integer is 0.
+  for (const Value& c : member(tent, "cycles").items) cycles.push_back(static_cast<int>(c.number));
   int total = 0;
   for (int c : cycles) total += c;
   if (total < 1 || total > 200)
@@ -247,11 +248,14 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     const double hi = height - 2 * disk_tube - 0.1;
     const double lo = std::max(2 * base_tube * base_flat + 0.1, hi - std::abs(bend_deg) * kPi / 180.0 * 1.4 * column_r);
     const double rate = bend_deg * kPi / 180.0 / (hi - lo);
-    if (std::abs(rate) * column_r * 1.15 >= 1.0)
+    // A column too short for the curl leaves an empty or reversed range (an infinite rate).
+    const bool no_range = !(hi > lo);
+    if (no_range || std::abs(rate) * column_r * 1.15 >= 1.0)
       semantic(member(gb, "angle"), pointer_append(pointer_append(ptr, "bend"), "angle"),
-               "a bend of " + std::to_string(bend_deg) + " degrees would fold this column onto itself: it needs a column at least " +
-                   std::to_string(std::abs(bend_deg) * kPi / 180.0 * 1.15 * column_r + (height - hi) + lo) +
+               "a bend of " + format_number(bend_deg) + " degrees would fold this column onto itself: it needs a column at least " +
+                   format_number(std::abs(bend_deg) * kPi / 180.0 * 1.15 * column_r + (height - hi) + lo) +
                    " cm tall for its radius (make the column taller or thinner)");
+    if (no_range) return creature;
     const Bend whole{rate, lo, lo, hi};
     creature = add_node(tree, whole, {creature}, pointer_append(ptr, "bend"));
     for (Feature& f : cx.features) {

@@ -13,6 +13,7 @@
 #include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
 #include <CGAL/make_mesh_3.h>
 
+#include <chrono>
 #include <unordered_map>
 
 #include "reef/mesh/mesher.hpp"
@@ -87,9 +88,12 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
                                  fn, K::Sphere_3(Point3(s.centre.x, s.centre.y, s.centre.z), s.radius * s.radius),
                                  params::relative_error_bound = s.relative_error, params::p_rng = &rng),
                              s.seeds);
+  const auto start = std::chrono::steady_clock::now();
   const C3t3 c3t3 = run_mesh_3(domain, sizing, s);
+  const auto meshed = std::chrono::steady_clock::now();
 
   MesherOutput out;
+  out.mesh_seconds = std::chrono::duration<double>(meshed - start).count();
   // Raw facets, indexed in the complex's own order, before orient_polygon_soup can split
   // a non-manifold vertex and hide it.
   {
@@ -137,6 +141,7 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
     }
     if (k == 3) out.mesh.triangles.push_back(tri);
   }
+  out.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - meshed).count();
   return out;
 }
 

@@ -12,9 +12,9 @@ namespace reef {
 
 MeshQuality quality_for(QualityPreset preset) {
   switch (preset) {
-    case QualityPreset::draft: return {0.004, 0.08, 25.0};
-    case QualityPreset::preview: return {0.002, 0.05, 30.0};
-    case QualityPreset::final: return {0.001, 0.03, 30.0};
+    case QualityPreset::draft: return {0.004, 0.08, 25.0, 1.5, true};
+    case QualityPreset::preview: return {0.002, 0.05, 30.0, 1.5, true};
+    case QualityPreset::final: return {0.001, 0.03, 30.0, 1.5, true};
   }
   return {};
 }
@@ -65,6 +65,32 @@ void shade(const Tree& tree, NodeId node, const FlatField& field, Mesh& mesh) {
 
 }  // namespace
 
+Fidelity measure_fidelity(const Mesh& mesh, const std::function<FieldSample(vec3)>& field) {
+  Fidelity f;
+  auto error_at = [&](vec3 p) {
+    const FieldSample s = field(p);
+    const double g = glm::length(s.gradient);
+    return g > 1e-12 ? std::abs(s.value - kIso) / g : 0.0;
+  };
+  for (const vec3& p : mesh.positions) {
+    const double e = error_at(p);
+    f.max_vertex_error = std::max(f.max_vertex_error, e);
+    f.mean_vertex_error += e;
+  }
+  for (const auto& t : mesh.triangles) {
+    const double e = error_at((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0);
+    f.max_centroid_error = std::max(f.max_centroid_error, e);
+    f.mean_centroid_error += e;
+  }
+  if (!mesh.positions.empty()) f.mean_vertex_error /= double(mesh.positions.size());
+  if (!mesh.triangles.empty()) f.mean_centroid_error /= double(mesh.triangles.size());
+  f.diagonal = mesh.bounds().diagonal();
+  const TopologyCheck c = check_topology(mesh.positions.size(), mesh.triangles, true);
+  f.components = c.components;
+  f.genus = (2 * static_cast<long>(c.components) - c.euler_characteristic) / 2;
+  return f;
+}
+
 MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) {
   MeshResult result;
   const auto start = std::chrono::steady_clock::now();
@@ -83,6 +109,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   s.centre = box.centre();
   s.radius = 0.5 * diag * 1.05;
 
+  std::size_t expected_evaluations = 0;
   // A grid over the bounds: it tells whether there is anything to mesh at all, and its
   // inside-outside edges seed Mesh_3 on every piece larger than a grid cell.
   {
@@ -110,6 +137,24 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
                                     "nothing to mesh: the field never reaches the iso value 0.5 (are the radii too small?)");
       return result;
     }
+    // Each crossing edge stands for about a cell's area of surface; meshed at the local
+    // size that gives the triangles to expect, at about 130 evaluations each.
+    const vec3 cell = box.size() / double(n);
+    const double cell_area = (cell.x * cell.y + cell.y * cell.z + cell.x * cell.z) / 3.0;
+    std::optional<SizingField> estimate;
+    SizingSettings es;
+    es.radius_factor = options.quality.radius_factor;
+    es.max_size = options.quality.facet_size * diag;
+    if (options.quality.sizing) estimate.emplace(tree, node, es);
+    double triangles = 0;
+    for (const auto& [a, b] : crossings) {
+      const double size = estimate ? (*estimate)(0.5 * (a + b)) : es.max_size;
+      triangles += 0.9 * cell_area / (size * size);
+    }
+    if (estimate) triangles += 0.9 * estimate->thin_triangles(0.5 * glm::length(cell));
+    // Finer surface error refines curved parts further, about as its square root.
+    triangles *= std::sqrt(0.002 / options.quality.surface_error);
+    expected_evaluations = static_cast<std::size_t>(130.0 * std::max(200.0, triangles));
     const std::size_t want = 64, stride = std::max<std::size_t>(1, crossings.size() / want);
     for (std::size_t i = 0; i < crossings.size(); i += stride) s.seeds.push_back(crossings[i]);
   }
@@ -119,7 +164,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   const ImplicitFunction fn = [&](vec3 p) {
     ++evaluations;
     if ((evaluations & 0xffff) == 0) {
-      if (options.progress) options.progress(evaluations);
+      if (options.progress) options.progress(evaluations, expected_evaluations);
       if (options.time_limit_seconds > 0 && std::chrono::steady_clock::now() > deadline)
         throw Abort(StatusCode::time_limit, "time limit of " + std::to_string(options.time_limit_seconds) + " s reached while meshing");
     }
@@ -143,6 +188,9 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     return result;
   }
   result.report.field_evaluations = evaluations;
+  result.report.expected_evaluations = expected_evaluations;
+  result.report.mesher_seconds = out.mesh_seconds;
+  result.report.check_seconds = out.check_seconds;
   result.report.raw = out.raw;
   result.mesh = std::move(out.mesh);
   result.report.final_check = check_topology(result.mesh.positions.size(), result.mesh.triangles, true);
@@ -170,6 +218,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     return fail(StatusCode::triangle_budget, "the mesh has " + std::to_string(result.mesh.triangles.size()) +
                                                  " triangles, over the budget of " + std::to_string(options.max_triangles));
   shade(tree, node, field, result.mesh);
+  result.report.fidelity = measure_fidelity(result.mesh, [&field](vec3 p) { return field.sample(p); });
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -79,6 +79,10 @@ SizingField::SizingField(const Tree& tree, NodeId root, const SizingSettings& se
   Chain chain;
   collect(tree, root, chain, pieces);
   features_ = pieces.size();
+  for (const Piece& p : pieces) {
+    const vec3 ext = p.box.size();
+    thin_.emplace_back(p.radius, std::max({ext.x, ext.y, ext.z}));
+  }
   box_ = tree.node(root).bounds;
   smallest_ = std::numeric_limits<double>::infinity();
   for (const Piece& p : pieces) smallest_ = std::min(smallest_, p.radius);
@@ -105,6 +109,16 @@ SizingField::SizingField(const Tree& tree, NodeId root, const SizingSettings& se
           c = std::min(c, p.radius);
         }
   }
+}
+
+double SizingField::thin_triangles(double below) const {
+  double t = 0;
+  for (const auto& [r, len] : thin_) {
+    if (r >= below) continue;
+    const double size = std::clamp(settings_.radius_factor * r, settings_.min_size, settings_.max_size);
+    t += 2.0 * kPi * r * len / (size * size);
+  }
+  return t;
 }
 
 double SizingField::operator()(vec3 p) const {

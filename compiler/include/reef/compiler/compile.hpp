@@ -30,7 +30,7 @@ struct CompileOptions {
   std::optional<QualityPreset> quality;  // overrides the spec's preset
   double time_limit_seconds = 0;          // 0: none
   unsigned threads = 0;                   // scene items meshed at once; 0: hardware
-  std::function<void(const std::string& item, std::size_t evaluations)> progress;
+  std::function<void(const std::string& item, std::size_t evaluations, std::size_t expected)> progress;
 };
 
 struct ItemMesh {

@@ -30,15 +30,32 @@ struct MeshOptions {
   std::size_t max_triangles = 5'000'000;  // a larger mesh is an error, not an out-of-memory
   std::size_t max_components = 1;         // a creature is one piece
   double time_limit_seconds = 0.0;        // 0: no limit
-  std::function<void(std::size_t evaluations)> progress;  // called now and then while meshing
+  // Called now and then while meshing, with the field evaluations so far and an estimate
+  // of how many the whole mesh takes (from the surface the seeding grid found).
+  std::function<void(std::size_t evaluations, std::size_t expected)> progress;
 };
+
+// How far the mesh lies from the true surface, by the first-order distance |F - T| / |grad F|.
+struct Fidelity {
+  double max_vertex_error = 0, mean_vertex_error = 0;      // model units
+  double max_centroid_error = 0, mean_centroid_error = 0;  // model units, at face centroids
+  double diagonal = 0;                                      // of the mesh's bounding box
+  std::size_t components = 0;
+  long genus = 0;  // total over components
+  double max_relative() const { return diagonal > 0 ? std::max(max_vertex_error, max_centroid_error) / diagonal : 0; }
+};
+Fidelity measure_fidelity(const Mesh& mesh, const std::function<FieldSample(vec3)>& field);
 
 struct MeshReport {
   MesherSettings settings;     // what CGAL was given
   TopologyCheck raw;           // Mesh_3's facets before any repair
   TopologyCheck final_check;   // the written mesh, checked independently of CGAL
   std::size_t field_evaluations = 0;
-  double seconds = 0.0;
+  std::size_t expected_evaluations = 0;  // the progress estimate made before meshing
+  double seconds = 0.0;          // the whole of mesh_tree
+  double mesher_seconds = 0.0;   // inside Mesh_3
+  double check_seconds = 0.0;    // facet extraction and CGAL's checks
+  Fidelity fidelity;
 };
 
 struct MeshResult {

@@ -37,6 +37,8 @@ struct MesherOutput {
   bool self_intersecting = false;
   bool outward = false;
   std::size_t components = 0;
+  double mesh_seconds = 0.0;   // Mesh_3 itself
+  double check_seconds = 0.0;  // extracting facets and the Polygon_mesh_processing checks
 };
 
 MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const SizingFunction& sizing,

@@ -21,6 +21,9 @@ class SizingField {
   double operator()(vec3 p) const;
   double smallest_radius() const { return smallest_; }
   std::size_t features() const { return features_; }
+  // Triangles the features thinner than `below` need (tentacles, bumps), which a coarse
+  // grid of the surface misses: their side area over the local triangle size squared.
+  double thin_triangles(double below) const;
 
  private:
   SizingSettings settings_;
@@ -28,6 +31,7 @@ class SizingField {
   int n_[3] = {1, 1, 1};
   vec3 inverse_cell_{0.0};
   std::vector<double> cells_;  // the smallest surface radius reaching each cell
+  std::vector<std::pair<double, double>> thin_;  // (radius, length) of every piece
   double smallest_ = 0.0;
   std::size_t features_ = 0;
 };

@@ -70,6 +70,14 @@ class Diagnostics {
 enum class DiagnosticFormat : std::uint8_t { text, json, github };
 std::string format_diagnostic(const Diagnostic& d, DiagnosticFormat format);
 
+// A number as messages print it: integers without a decimal point (270, not 270.000000),
+// others in their shortest exact form (1.5, 0.25), or to 6 significant digits when that
+// form is long (0.212207 for a computed 0.21220659078919378).
+std::string format_number(double x);
+
+// "1 item", "3 items": a count with its noun, singular or plural.
+std::string count_of(std::size_t n, std::string_view singular, std::string_view plural);
+
 // Edit distance, for "did you mean".
 std::size_t edit_distance(std::string_view a, std::string_view b);
 // The closest candidate within a sensible distance, or empty.

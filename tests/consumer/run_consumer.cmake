@@ -1,0 +1,83 @@
+# ctest's consumer.find_package: installs the build tree into a fresh prefix, then
+# configures, builds and runs the project beside this script against it, as another
+# project would use Reef. Fails unless the consumer prints a positive triangle count, or
+# when its compile read a CGAL (or tinygltf, yaml-cpp) header.
+#
+#   cmake -DREEF_BUILD_DIR=build -DREEF_CONSUMER_SOURCE=tests/consumer -DREEF_WORK_DIR=DIR
+#         [-DREEF_CXX=c++] [-DREEF_GENERATOR=...] -P tests/consumer/run_consumer.cmake
+foreach(var REEF_BUILD_DIR REEF_CONSUMER_SOURCE REEF_WORK_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
+  endif()
+endforeach()
+
+# A fresh directory per run, so that two runs at once (two ctest sessions) never share one.
+string(TIMESTAMP stamp "%Y%m%d%H%M%S%f")
+string(RANDOM LENGTH 8 tag)
+set(work ${REEF_WORK_DIR}/${stamp}-${tag})
+set(prefix ${work}/prefix)
+set(build ${work}/build)
+file(REMOVE_RECURSE ${work})
+file(MAKE_DIRECTORY ${work})
+
+function(run what)
+  string(TIMESTAMP start "%s")
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(TIMESTAMP end "%s")
+  math(EXPR seconds "${end} - ${start}")
+  if(NOT rc EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "consumer: ${what} failed (${rc}): ${command}\n${out}\n${err}")
+  endif()
+  message(STATUS "consumer: ${what}: ${seconds} s")
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run("install" ${CMAKE_COMMAND} --install ${REEF_BUILD_DIR} --prefix ${prefix})
+foreach(f bin/reefc include/reef/tree.hpp include/reef/compiler/compile.hpp)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "consumer: the install lacks ${f}")
+  endif()
+endforeach()
+
+set(configure ${CMAKE_COMMAND} -S ${REEF_CONSUMER_SOURCE} -B ${build} -DCMAKE_BUILD_TYPE=Release
+  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+if(REEF_CXX)
+  list(APPEND configure -DCMAKE_CXX_COMPILER=${REEF_CXX})
+endif()
+if(REEF_GENERATOR)
+  list(APPEND configure -G ${REEF_GENERATOR})
+endif()
+run("configure" ${configure})
+
+# The package found must be the one just installed, not another Reef on the machine.
+file(STRINGS ${build}/CMakeCache.txt reef_dir REGEX "^Reef_DIR:")
+string(REGEX REPLACE "^Reef_DIR:[A-Z]+=" "" reef_dir "${reef_dir}")
+file(REAL_PATH "${reef_dir}" reef_dir)
+file(REAL_PATH "${prefix}" real_prefix)
+string(FIND "${reef_dir}" "${real_prefix}/" at)
+if(NOT at EQUAL 0)
+  message(FATAL_ERROR "consumer: found Reef at ${reef_dir}, not in ${prefix}")
+endif()
+
+run("build" ${CMAKE_COMMAND} --build ${build})
+
+# Cheap to compile: no header of CGAL, tinygltf or yaml-cpp reaches the consumer.
+file(GLOB_RECURSE depfiles ${build}/CMakeFiles/*.d)
+foreach(d ${depfiles})
+  file(READ ${d} deps)
+  foreach(heavy "/CGAL/" "tiny_gltf.h" "yaml-cpp/")
+    string(FIND "${deps}" "${heavy}" hit)
+    if(NOT hit EQUAL -1)
+      message(FATAL_ERROR "consumer: its compile read ${heavy} headers (${d})")
+    endif()
+  endforeach()
+endforeach()
+
+run("run" ${build}/reef_consumer)
+string(STRIP "${run_output}" run_output)
+message(STATUS "consumer: ${run_output}")
+if(NOT run_output MATCHES "^triangles: ([0-9]+)$" OR CMAKE_MATCH_1 EQUAL 0)
+  message(FATAL_ERROR "consumer: expected 'triangles: N' with N > 0, got '${run_output}'")
+endif()
+file(REMOVE_RECURSE ${work})  # kept only when the test fails, to look into

@@ -1,0 +1,160 @@
+// Reliability as a user meets it: every limit has its own clear error and exit code 1,
+// a killed compile leaves nothing behind, and the same spec gives the same bytes.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "support/helpers.hpp"
+
+extern char** environ;
+
+namespace reef {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int code = -1;
+  std::string err;
+};
+
+Outcome reefc(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("reef_rel_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string("CI=true ") + REEF_REEFC + " " + args + " >/dev/null 2>" + err_file.string();
+  const int status = std::system(cmd.c_str());
+  Outcome o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  o.err.assign(std::istreambuf_iterator<char>(in), {});
+  fs::remove(err_file);
+  return o;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("reef_rel_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const fs::path p = scratch(name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string example(const std::string& name) { return test::source_dir() + "/examples/" + name; }
+
+TEST(Reliability, TimeLimitIsAClearErrorAndWritesNothing) {
+  const fs::path out = scratch("timed.glb");
+  fs::remove(out);
+  const Outcome o = reefc("compile " + example("stomphia_coccinea_72.yaml") + " --quality final --time-limit 0.05 -o " + out.string());
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find("time limit"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Reliability, TriangleBudgetIsAClearError) {
+  const fs::path out = scratch("budget.glb");
+  const std::string spec = write("budget.yaml", "version: 1\nmesh: {max_triangles: 100}\nscene:\n  - kind: point\n    radius: 1\n");
+  const Outcome o = reefc("compile " + spec + " -o " + out.string());
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find("over the budget of 100"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Reliability, NothingToMeshIsAClearError) {
+  const std::string spec = write("empty.yaml",
+                                 "version: 1\nscene:\n  - kind: intersection\n    children:\n"
+                                 "      - {kind: point, radius: 0.5}\n      - {kind: point, radius: 0.5, centre: [5, 0, 0]}\n");
+  const Outcome o = reefc("compile " + spec + " -o " + scratch("empty.glb").string());
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find("nothing to mesh"), std::string::npos) << o.err;
+}
+
+TEST(Reliability, PrimitiveLimitIsAClearError) {
+  std::string spec = "version: 1\nscene:\n  - kind: sum\n    children:\n";
+  for (int g = 0; g < 3; ++g) {
+    spec += "      - kind: sum\n        children:\n";
+    for (int i = 0; i < 7000; ++i) spec += "          - {kind: point, radius: 0.1, centre: [" + std::to_string(i % 100) + ", 0, 0]}\n";
+  }
+  const Outcome o = reefc("validate " + write("many.yaml", spec));
+  EXPECT_EQ(o.code, 1);
+}
+
+TEST(Reliability, OversizedFileIsAClearError) {
+  std::string big = "version: 1\nscene:\n  - {kind: point, radius: 1}\n";
+  big += "# " + std::string(5u << 20, 'x') + "\n";
+  const std::string spec = write("big.yaml", big);
+  const Outcome o = reefc("compile " + spec + " -o " + scratch("big.glb").string());
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find("over the limit"), std::string::npos) << o.err;
+}
+
+TEST(Reliability, AKilledCompileLeavesTheEarlierFileIntact) {
+  const fs::path out = scratch("kept.glb");
+  const std::string earlier = "an earlier, good file";
+  std::ofstream(out, std::ios::binary) << earlier;
+  const std::string spec = example("stomphia_coccinea_72.yaml");
+  const std::string out_s = out.string();
+  std::vector<std::string> args{REEF_REEFC, "compile", spec, "--quality", "final", "-q", "-o", out_s};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, REEF_REEFC, nullptr, nullptr, argv.data(), environ), 0);
+  // Mid-mesh: the final preset meshes for well over this long.
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the compile finished before it could be killed";
+  EXPECT_EQ(read_all(out), earlier);
+  // Nothing else was left in the folder: no partial file under any name.
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    EXPECT_TRUE(e.path().extension() != ".glb" || e.path() == out) << e.path();
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    EXPECT_EQ(e.path().filename().string().find(".reef-"), std::string::npos) << e.path();
+}
+
+TEST(Reliability, EveryExampleGivesTheSameBytesAtOneAndTwoThreads) {
+  for (const auto& e : fs::directory_iterator(test::source_dir() + "/examples")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    std::string first_glb, first_tree;
+    for (int run = 0; run < 3; ++run) {
+      const std::string threads = run == 1 ? "2" : "1";
+      const fs::path glb = scratch("det_" + std::to_string(run) + ".glb");
+      const fs::path tree = scratch("det_" + std::to_string(run) + ".json");
+      ASSERT_EQ(reefc("compile " + e.path().string() + " -q --threads " + threads + " -o " + glb.string()).code, 0);
+      ASSERT_EQ(reefc("tree " + e.path().string() + " -o " + tree.string()).code, 0);
+      if (run == 0) {
+        first_glb = read_all(glb);
+        first_tree = read_all(tree);
+        EXPECT_GT(first_glb.size(), 1000u);
+      } else {
+        EXPECT_TRUE(read_all(glb) == first_glb) << "run " << run << " wrote different .glb bytes";
+        EXPECT_TRUE(read_all(tree) == first_tree) << "run " << run << " wrote a different tree";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace reef
