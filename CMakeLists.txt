@@ -32,7 +32,10 @@ if(REEF_WERROR)
   target_compile_options(reef_flags INTERFACE -Werror)
 endif()
 if(REEF_SANITIZE)
-  target_compile_options(reef_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Sanitizers change inlining and g++ 12 then reports false -Wmaybe-uninitialized in
+  # std::regex and boost::optional: that warning is off in this build only.
+  target_compile_options(reef_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    -Wno-maybe-uninitialized)
   target_link_options(reef_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(REEF_FUZZ)

@@ -86,13 +86,25 @@ Coverage feature_coverage(const Mesh& mesh, const std::vector<Feature>& features
   Coverage c;
   for (const Feature& f : features) {
     if (f.item != item || f.kind != kind) continue;
+    // A bump shows when the mesh rises above its centre to nearly its radius (the bare
+    // body lies at most half a radius above it). Deeper ones may rightly vanish.
+    const bool bump = kind == "bump";
+    if (bump && f.depth >= 0.5 * f.radius) continue;
     ++c.total;
-    const double reach = slack * f.radius;
-    for (const vec3& v : mesh.positions)
-      if (glm::dot(v - f.position, v - f.position) <= reach * reach) {
+    for (const vec3& v : mesh.positions) {
+      const vec3 d = v - f.position;
+      bool hit = false;
+      if (bump) {
+        const double along = glm::dot(d, f.direction);
+        hit = along >= 0.8 * f.radius && along <= 3.0 * f.radius && glm::length(d - along * f.direction) <= 0.6 * f.radius;
+      } else {
+        hit = glm::dot(d, d) <= slack * slack * f.radius * f.radius;
+      }
+      if (hit) {
         ++c.present;
         break;
       }
+    }
   }
   return c;
 }

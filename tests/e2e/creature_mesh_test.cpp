@@ -104,6 +104,10 @@ TEST(CreatureMesh, StarIsOnePieceWithEveryArmAndPaletteColours) {
   const Coverage arms = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "arm", 2.5);
   EXPECT_EQ(arms.total, 5u);
   EXPECT_EQ(arms.present, 5u);
+  // The texture shows: nearly every bump that was not pushed in rises out of the mesh.
+  const Coverage bumps = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "bump");
+  EXPECT_GT(bumps.total, 100u);
+  EXPECT_GE(bumps.fraction(), 0.9) << bumps.present << " of " << bumps.total;
 }
 
 TEST(CreatureMesh, TidePoolMeshesBothCreaturesIdenticallyAtAnyThreadCount) {

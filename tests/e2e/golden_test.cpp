@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <nlohmann/json.hpp>
 
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
@@ -68,6 +69,25 @@ TEST(Golden, EveryExampleMatchesItsTreeDump) {
     EXPECT_TRUE(want == dump) << spec.filename() << " no longer matches " << file.filename() << "\n"
                               << first_difference(want, dump) << "(REEF_UPDATE_GOLDEN=1 rewrites it)";
   }
+}
+
+}  // namespace
+}  // namespace reef::compiler
+
+namespace reef::compiler {
+namespace {
+
+TEST(TreeDump, IdsAreStableUnderUnrelatedEdits) {
+  const std::string star = "  - kind: point\n    name: pebble\n    radius: 1\n";
+  const std::string ball = "  - kind: segment\n    name: rod\n    a: [0, 0, 0]\n    b: [0, 1, 0]\n    radius: 0.2\n";
+  const auto a = nlohmann::json::parse(dump_tree(*load_spec_text("version: 1\nscene:\n" + star + ball, "a.yaml").spec));
+  const auto b = nlohmann::json::parse(dump_tree(*load_spec_text("version: 1\nscene:\n" + ball + star, "b.yaml").spec));
+  // The rod moved from the second place to the first: its id did not change, only "from".
+  EXPECT_EQ(a["items"][1]["root"]["id"], "rod");
+  EXPECT_EQ(b["items"][0]["root"]["id"], "rod");
+  EXPECT_EQ(a["items"][1]["root"]["from"], "/scene/1");
+  EXPECT_EQ(b["items"][0]["root"]["from"], "/scene/0");
+  EXPECT_EQ(a["items"][1]["root"]["params"], b["items"][0]["root"]["params"]);
 }
 
 }  // namespace

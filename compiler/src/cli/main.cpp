@@ -143,7 +143,7 @@ nlohmann::ordered_json report_json(const ItemMesh& m, const CompiledSpec& spec) 
                            {"seconds", r.seconds},
                            {"mesher_seconds", r.mesher_seconds},
                            {"check_seconds", r.check_seconds}};
-  for (const char* kind : {"tentacle_tip", "arm"}) {
+  for (const char* kind : {"tentacle_tip", "arm", "bump"}) {
     const Coverage c = feature_coverage(m.result.mesh, spec.features, m.name, kind);
     if (c.total > 0) j[std::string(kind) + "s_present"] = {{"present", c.present}, {"total", c.total}, {"fraction", c.fraction()}};
   }
@@ -216,7 +216,7 @@ int cmd_compile(const CompileArgs& a) {
                 << item["components"] << " component(s), genus " << item["genus"] << ", surface error max "
                 << item["max_error_relative"].get<double>() * 100 << " % of the diagonal (mean vertex "
                 << item["mean_vertex_error"].get<double>() << ")";
-      for (const char* kind : {"tentacle_tips_present", "arms_present"})
+      for (const char* kind : {"tentacle_tips_present", "arms_present", "bumps_present"})
         if (item.contains(kind))
           std::cerr << ", " << kind << " " << item[kind]["present"] << "/" << item[kind]["total"];
       std::cerr << "\n";

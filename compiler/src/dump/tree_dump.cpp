@@ -72,11 +72,25 @@ struct Params {
   json operator()(const std::monostate&) const { return json::object(); }
 };
 
-json node_json(const Tree& tree, NodeId id) {
+// Ids name the scene item, not its place in the scene list, so adding, removing or moving
+// another item leaves them alone; "from" keeps the exact spec pointer for tracing.
+struct IdScheme {
+  std::string pointer;  // the item's "/scene/N"
+  std::string name;
+  std::string id_of(const std::string& origin) const {
+    if (origin.compare(0, pointer.size(), pointer) == 0 &&
+        (origin.size() == pointer.size() || origin[pointer.size()] == '/'))
+      return name + origin.substr(pointer.size());
+    return origin;
+  }
+};
+
+json node_json(const Tree& tree, NodeId id, const IdScheme& ids) {
   const Node& n = tree.node(id);
   const NodeKind kind = kind_of(n.data);
   json j;
-  j["id"] = n.origin;
+  j["id"] = ids.id_of(n.origin);
+  j["from"] = n.origin;
   j["kind"] = std::string(kind_name(kind));
   j["kind_id"] = static_cast<int>(kind);
   j["params"] = std::visit(Params{}, n.data);
@@ -86,7 +100,7 @@ json node_json(const Tree& tree, NodeId id) {
   if (!n.bounds.empty()) j["bounds"] = {{"min", vec(n.bounds.lo)}, {"max", vec(n.bounds.hi)}};
   if (!n.children.empty()) {
     json children = json::array();
-    for (NodeId c : n.children) children.push_back(node_json(tree, c));
+    for (NodeId c : n.children) children.push_back(node_json(tree, c, ids));
     j["children"] = children;
   }
   return j;
@@ -103,7 +117,7 @@ std::string dump_tree(const CompiledSpec& spec) {
   j["primitives"] = spec.tree.primitive_count();
   json items = json::array();
   for (const SceneItem& item : spec.items)
-    items.push_back({{"name", item.name}, {"kind", item.kind}, {"pointer", item.pointer}, {"root", node_json(spec.tree, item.root)}});
+    items.push_back({{"name", item.name}, {"kind", item.kind}, {"pointer", item.pointer}, {"root", node_json(spec.tree, item.root, IdScheme{item.pointer, item.name})}});
   j["items"] = items;
   return j.dump(1) + "\n";
 }

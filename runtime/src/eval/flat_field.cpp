@@ -42,7 +42,10 @@ std::uint32_t FlatField::flatten(const Tree& tree, NodeId id) {
     else if constexpr (std::is_same_v<D, ControlledBlend>) param = push(controlled_, d);
     else if constexpr (std::is_same_v<D, PreciseContact>) param = push(contacts_, d);
     else if constexpr (std::is_same_v<D, Affine>) param = push(affines_, d);
-    else if constexpr (std::is_same_v<D, Bend>) param = push(bends_, d);
+    else if constexpr (std::is_same_v<D, Bend>) {
+      param = push(bends_, d);
+      bend_ends_.push_back(bend_ends(d));
+    }
     else if constexpr (std::is_same_v<D, Twist>) param = push(twists_, d);
     else if constexpr (std::is_same_v<D, Taper>) param = push(tapers_, d);
   }, n.data);
@@ -183,7 +186,7 @@ FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
     case NodeKind::k_bend: {
       const Bend& b = bends_[n.param];
       std::array<vec3, 4> rest;
-      const int count = bend_preimages(b, p, rest);
+      const int count = bend_preimages(b, bend_ends_[n.param], p, rest);
       FieldSample best = eval<Gradient>(kids[0], rest[0]);
       int which = 0;
       for (int i = 1; i < count; ++i) {

@@ -45,7 +45,12 @@ void collect(const Tree& tree, NodeId id, Chain& chain, std::vector<Piece>& out)
   auto skeletal = [&](const Box& skeleton_box, const SkeletalShape& shape) {
     out.push_back({to_world(skeleton_box.grown(shape.radius), chain), shape.radius * scale});
   };
-  if (const auto* p = std::get_if<Point>(&n.data)) skeletal(Box::around(p->centre, 0), p->shape);
+  if (const auto* p = std::get_if<Point>(&n.data)) {
+    // A point is a bump's whole cap, not a tube: it needs about twice the resolution.
+    SkeletalShape finer = p->shape;
+    finer.radius *= 0.55;
+    out.push_back({to_world(Box::around(p->centre, p->shape.radius), chain), finer.radius * scale});
+  }
   else if (const auto* s = std::get_if<Segment>(&n.data)) {
     Box b;
     b.expand(s->a);

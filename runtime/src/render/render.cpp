@@ -47,10 +47,11 @@ Camera camera_for(View v) {
   return c;
 }
 
+// Floats are plenty for a preview and halve the memory a 2x supersampled frame touches.
 struct Target {
   int w, h;
-  std::vector<double> depth;
-  std::vector<vec3> colour;
+  std::vector<float> depth;
+  std::vector<glm::vec3> colour;
 };
 
 void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, int w, int h) {
@@ -98,11 +99,11 @@ void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, in
           const double w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area;
           const double w2 = 1.0 - w0 - w1;
           if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-          const double z = w0 * a.z + w1 * b.z + w2 * c.z;
+          const auto z = static_cast<float>(w0 * a.z + w1 * b.z + w2 * c.z);
           const std::size_t idx = std::size_t(y) * std::size_t(t.w) + std::size_t(x);
           if (z >= t.depth[idx]) continue;
           t.depth[idx] = z;
-          t.colour[idx] = w0 * ca + w1 * cb + w2 * cc;
+          t.colour[idx] = glm::vec3(w0 * ca + w1 * cb + w2 * cc);
         }
     }
   }
@@ -113,8 +114,8 @@ void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, in
 Image render(std::span<const Mesh> meshes, const RenderSettings& s) {
   const int ss = std::max(1, s.supersample);
   Target t{s.width * ss, s.height * ss, {}, {}};
-  t.depth.assign(std::size_t(t.w) * std::size_t(t.h), std::numeric_limits<double>::infinity());
-  t.colour.assign(t.depth.size(), vec3(-1.0));
+  t.depth.assign(std::size_t(t.w) * std::size_t(t.h), std::numeric_limits<float>::infinity());
+  t.colour.assign(t.depth.size(), glm::vec3(-1.0f));
   if (s.sheet) {
     const int hw = t.w / 2, hh = t.h / 2;
     draw(t, meshes, View::front, 0, 0, hw, hh);
@@ -128,19 +129,19 @@ Image render(std::span<const Mesh> meshes, const RenderSettings& s) {
   for (int y = 0; y < s.height; ++y) {
     const auto bg = background_at(y, s.height);
     for (int x = 0; x < s.width; ++x) {
-      vec3 sum(0.0);
+      glm::vec3 sum(0.0f);
       int covered = 0;
       for (int sy = 0; sy < ss; ++sy)
         for (int sx = 0; sx < ss; ++sx) {
-          const vec3 c = t.colour[std::size_t(y * ss + sy) * std::size_t(t.w) + std::size_t(x * ss + sx)];
+          const glm::vec3 c = t.colour[std::size_t(y * ss + sy) * std::size_t(t.w) + std::size_t(x * ss + sx)];
           if (c.x < 0) continue;
-          sum += glm::clamp(c, 0.0, 1.0) * 255.0;
+          sum += glm::clamp(c, 0.0f, 1.0f) * 255.0f;
           ++covered;
         }
       const double cover = double(covered) / (ss * ss);
       const std::size_t i = 3 * (std::size_t(y) * std::size_t(s.width) + std::size_t(x));
       for (int k = 0; k < 3; ++k) {
-        const double model = covered ? sum[k] / covered : 0.0;
+        const double model = covered ? double(sum[k]) / covered : 0.0;
         img.rgb[i + k] = static_cast<std::uint8_t>(std::lround(cover * model + (1 - cover) * bg[k]));
       }
     }
@@ -158,6 +159,8 @@ void collect(void* context, void* data, int size) {
 
 Status write_png(const Image& image, const std::string& path) {
   std::vector<unsigned char> bytes;
+  // A preview is written once and looked at once: fast compression beats small files.
+  stbi_write_png_compression_level = 3;
   if (!stbi_write_png_to_func(collect, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
     return Status::error(StatusCode::io_error, "cannot encode PNG");
   return write_file_atomically(path, bytes);

@@ -120,7 +120,14 @@ Box deform_bounds(const Bend& w, const Box& child) {
 
 namespace reef {
 
-int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out) {
+BendEnds bend_ends(const Bend& w) {
+  const double t_min = w.rate * (w.range_min - w.centre), t_max = w.rate * (w.range_max - w.centre);
+  return {std::cos(t_min), std::sin(t_min), std::cos(t_max), std::sin(t_max)};
+}
+
+int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out) { return bend_preimages(w, bend_ends(w), p, out); }
+
+int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3, 4>& out) {
   if (w.rate == 0.0) {
     out[0] = p;
     return 1;
@@ -140,13 +147,11 @@ int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out) {
   }
   for (int end = 0; end < 2; ++end) {
     const double yh = end == 0 ? w.range_max : w.range_min;
-    const double t = k * (yh - w.centre);
-    const double c = std::cos(t), s = std::sin(t);
+    const double c = end == 0 ? ends.cos_max : ends.cos_min, s = end == 0 ? ends.sin_max : ends.sin_min;
     const double d = c * u - s * v;
-    const double depth = s * u + c * v;
     // Past the ends the shape moves rigidly, so any depth is valid there.
     const bool outward = end == 0 ? d > 0 : d < 0;
-    if (outward) out[n++] = {p.x, yh + d, 1.0 / k - depth};
+    if (outward) out[n++] = {p.x, yh + d, 1.0 / k - (s * u + c * v)};
   }
   if (n == 0) out[n++] = unbend(w, p);
   return n;

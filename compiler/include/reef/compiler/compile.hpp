@@ -41,8 +41,10 @@ struct ItemMesh {
 // Meshes every scene item (in parallel across items); the order follows the spec.
 std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& options);
 
-// How many of an item's features of one kind ("tentacle_tip", "arm") the mesh keeps: a
-// feature counts when a mesh vertex lies within `slack` of its surface radii of it.
+// How many of an item's features of one kind ("tentacle_tip", "arm", "bump") the mesh
+// keeps: a feature counts when a mesh vertex lies within `slack` of its surface radii of
+// it; a bump when the mesh reaches its apex. Bumps pushed in by half their radius or more
+// may rightly vanish and are not counted.
 struct Coverage {
   std::size_t present = 0;
   std::size_t total = 0;

@@ -62,6 +62,7 @@ class FlatField {
   std::vector<PreciseContact> contacts_;
   std::vector<Affine> affines_;
   std::vector<Bend> bends_;
+  std::vector<BendEnds> bend_ends_;
   std::vector<Twist> twists_;
   std::vector<Taper> tapers_;
 };

@@ -22,6 +22,13 @@ mat3 inverse_jacobian(const Bend& w, vec3 rest);  // d(unbend)/dp, given the res
 // Every rest point that the bend carries to p: more than one where a large bend brings a
 // part of the shape round onto another, whose field is then the largest of theirs.
 int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out);
+
+// The turn at each end of the range, worked out once per bend for the hot loop.
+struct BendEnds {
+  double cos_min = 1, sin_min = 0, cos_max = 1, sin_max = 0;
+};
+BendEnds bend_ends(const Bend& w);
+int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3, 4>& out);
 vec3 deform(const Bend& w, vec3 p);        // Barr's forward bend: rest space -> bent space
 Box deform_bounds(const Bend& w, const Box& child);
 
