@@ -38,7 +38,8 @@ CommandResult reefc(const std::string& args) {
 }
 
 std::string write_spec(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("reef_cli_" + name);
+  // ctest runs each test in its own process, in parallel: names carry the pid.
+  const fs::path p = fs::temp_directory_path() / ("reef_cli_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p.string();
 }
@@ -63,7 +64,7 @@ TEST(Cli, ValidateExitCodes) {
   EXPECT_EQ(reefc("validate " + write_spec("ok.yaml", kValid)).code, 0);
   const CommandResult bad = reefc("validate " + write_spec("bad.yaml", kInvalid));
   EXPECT_EQ(bad.code, 1);
-  EXPECT_NE(bad.out.find("reef_cli_bad.yaml:4:5: error: /scene/0/radus: unknown key 'radus' (did you mean 'radius'?)"),
+  EXPECT_NE(bad.out.find("reef_clibad.yaml:4:5: error: /scene/0/radus: unknown key 'radus' (did you mean 'radius'?)"),
             std::string::npos)
       << bad.out;
   EXPECT_EQ(reefc("validate /nonexistent/spec.yaml").code, 2);
@@ -105,7 +106,7 @@ TEST(Cli, TreeIsCanonicalJson) {
 }
 
 TEST(Cli, CompileWritesAGlbAndAFailureWritesNothing) {
-  const fs::path out = fs::temp_directory_path() / "reef_cli_out.glb";
+  const fs::path out = fs::temp_directory_path() / ("reef_cli_out_" + std::to_string(::getpid()) + ".glb");
   fs::remove(out);
   const CommandResult ok = reefc("compile " + write_spec("ok.yaml", kValid) + " -o " + out.string() + " --json");
   EXPECT_EQ(ok.code, 0) << ok.err;
@@ -116,7 +117,7 @@ TEST(Cli, CompileWritesAGlbAndAFailureWritesNothing) {
   // Progress stays off in CI mode: stderr holds no progress bar.
   EXPECT_EQ(ok.err.find('\r'), std::string::npos);
 
-  const fs::path failed = fs::temp_directory_path() / "reef_cli_failed.glb";
+  const fs::path failed = fs::temp_directory_path() / ("reef_cli_failed_" + std::to_string(::getpid()) + ".glb");
   fs::remove(failed);
   const CommandResult bad = reefc("compile " + write_spec("bad.yaml", kInvalid) + " -o " + failed.string());
   EXPECT_EQ(bad.code, 1);
