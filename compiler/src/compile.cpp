@@ -31,7 +31,6 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   if (!doc || out.diagnostics.has_errors()) return out;
   Diagnostics local;
   if (validate_against_schema(*doc, local)) {
-    LowerLimits lower_limits;
     out.spec = lower_spec(*doc, local);
   }
   local.set_file(name);
