@@ -59,10 +59,13 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
   base.quality = options.quality ? quality_for(*options.quality) : spec.quality;
   base.max_triangles = spec.max_triangles;
   base.time_limit_seconds = options.time_limit_seconds;
+  unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  const bool concurrent_checks = threads > 1;  // the same answer either way
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < spec.items.size(); i = next++) {
       MeshOptions mo = base;
+      mo.concurrent_checks = concurrent_checks;
       if (std::getenv("REEF_DEV_PIECES")) mo.max_components = 0;
       const std::string name = spec.items[i].name;
       if (options.progress)
@@ -71,7 +74,6 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
       out[i].result = mesh_tree(spec.tree, spec.items[i].root, mo);
     }
   };
-  unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, spec.items.size())));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);

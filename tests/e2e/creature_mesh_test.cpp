@@ -82,6 +82,11 @@ TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
     ASSERT_TRUE(meshes[0].result.status.ok()) << meshes[0].result.status.message;
     const Coverage tips = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "tentacle_tip");
     EXPECT_EQ(tips.present, tips.total) << preset_name(q);
+    // The final preset's promise: no vertex or face centre further than 0.1% of the
+    // diagonal from the surface (upper bounds, found along the gradient).
+    if (q == QualityPreset::final) {
+      EXPECT_LE(meshes[0].result.report.fidelity.max_relative(), 1e-3);
+    }
   }
 }
 

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include "reef/attr/random.hpp"
 #include "reef/eval/evaluate.hpp"
+#include "reef/mesh/sizing.hpp"
 #include "reef/mesh/mesh_tree.hpp"
 #include "support/helpers.hpp"
 
@@ -14,6 +16,12 @@ Tree single(NodeData data) {
   t.set_root(t.add(std::move(n)));
   t.finalise();
   return t;
+}
+
+NodeId leaf(Tree& t, NodeData data) {
+  Node n;
+  n.data = std::move(data);
+  return t.add(std::move(n));
 }
 
 TEST(Mesher, SphereIsAClosedManifoldOnItsTrueSurface) {
@@ -48,6 +56,27 @@ TEST(Mesher, TorusHasGenusOne) {
     const double ring = std::hypot(p.x, p.z);
     ASSERT_NEAR(std::hypot(ring - 1.0, p.y), 0.3, 1e-3);
   }
+}
+
+// The Illinois search stops at the same bound as CGAL's bisection, with fewer field values.
+TEST(Mesher, IllinoisOracleFindsTheSurfaceWithFewerValues) {
+  const Tree t = single(Circle{{0, 0, 0}, {0, 1, 0}, 1.0, {Kernel::wyvill, 0.3}});
+  std::size_t evaluations[2] = {0, 0};
+  for (int fast = 0; fast < 2; ++fast) {
+    MeshOptions o;
+    o.oracle = fast ? IntersectionOracle::illinois : IntersectionOracle::bisection;
+    o.cache_values = fast == 1;
+    const MeshResult r = mesh_tree(t, t.root(), o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_TRUE(test::is_closed_manifold(r.mesh));
+    EXPECT_EQ(r.report.final_check.euler_characteristic, 0);
+    // Half the bracket CGAL stops at: its relative bound times the half-diagonal of the
+    // bounding sphere's box.
+    const double tolerance = r.report.settings.relative_error * r.report.settings.radius * std::sqrt(3.0);
+    for (const vec3& p : r.mesh.positions) ASSERT_NEAR(std::hypot(std::hypot(p.x, p.z) - 1.0, p.y), 0.3, tolerance);
+    evaluations[fast] = r.report.field_evaluations;
+  }
+  EXPECT_LT(double(evaluations[1]), 0.6 * double(evaluations[0]));
 }
 
 TEST(Mesher, SameSeedSameMesh) {
@@ -104,7 +133,60 @@ TEST(Mesher, TriangleBudgetIsEnforced) {
 namespace reef {
 namespace {
 
-// The fidelity report's first-order distances against surfaces whose true distance is known.
+// Around what a difference cuts away the triangles shrink, and grow back with distance.
+TEST(Sizing, CreasesOfADifferenceGetFinerTriangles) {
+  Tree t;
+  const NodeId body = leaf(t, Point{{0, 0, 0}, {Kernel::wyvill, 1.0}});
+  const NodeId cut = leaf(t, Segment{{-0.3, 1.0, 0}, {0.3, 1.0, 0}, {Kernel::wyvill, 0.1}});
+  Node d;
+  d.data = Difference{};
+  d.children = {body, cut};
+  t.set_root(t.add(d));
+  t.finalise();
+  SizingSettings s;
+  s.radius_factor = 1.5;
+  s.crease_factor = 0.1;
+  s.crease_grading = 0.5;
+  const SizingField plain_field(t, t.root(), SizingSettings{1.5, 0.0, 1.0, 48, 1.0, 0.5});
+  const SizingField creased(t, t.root(), s);
+  // At the cut: a tenth of the usual 1.5 x 0.1; far from it, the body's own size.
+  EXPECT_NEAR(creased({0, 1.0, 0}), 0.1 * 1.5 * 0.1, 1e-12);
+  EXPECT_GT(plain_field({0, 1.0, 0}), 0.14);
+  EXPECT_DOUBLE_EQ(creased({0, -1.0, 0}), plain_field({0, -1.0, 0}));
+  // 0.6 above the cut's box (its skeleton grown by its radius, top at y = 1.1): the
+  // crease size plus half of that distance.
+  EXPECT_NEAR(creased({0, 1.7, 0}), 0.015 + 0.5 * 0.6, 1e-9);
+}
+
+// The bound is the distance to a surface point, so never below the true distance; on a
+// union of spheres the gradient points straight at the nearer one and the bound is tight.
+TEST(Fidelity, DistanceBoundIsAnUpperBoundAndTightOnSpheres) {
+  Tree t;
+  const NodeId a = leaf(t, Point{{0, 0, 0}, {Kernel::wyvill, 1.0}});
+  const NodeId b = leaf(t, Point{{1.5, 0, 0}, {Kernel::wyvill, 1.0}});
+  Node u;
+  u.data = Union{};
+  u.children = {a, b};
+  t.set_root(t.add(u));
+  t.finalise();
+  const auto field = [&](vec3 p) { return evaluate(t, t.root(), p); };
+  const auto value = [&](vec3 p) { return evaluate(t, t.root(), p).value; };
+  Pcg32 rng(3);
+  for (int i = 0; i < 500; ++i) {
+    const vec3 p{rng.uniform(-1.3, 2.8), rng.uniform(-1.3, 1.3), rng.uniform(-1.3, 1.3)};
+    const double da = glm::length(p) - 1.0, db = glm::length(p - vec3(1.5, 0, 0)) - 1.0;
+    // Outside both, the nearer sphere; inside, the way out of the union is through the
+    // surface of the one sphere that holds p, or further.
+    const double exact = (da > 0 && db > 0) ? std::min(da, db) : 0.0;
+    const double bound = surface_distance_bound(field, value, p, 10.0);
+    ASSERT_GE(bound, exact - 1e-12) << i;
+    if (da > 0 && db > 0) {
+      ASSERT_LE(bound, exact * 1.011 + 1e-12) << i;
+    }
+  }
+}
+
+// The fidelity report's distances against surfaces whose true distance is known.
 TEST(Fidelity, MatchesTheExactDistanceForASphereAndATorus) {
   for (int shape = 0; shape < 2; ++shape) {
     Tree t;

@@ -99,27 +99,28 @@ void FlatField::build_grid(std::uint32_t node) {
   grids_.push_back(std::move(g));
 }
 
-template <bool Gradient>
+// The slots a blend must look at: its grid cell's list, or all of them.
+template <typename F>
+void FlatField::for_slots(const FlatNode& n, vec3 p, F&& f) const {
+  if (n.grid >= 0) {
+    const Grid& g = grids_[n.grid];
+    int c[3];
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - g.box.lo[k]) * g.inverse_cell[k]), 0, g.n[k] - 1);
+    const std::size_t cell = (std::size_t(c[0]) * g.n[1] + c[1]) * g.n[2] + c[2];
+    for (std::uint32_t i = g.start[cell]; i < g.start[cell + 1]; ++i) f(g.items[i]);
+  } else {
+    for (std::uint32_t i = 0; i < n.child_count; ++i) f(i);
+  }
+}
+
 FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
   const FlatNode& n = nodes_[index];
   if (settings_.cull && !n.bounds.contains(p)) return {};
   const std::uint32_t* kids = children_.data() + n.first_child;
   auto warped = [&](vec3 q, const mat3& j) {
-    FieldSample s = eval<Gradient>(kids[0], q);
-    if constexpr (Gradient) s.gradient = glm::transpose(j) * s.gradient;
+    FieldSample s = eval(kids[0], q);
+    s.gradient = glm::transpose(j) * s.gradient;
     return s;
-  };
-  // The slots a blend must look at: its grid cell's list, or all of them.
-  auto for_slots = [&](auto&& f) {
-    if (n.grid >= 0) {
-      const Grid& g = grids_[n.grid];
-      int c[3];
-      for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - g.box.lo[k]) * g.inverse_cell[k]), 0, g.n[k] - 1);
-      const std::size_t cell = (std::size_t(c[0]) * g.n[1] + c[1]) * g.n[2] + c[2];
-      for (std::uint32_t i = g.start[cell]; i < g.start[cell + 1]; ++i) f(g.items[i]);
-    } else {
-      for (std::uint32_t i = 0; i < n.child_count; ++i) f(i);
-    }
   };
   switch (n.kind) {
     case NodeKind::k_point: return reef::sample(points_[n.param], p);
@@ -130,17 +131,17 @@ FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
     case NodeKind::k_cylinder: return reef::sample(cylinders_[n.param], p);
     case NodeKind::k_sum: {
       FieldSample out;
-      for_slots([&](std::uint32_t i) {
-        const FieldSample s = eval<Gradient>(kids[i], p);
+      for_slots(n, p, [&](std::uint32_t i) {
+        const FieldSample s = eval(kids[i], p);
         out.value += s.value;
-        if constexpr (Gradient) out.gradient += s.gradient;
+        out.gradient += s.gradient;
       });
       return out;
     }
     case NodeKind::k_union: {
       FieldSample out;
-      for_slots([&](std::uint32_t i) {
-        const FieldSample s = eval<Gradient>(kids[i], p);
+      for_slots(n, p, [&](std::uint32_t i) {
+        const FieldSample s = eval(kids[i], p);
         if (s.value > out.value) out = s;
       });
       return out;
@@ -149,16 +150,16 @@ FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
       const double e = riccis_[n.param].exponent;
       double total = 0.0;
       vec3 grad(0.0);
-      for_slots([&](std::uint32_t i) {
-        const FieldSample s = eval<Gradient>(kids[i], p);
+      for_slots(n, p, [&](std::uint32_t i) {
+        const FieldSample s = eval(kids[i], p);
         if (s.value <= 0.0) return;
         const double pw = std::pow(s.value, e - 1.0);
         total += pw * s.value;
-        if constexpr (Gradient) grad += pw * s.gradient;
+        grad += pw * s.gradient;
       });
       if (total <= 0.0) return {};
       const double f = std::pow(total, 1.0 / e);
-      return {f, Gradient ? (f / total) * grad : vec3(0.0)};
+      return {f, (f / total) * grad};
     }
     case NodeKind::k_intersection:
     case NodeKind::k_difference:
@@ -172,7 +173,7 @@ FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
         heap.resize(n.child_count);
         s = heap.data();
       }
-      for (std::uint32_t i = 0; i < n.child_count; ++i) s[i] = eval<Gradient>(kids[i], p);
+      for (std::uint32_t i = 0; i < n.child_count; ++i) s[i] = eval(kids[i], p);
       const std::span<const FieldSample> span(s, n.child_count);
       if (n.kind == NodeKind::k_intersection) return combine(Intersection{}, span).sample;
       if (n.kind == NodeKind::k_difference) return combine(Difference{}, span).sample;
@@ -187,16 +188,16 @@ FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
       const Bend& b = bends_[n.param];
       std::array<vec3, 4> rest;
       const int count = bend_preimages(b, bend_ends_[n.param], p, rest);
-      FieldSample best = eval<Gradient>(kids[0], rest[0]);
+      FieldSample best = eval(kids[0], rest[0]);
       int which = 0;
       for (int i = 1; i < count; ++i) {
-        const FieldSample s = eval<Gradient>(kids[0], rest[i]);
+        const FieldSample s = eval(kids[0], rest[i]);
         if (s.value > best.value) {
           best = s;
           which = i;
         }
       }
-      if constexpr (Gradient) best.gradient = glm::transpose(inverse_jacobian(b, rest[which])) * best.gradient;
+      best.gradient = glm::transpose(inverse_jacobian(b, rest[which])) * best.gradient;
       return best;
     }
     case NodeKind::k_twist: {
@@ -211,7 +212,91 @@ FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
   return {};
 }
 
-double FlatField::value(vec3 p) const { return eval<false>(0, p).value; }
-FieldSample FlatField::sample(vec3 p) const { return eval<true>(0, p); }
+double FlatField::eval_value(std::uint32_t index, vec3 p) const {
+  const FlatNode& n = nodes_[index];
+  const std::uint32_t* kids = children_.data() + n.first_child;
+  // Culled before the call: most children of a blend are far from any one point.
+  auto child = [&](std::uint32_t slot, vec3 q) {
+    const std::uint32_t c = kids[slot];
+    return settings_.cull && !nodes_[c].bounds.contains(q) ? 0.0 : eval_value(c, q);
+  };
+  switch (n.kind) {
+    case NodeKind::k_point: return reef::value(points_[n.param], p);
+    case NodeKind::k_segment: return reef::value(segments_[n.param], p);
+    case NodeKind::k_cone: return reef::value(cones_[n.param], p);
+    case NodeKind::k_circle: return reef::value(circles_[n.param], p);
+    case NodeKind::k_disk: return reef::value(disks_[n.param], p);
+    case NodeKind::k_cylinder: return reef::value(cylinders_[n.param], p);
+    case NodeKind::k_sum: {
+      double out = 0.0;
+      for_slots(n, p, [&](std::uint32_t i) { out += child(i, p); });
+      return out;
+    }
+    case NodeKind::k_union: {
+      double out = 0.0;
+      for_slots(n, p, [&](std::uint32_t i) { out = std::max(out, child(i, p)); });
+      return out;
+    }
+    case NodeKind::k_ricci_blend: {
+      const double e = riccis_[n.param].exponent;
+      double total = 0.0;
+      for_slots(n, p, [&](std::uint32_t i) {
+        const double v = child(i, p);
+        if (v > 0.0) total += std::pow(v, e - 1.0) * v;
+      });
+      return total <= 0.0 ? 0.0 : std::pow(total, 1.0 / e);
+    }
+    case NodeKind::k_intersection: {
+      if (n.child_count == 0) return 0.0;
+      double out = child(0, p);
+      for (std::uint32_t i = 1; i < n.child_count; ++i) out = std::min(out, child(i, p));
+      return out;
+    }
+    case NodeKind::k_difference: {
+      if (n.child_count == 0) return 0.0;
+      double out = child(0, p);
+      for (std::uint32_t i = 1; i < n.child_count; ++i) out = std::min(out, 2.0 * kIso - std::min(child(i, p), 2.0 * kIso));
+      return out;
+    }
+    case NodeKind::k_controlled_blend:
+    case NodeKind::k_precise_contact: return neighbourhood_value(n, p);
+    case NodeKind::k_affine: return child(0, vec3(affines_[n.param].inverse * glm::dvec4(p, 1.0)));
+    case NodeKind::k_bend: {
+      std::array<vec3, 4> rest;
+      const int count = bend_preimages(bends_[n.param], bend_ends_[n.param], p, rest);
+      double best = child(0, rest[0]);
+      for (int i = 1; i < count; ++i) best = std::max(best, child(0, rest[i]));
+      return best;
+    }
+    case NodeKind::k_twist: return child(0, warp(twists_[n.param], p).point);
+    case NodeKind::k_taper: return child(0, warp(tapers_[n.param], p).point);
+  }
+  return 0.0;
+}
+
+// Apart from the walk, so its buffer does not weigh on every call's frame.
+double FlatField::neighbourhood_value(const FlatNode& n, vec3 p) const {
+  const std::uint32_t* kids = children_.data() + n.first_child;
+  constexpr std::size_t kInline = 32;
+  std::array<double, kInline> buf;
+  std::vector<double> heap;
+  double* v = buf.data();
+  if (n.child_count > kInline) {
+    heap.resize(n.child_count);
+    v = heap.data();
+  }
+  for (std::uint32_t i = 0; i < n.child_count; ++i) {
+    const std::uint32_t c = kids[i];
+    v[i] = settings_.cull && !nodes_[c].bounds.contains(p) ? 0.0 : eval_value(c, p);
+  }
+  const std::span<const double> span(v, n.child_count);
+  return n.kind == NodeKind::k_controlled_blend ? combine_values(controlled_[n.param], span)
+                                                : combine_values(contacts_[n.param], span);
+}
+
+double FlatField::value(vec3 p) const {
+  return settings_.cull && !nodes_.front().bounds.contains(p) ? 0.0 : eval_value(0, p);
+}
+FieldSample FlatField::sample(vec3 p) const { return eval(0, p); }
 
 }  // namespace reef

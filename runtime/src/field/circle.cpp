@@ -17,6 +17,17 @@ FieldSample sample(const Circle& prim, vec3 p) {
   return {k.value, (2.0 * k.derivative * inv_r2 * glm::dot(rel, n)) * n};
 }
 
+double value(const Circle& prim, vec3 p) {
+  const vec3 n = glm::normalize(prim.normal);
+  const vec3 rel = p - prim.centre;
+  const vec3 v = rel - glm::dot(rel, n) * n;
+  const double len = glm::length(v);
+  const double support = prim.shape.support();
+  if (len > 1e-300) return skeletal_value(prim.shape.kernel, support, p, prim.centre + (prim.ring_radius / len) * v);
+  const double inv_r2 = 1.0 / (support * support);
+  return kernel_value(prim.shape.kernel, (prim.ring_radius * prim.ring_radius + glm::dot(rel, rel)) * inv_r2);
+}
+
 Box bounds(const Circle& prim) {
   const vec3 n = glm::normalize(prim.normal);
   // Extent of a circle along each axis: rho * sqrt(1 - n_i^2).

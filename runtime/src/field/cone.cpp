@@ -18,21 +18,23 @@ vec3 any_perpendicular(vec3 u) {
   const vec3 t = std::abs(u.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0);
   return glm::normalize(glm::cross(u, t));
 }
-}  // namespace
 
 // Regions follow the well-known round-cone distance (end sphere b, end sphere a, side).
-Distance round_cone_distance(const Cone& prim, vec3 p) {
+// Without Gradient the direction is left zero: the mesher asks for values only.
+template <bool Gradient>
+Distance cone_distance(const Cone& prim, vec3 p) {
   const vec3 ba = prim.b - prim.a;
   const double l2 = glm::dot(ba, ba);
   const double rr = prim.radius_a - prim.radius_b;
   const double a2 = l2 - rr * rr;
   const vec3 pa = p - prim.a;
+  auto direction = [](auto&& f) { return Gradient ? f() : vec3(0.0); };
   if (a2 <= 0.0) {
     // One end sphere holds the other: the hull is the larger sphere.
     const bool use_a = prim.radius_a >= prim.radius_b;
     const vec3 c = use_a ? prim.a : prim.b;
     const double r = use_a ? prim.radius_a : prim.radius_b;
-    return {glm::length(p - c) - r, unit_or(p - c, vec3(0, 1, 0))};
+    return {glm::length(p - c) - r, direction([&] { return unit_or(p - c, vec3(0, 1, 0)); })};
   }
   const double y = glm::dot(pa, ba);
   const double z = y - l2;
@@ -43,17 +45,24 @@ Distance round_cone_distance(const Cone& prim, vec3 p) {
   const double k = (rr > 0 ? 1.0 : rr < 0 ? -1.0 : 0.0) * rr * rr * x2;
   const double sz = z > 0 ? 1.0 : z < 0 ? -1.0 : 0.0;
   const double sy = y > 0 ? 1.0 : y < 0 ? -1.0 : 0.0;
-  const vec3 axis = ba / std::sqrt(l2);
-  if (sz * a2 * z2 > k) return {glm::length(p - prim.b) - prim.radius_b, unit_or(p - prim.b, axis)};
-  if (sy * a2 * y2 < k) return {glm::length(p - prim.a) - prim.radius_a, unit_or(p - prim.a, -axis)};
+  if (sz * a2 * z2 > k)
+    return {glm::length(p - prim.b) - prim.radius_b, direction([&] { return unit_or(p - prim.b, ba / std::sqrt(l2)); })};
+  if (sy * a2 * y2 < k)
+    return {glm::length(p - prim.a) - prim.radius_a, direction([&] { return unit_or(p - prim.a, -ba / std::sqrt(l2)); })};
   const double len = std::sqrt(l2);
   const double cos_a = std::sqrt(a2) / len;
   const double sin_a = rr / len;
-  const vec3 radial_unit = unit_or(radial, any_perpendicular(axis));
   const double rho = std::sqrt(x2) / l2;
   const double t = y / len;
-  return {rho * cos_a + t * sin_a - prim.radius_a, cos_a * radial_unit + sin_a * axis};
+  return {rho * cos_a + t * sin_a - prim.radius_a, direction([&] {
+            const vec3 axis = ba / len;
+            return cos_a * unit_or(radial, any_perpendicular(axis)) + sin_a * axis;
+          })};
 }
+
+}  // namespace
+
+Distance round_cone_distance(const Cone& prim, vec3 p) { return cone_distance<true>(prim, p); }
 
 FieldSample sample(const Cone& prim, vec3 p) {
   const double support = prim.effective_support();
@@ -63,6 +72,14 @@ FieldSample sample(const Cone& prim, vec3 p) {
   const double inv_r2 = 1.0 / (support * support);
   const KernelValue k = kernel_at(prim.kernel, offset * offset * inv_r2);
   return {k.value, (2.0 * k.derivative * offset * inv_r2) * dist.gradient};
+}
+
+double value(const Cone& prim, vec3 p) {
+  const double support = prim.effective_support();
+  const double offset = cone_distance<false>(prim, p).value + kernel_iso_fraction(prim.kernel) * support;
+  if (offset <= 0.0) return 1.0;
+  const double inv_r2 = 1.0 / (support * support);
+  return kernel_value(prim.kernel, offset * offset * inv_r2);
 }
 
 Box bounds(const Cone& prim) {

@@ -2,7 +2,8 @@
 
 namespace reef {
 
-FieldSample sample(const Cylinder& prim, vec3 p) {
+namespace {
+vec3 closest(const Cylinder& prim, vec3 p) {
   const vec3 a = glm::normalize(prim.axis);
   const vec3 rel = p - prim.base;
   const double y = glm::dot(rel, a);
@@ -11,7 +12,16 @@ FieldSample sample(const Cylinder& prim, vec3 p) {
   vec3 q = prim.base + std::clamp(y, 0.0, prim.height) * a;
   if (len > prim.skeleton_radius) q += (prim.skeleton_radius / len) * v;
   else q += v;
-  return skeletal_sample(prim.shape.kernel, prim.shape.support(), p, q);
+  return q;
+}
+}  // namespace
+
+FieldSample sample(const Cylinder& prim, vec3 p) {
+  return skeletal_sample(prim.shape.kernel, prim.shape.support(), p, closest(prim, p));
+}
+
+double value(const Cylinder& prim, vec3 p) {
+  return skeletal_value(prim.shape.kernel, prim.shape.support(), p, closest(prim, p));
 }
 
 Box bounds(const Cylinder& prim) {

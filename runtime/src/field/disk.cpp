@@ -2,14 +2,21 @@
 
 namespace reef {
 
-FieldSample sample(const Disk& prim, vec3 p) {
+namespace {
+vec3 closest(const Disk& prim, vec3 p) {
   const vec3 n = glm::normalize(prim.normal);
   const vec3 rel = p - prim.centre;
   const vec3 v = rel - glm::dot(rel, n) * n;
   const double len = glm::length(v);
-  const vec3 q = len <= prim.disk_radius ? prim.centre + v : prim.centre + (prim.disk_radius / len) * v;
-  return skeletal_sample(prim.shape.kernel, prim.shape.support(), p, q);
+  return len <= prim.disk_radius ? prim.centre + v : prim.centre + (prim.disk_radius / len) * v;
 }
+}  // namespace
+
+FieldSample sample(const Disk& prim, vec3 p) {
+  return skeletal_sample(prim.shape.kernel, prim.shape.support(), p, closest(prim, p));
+}
+
+double value(const Disk& prim, vec3 p) { return skeletal_value(prim.shape.kernel, prim.shape.support(), p, closest(prim, p)); }
 
 Box bounds(const Disk& prim) {
   const vec3 n = glm::normalize(prim.normal);

@@ -21,11 +21,30 @@ KernelValue kernel_at(Kernel k, double s) {
   return {0.0, 0.0};
 }
 
+double kernel_value(Kernel k, double s) {
+  if (s >= 1.0) return 0.0;
+  if (s < 0.0) s = 0.0;
+  switch (k) {
+    case Kernel::wyvill: {
+      const double u = 1.0 - s;
+      return u * u * u;
+    }
+    case Kernel::soft_objects: {
+      const double s2 = s * s;
+      return 1.0 - 4.0 / 9.0 * s2 * s + 17.0 / 9.0 * s2 - 22.0 / 9.0 * s;
+    }
+  }
+  return 0.0;
+}
+
 double kernel_iso_fraction(Kernel k) {
   switch (k) {
     case Kernel::wyvill:
-      // (1 - s)^3 = 1/2  =>  s = 1 - 2^(-1/3)
-      return std::sqrt(1.0 - std::cbrt(0.5));
+    {
+      // (1 - s)^3 = 1/2  =>  s = 1 - 2^(-1/3). Every field value needs it: computed once.
+      static const double fraction = std::sqrt(1.0 - std::cbrt(0.5));
+      return fraction;
+    }
     case Kernel::soft_objects:
       return 0.5;
   }

@@ -1,5 +1,9 @@
 // The only translation unit that includes CGAL: Mesh_3 and the Polygon_mesh_processing
 // checks. Compiling it takes about a minute and 3 GB, so it stays small and stable.
+
+// Mesh_3 would test every dual segment for a crossing and then search it again: with this
+// the one search answers both.
+#define CGAL_MESH_3_NO_LONGER_CALLS_DO_INTERSECT_3
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -14,6 +18,7 @@
 #include <CGAL/make_mesh_3.h>
 
 #include <chrono>
+#include <future>
 #include <unordered_map>
 
 #include "reef/mesh/mesher.hpp"
@@ -41,18 +46,34 @@ struct SizeField {
   K::FT operator()(const Point3& p, int, const Index&) const { return (*sizing)(vec3{p.x(), p.y(), p.z()}); }
 };
 
+// The function as CGAL calls it.
+class Field {
+ public:
+  explicit Field(const ImplicitFunction& f) : f_(f) {}
+  double operator()(const Point3& p) const { return f_(vec3{p.x(), p.y(), p.z()}); }
+
+ private:
+  const ImplicitFunction& f_;
+};
+
 // Mesh_3 finds the surface from random rays out of the bounding sphere's centre and can
-// miss a piece those rays never cross: the seeds add a crossing on every piece.
+// miss a piece those rays never cross: the seeds add a crossing on every piece. It also
+// searches each dual segment for the surface; bisection to the error bound costs about
+// ten field values, the Illinois search below about half as many.
 class SeededDomain : public Domain {
  public:
-  SeededDomain(const Domain& base, const std::vector<std::pair<vec3, vec3>>& seeds) : Domain(base), seeds_(seeds) {}
+  SeededDomain(const Domain& base, const Field& field, const MesherSettings& settings)
+      : Domain(base), field_(field), settings_(settings) {
+    const auto& box = bounding_box();
+    tolerance_ = std::sqrt(CGAL::to_double(CGAL::squared_distance(box.min(), box.max()))) * settings.relative_error / 2.0;
+  }
 
   struct Construct_initial_points {
     const SeededDomain& domain;
     template <typename OutputIterator>
     OutputIterator operator()(OutputIterator pts, const int n = 20) const {
       const auto intersect = domain.construct_intersection_object();
-      for (const auto& [a, b] : domain.seeds_) {
+      for (const auto& [a, b] : domain.settings_.seeds) {
         const auto x = intersect(K::Segment_3(Point3(a.x, a.y, a.z), Point3(b.x, b.y, b.z)));
         if (std::get<2>(x) != 0) *pts++ = std::make_pair(std::get<0>(x), std::get<1>(x));
       }
@@ -61,8 +82,72 @@ class SeededDomain : public Domain {
   };
   Construct_initial_points construct_initial_points_object() const { return {*this}; }
 
+  struct Construct_intersection {
+    const SeededDomain& domain;
+    Intersection operator()(const K::Segment_3& s) const { return domain.search(s.source(), s.target()); }
+    Intersection operator()(const K::Ray_3& r) const { return clipped(r); }
+    Intersection operator()(const K::Line_3& l) const { return clipped(l); }
+
+   private:
+    template <typename Query>
+    Intersection clipped(const Query& q) const {
+      const auto c = CGAL::intersection(q, domain.bounding_box());
+      if (c)
+        if (const K::Segment_3* s = boost::get<K::Segment_3>(&*c)) return domain.search(s->source(), s->target());
+      return Intersection();
+    }
+  };
+  Construct_intersection construct_intersection_object() const { return {*this}; }
+
  private:
-  const std::vector<std::pair<vec3, vec3>>& seeds_;
+  Intersection search(const Point3& a, const Point3& b) const {
+    if (settings_.oracle == IntersectionOracle::bisection)
+      return Domain::construct_intersection_object()(K::Segment_3(a, b));
+    double f0 = field_(a), f1 = field_(b);
+    const int label_a = f0 < 0 ? 1 : 0, label_b = f1 < 0 ? 1 : 0;
+    if (label_a == label_b) return Intersection();
+    const K::Vector_3 d = b - a;
+    const double length = std::sqrt(CGAL::to_double(d.squared_length()));
+    const double tol = tolerance_ / length;  // the bracket width, in segment units, to stop at
+    auto at = [&](double t) { return a + t * d; };
+    double t0 = 0.0, t1 = 1.0;
+    int kept = -1;            // which end the last step kept, for the Illinois halving
+    double width_before = 2;  // the bracket two steps ago: bisect when it shrank too little
+    double width_last = 1;
+    for (int step = 0; step < 200 && t1 - t0 >= tol; ++step) {
+      const double w = t1 - t0;
+      double t = w > 0.5 * width_before ? 0.5 * (t0 + t1) : t0 - f0 * w / (f1 - f0);
+      t = std::clamp(t, t0 + 0.25 * tol, t1 - 0.25 * tol);
+      const double slope = (f1 - f0) / w;
+      double ft = field_(at(t));
+      const bool left = (ft < 0) == (f0 < 0);  // the root lies between t and t1
+      if (left) {
+        t0 = t;
+        f0 = ft;
+        if (kept == 0) f1 *= 0.5;
+        kept = 0;
+      } else {
+        t1 = t;
+        f1 = ft;
+        if (kept == 1) f0 *= 0.5;
+        kept = 1;
+      }
+      width_before = width_last;
+      width_last = w;
+      // Close to the root, one probe a little past it closes the bracket at once.
+      if (t1 - t0 >= tol && std::abs(ft) < 0.25 * tol * std::abs(slope)) {
+        const double probe = left ? std::min(t + 0.5 * tol, t1) : std::max(t - 0.5 * tol, t0);
+        const double fp = field_(at(probe));
+        if ((fp < 0) == (f0 < 0)) t0 = probe, f0 = fp;
+        else t1 = probe, f1 = fp;
+      }
+    }
+    return Intersection(at(0.5 * (t0 + t1)), index_from_surface_patch_index(make_surface_index(label_a, label_b)), 2);
+  }
+
+  const Field& field_;
+  const MesherSettings& settings_;
+  double tolerance_ = 0.0;  // CGAL's own bound: half the bracket the bisection stops at
 };
 
 C3t3 run_mesh_3(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s) {
@@ -80,14 +165,13 @@ C3t3 run_mesh_3(const SeededDomain& domain, const SizingFunction& sizing, const 
 
 MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const SizingFunction& sizing,
                                    const MesherSettings& s) {
-  const std::function<FT(const Point3&)> fn = [&function](const Point3& p) {
-    return function(vec3{p.x(), p.y(), p.z()});
-  };
+  const Field field(function);
+  const std::function<FT(const Point3&)> fn = [&field](const Point3& p) { return field(p); };
   CGAL::Random rng(s.seed);
   const SeededDomain domain(Domain::create_implicit_mesh_domain(
                                  fn, K::Sphere_3(Point3(s.centre.x, s.centre.y, s.centre.z), s.radius * s.radius),
                                  params::relative_error_bound = s.relative_error, params::p_rng = &rng),
-                             s.seeds);
+                             field, s);
   const auto start = std::chrono::steady_clock::now();
   const C3t3 c3t3 = run_mesh_3(domain, sizing, s);
   const auto meshed = std::chrono::steady_clock::now();
@@ -95,7 +179,8 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
   MesherOutput out;
   out.mesh_seconds = std::chrono::duration<double>(meshed - start).count();
   // Raw facets, indexed in the complex's own order, before orient_polygon_soup can split
-  // a non-manifold vertex and hide it.
+  // a non-manifold vertex and hide it. Their check runs beside the conversion below.
+  std::future<TopologyCheck> raw_check;
   {
     std::unordered_map<Tr::Vertex_handle, std::uint32_t> index;
     std::vector<std::array<std::uint32_t, 3>> faces;
@@ -110,7 +195,8 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
       faces.push_back(tri);
     }
     out.raw_vertices = index.size();
-    out.raw = check_topology(index.size(), faces, false);
+    auto check = [n = index.size(), faces = std::move(faces)] { return check_topology(n, faces, false); };
+    raw_check = std::async(s.concurrent ? std::launch::async : std::launch::deferred, std::move(check));
   }
 
   SurfaceMesh sm;
@@ -120,7 +206,6 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
     if (!PMP::is_outward_oriented(sm)) PMP::reverse_face_orientations(sm);
     out.outward = PMP::is_outward_oriented(sm);
   }
-  out.self_intersecting = !sm.is_empty() && PMP::does_self_intersect(sm);
   auto fcc = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:cc", 0).first;
   out.components = sm.is_empty() ? 0 : PMP::connected_components(sm, fcc);
 
@@ -141,8 +226,21 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
     }
     if (k == 3) out.mesh.triangles.push_back(tri);
   }
+  out.raw = raw_check.get();
   out.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - meshed).count();
   return out;
+}
+
+bool self_intersects(std::span<const vec3> positions, std::span<const std::array<std::uint32_t, 3>> triangles) {
+  SurfaceMesh sm;
+  using Size = SurfaceMesh::size_type;
+  sm.reserve(static_cast<Size>(positions.size()), static_cast<Size>(3 * triangles.size() / 2), static_cast<Size>(triangles.size()));
+  for (const vec3& p : positions) sm.add_vertex(Point3(p.x, p.y, p.z));
+  for (const auto& t : triangles)
+    if (sm.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]), SurfaceMesh::Vertex_index(t[2])) ==
+        SurfaceMesh::null_face())
+      return true;  // not even a manifold: the other checks say why
+  return !sm.is_empty() && PMP::does_self_intersect(sm);
 }
 
 }  // namespace reef

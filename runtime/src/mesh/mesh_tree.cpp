@@ -1,20 +1,26 @@
 #include "reef/mesh/mesh_tree.hpp"
 
 #include <chrono>
+#include <future>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
+#include <cstdio>
 
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
 #include "reef/mesh/sizing.hpp"
+#include "reef/mesh/value_cache.hpp"
 
 namespace reef {
 
 MeshQuality quality_for(QualityPreset preset) {
   switch (preset) {
-    case QualityPreset::draft: return {0.004, 0.08, 25.0, 1.5, true};
-    case QualityPreset::preview: return {0.002, 0.05, 30.0, 1.5, true};
-    case QualityPreset::final: return {0.001, 0.03, 30.0, 1.5, true};
+    // Final keeps the largest distance from the 72 anemone's mesh to its surface within
+    // 0.1% of its size; coarser sizes than preview's lose thin tips and bumps.
+    case QualityPreset::draft: return {0.004, 0.08, 25.0, 1.5, 1.0, true};
+    case QualityPreset::preview: return {0.002, 0.05, 30.0, 1.5, 1.0, true};
+    case QualityPreset::final: return {0.00045, 0.03, 30.0, 1.5, 0.08, true};
   }
   return {};
 }
@@ -65,29 +71,99 @@ void shade(const Tree& tree, NodeId node, const FlatField& field, Mesh& mesh) {
 
 }  // namespace
 
-Fidelity measure_fidelity(const Mesh& mesh, const std::function<FieldSample(vec3)>& field) {
-  Fidelity f;
-  auto error_at = [&](vec3 p) {
-    const FieldSample s = field(p);
-    const double g = glm::length(s.gradient);
-    return g > 1e-12 ? std::abs(s.value - kIso) / g : 0.0;
+double surface_distance_bound(const std::function<FieldSample(vec3)>& field, const std::function<double(vec3)>& value,
+                              vec3 p, double cap) {
+  const FieldSample s = field(p);
+  const double f0 = s.value - kIso;
+  if (f0 == 0.0) return 0.0;
+  const auto same_side = [&](vec3 q) { return (value(q) - kIso > 0) == (f0 > 0); };
+  // The first crossing along dir from p, searched from `guess` on: (lo, hi] brackets it.
+  auto crossing_along = [&](vec3 dir, double guess) -> std::optional<double> {
+    guess = std::min(guess, cap);
+    double lo = 0.0, hi = guess;
+    // Where the first-order guess is good, a step either side of it brackets the crossing;
+    // otherwise march out from near p, so that a guess past the whole surface finds it too.
+    if (same_side(p + 0.9 * guess * dir) && !same_side(p + std::min(cap, 1.1 * guess) * dir)) {
+      lo = 0.9 * guess;
+      hi = std::min(cap, 1.1 * guess);
+    } else {
+      hi = guess / 64.0;
+      while (same_side(p + hi * dir)) {
+        if (hi >= cap) return std::nullopt;
+        lo = hi;
+        hi = std::min(cap, hi * 1.5);
+      }
+    }
+    // Narrow it until the bound is tight to 1% of itself.
+    while (hi - lo > 0.01 * hi) {
+      const double mid = 0.5 * (lo + hi);
+      if (same_side(p + mid * dir)) lo = mid;
+      else hi = mid;
+    }
+    return hi;
   };
+  const double g = glm::length(s.gradient);
+  // Towards the surface: F falls outwards, so down the gradient from inside, up it from outside.
+  if (g > 1e-12) {
+    const vec3 dir = (f0 > 0 ? -s.gradient : s.gradient) / g;
+    if (auto t = crossing_along(dir, std::max(std::abs(f0) / g, 1e-9 * cap))) return *t;
+  }
+  // A flat spot or a crease that turns the gradient away: the nearest crossing on the axes.
+  double best = cap;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {-1.0, 1.0}) {
+      vec3 dir(0.0);
+      dir[axis] = sign;
+      if (auto t = crossing_along(dir, 1e-3 * cap)) best = std::min(best, *t);
+    }
+  return best;
+}
+
+namespace {
+
+struct ErrorSums {
+  double max = 0.0, total = 0.0;
+};
+
+// Centroids [begin, end) of the mesh's faces.
+ErrorSums centroid_errors(const Mesh& mesh, std::size_t begin, std::size_t end, const std::function<double(vec3)>& error_at) {
+  ErrorSums e;
+  for (std::size_t i = begin; i < end; ++i) {
+    const auto& t = mesh.triangles[i];
+    const double d = error_at((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0);
+    e.max = std::max(e.max, d);
+    e.total += d;
+  }
+  return e;
+}
+
+}  // namespace
+
+Fidelity measure_fidelity(const Mesh& mesh, const TopologyCheck& topology, const std::function<FieldSample(vec3)>& field,
+                          const std::function<double(vec3)>& value, bool concurrent) {
+  Fidelity f;
+  const double cap = 0.05 * mesh.bounds().diagonal();
+  const std::function<double(vec3)> error_at = [&](vec3 p) { return surface_distance_bound(field, value, p, cap); };
+  // The centroids in two halves, on a second thread when allowed: the sums are added in
+  // the same order either way, so the report is the same at any thread count.
+  const std::size_t half = mesh.triangles.size() / 2;
+  std::future<ErrorSums> second;
+  if (concurrent)
+    second = std::async(std::launch::async, [&] { return centroid_errors(mesh, half, mesh.triangles.size(), error_at); });
   for (const vec3& p : mesh.positions) {
     const double e = error_at(p);
     f.max_vertex_error = std::max(f.max_vertex_error, e);
     f.mean_vertex_error += e;
   }
-  for (const auto& t : mesh.triangles) {
-    const double e = error_at((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0);
-    f.max_centroid_error = std::max(f.max_centroid_error, e);
-    f.mean_centroid_error += e;
-  }
+  const ErrorSums a = centroid_errors(mesh, 0, half, error_at);
+  const ErrorSums b = second.valid() ? second.get() : centroid_errors(mesh, half, mesh.triangles.size(), error_at);
+  f.max_centroid_error = std::max(a.max, b.max);
+  f.mean_centroid_error = a.total + b.total;
   if (!mesh.positions.empty()) f.mean_vertex_error /= double(mesh.positions.size());
   if (!mesh.triangles.empty()) f.mean_centroid_error /= double(mesh.triangles.size());
   f.diagonal = mesh.bounds().diagonal();
-  const TopologyCheck c = check_topology(mesh.positions.size(), mesh.triangles, true);
-  f.components = c.components;
-  f.genus = (2 * static_cast<long>(c.components) - c.euler_characteristic) / 2;
+  f.components = topology.components;
+  f.genus = (2 * static_cast<long>(topology.components) - topology.euler_characteristic) / 2;
   return f;
 }
 
@@ -106,6 +182,8 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   s.facet_distance = options.quality.surface_error * diag;
   s.facet_size = options.quality.facet_size * diag;
   s.seed = options.seed;
+  s.oracle = options.oracle;
+  s.concurrent = options.concurrent_checks;
   s.centre = box.centre();
   s.radius = 0.5 * diag * 1.05;
 
@@ -161,7 +239,9 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
 
   std::size_t evaluations = 0;
   const auto deadline = start + std::chrono::duration<double>(options.time_limit_seconds);
-  const ImplicitFunction fn = [&](vec3 p) {
+  // 2^14 slots (640 kB) answered as many repeats as 2^16 and stayed in the L2 cache.
+  ValueCache cache(options.cache_values ? 14 : 0);
+  const auto compute = [&](vec3 p) {
     ++evaluations;
     if ((evaluations & 0xffff) == 0) {
       if (options.progress) options.progress(evaluations, expected_evaluations);
@@ -170,6 +250,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     }
     return kIso - field.value(p);
   };
+  const ImplicitFunction fn = [&](vec3 p) { return cache.get(p, compute); };
   MesherOutput out;
   try {
     SizingFunction size_fn;
@@ -179,6 +260,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
       ss.radius_factor = options.quality.radius_factor;
       ss.max_size = s.facet_size;
       ss.min_size = 0.02 * s.facet_size;
+      ss.crease_factor = options.quality.crease_factor;
       sizing.emplace(tree, node, ss);
       size_fn = [&sizing](vec3 p) { return (*sizing)(p); };
     }
@@ -193,6 +275,15 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   result.report.check_seconds = out.check_seconds;
   result.report.raw = out.raw;
   result.mesh = std::move(out.mesh);
+  // The self-intersection test is the slowest check: it runs beside the other checks and
+  // the shading (which only writes normals and colours), with the same answer either way.
+  const auto timed_check = [&result] {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool crossed = self_intersects(result.mesh.positions, result.mesh.triangles);
+    return std::pair{crossed, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  };
+  std::future<std::pair<bool, double>> check;
+  if (options.concurrent_checks) check = std::async(std::launch::async, timed_check);
   result.report.final_check = check_topology(result.mesh.positions.size(), result.mesh.triangles, true);
   const TopologyCheck& fin = result.report.final_check;
 
@@ -209,7 +300,6 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   if (!out.closed || !fin.manifold()) return fail(StatusCode::mesh_not_manifold, "the mesh is not closed: " + fin.describe());
   if (!out.outward || !fin.oriented() || signed_volume(result.mesh) <= 0)
     return fail(StatusCode::mesh_not_oriented, "the mesh is not consistently outward-oriented: " + fin.describe());
-  if (out.self_intersecting) return fail(StatusCode::mesh_self_intersecting, "the mesh intersects itself");
   if (options.max_components > 0 && fin.components > options.max_components)
     return fail(StatusCode::mesh_components, "the mesh has " + std::to_string(fin.components) +
                                                  " separate pieces where " + std::to_string(options.max_components) +
@@ -218,7 +308,12 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     return fail(StatusCode::triangle_budget, "the mesh has " + std::to_string(result.mesh.triangles.size()) +
                                                  " triangles, over the budget of " + std::to_string(options.max_triangles));
   shade(tree, node, field, result.mesh);
-  result.report.fidelity = measure_fidelity(result.mesh, [&field](vec3 p) { return field.sample(p); });
+  result.report.fidelity = measure_fidelity(
+      result.mesh, fin, [&field](vec3 p) { return field.sample(p); }, [&field](vec3 p) { return field.value(p); },
+      options.concurrent_checks);
+  const auto [crossed, check_seconds] = check.valid() ? check.get() : timed_check();
+  result.report.check_seconds += check_seconds;
+  if (crossed) return fail(StatusCode::mesh_self_intersecting, "the mesh intersects itself");
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -10,6 +10,7 @@ namespace {
 struct Piece {
   Box box;        // world space
   double radius;  // local surface radius there, in world units
+  bool cut;       // taken away by a difference: its rim is a crease
 };
 
 using Chain = std::vector<const NodeData*>;  // warps from the root down
@@ -39,17 +40,17 @@ double shrink(const Chain& chain) {
   return s;
 }
 
-void collect(const Tree& tree, NodeId id, Chain& chain, std::vector<Piece>& out) {
+void collect(const Tree& tree, NodeId id, Chain& chain, bool cut, std::vector<Piece>& out) {
   const Node& n = tree.node(id);
   const double scale = shrink(chain);
   auto skeletal = [&](const Box& skeleton_box, const SkeletalShape& shape) {
-    out.push_back({to_world(skeleton_box.grown(shape.radius), chain), shape.radius * scale});
+    out.push_back({to_world(skeleton_box.grown(shape.radius), chain), shape.radius * scale, cut});
   };
   if (const auto* p = std::get_if<Point>(&n.data)) {
     // A point is a bump's whole cap, not a tube: it needs about twice the resolution.
     SkeletalShape finer = p->shape;
     finer.radius *= 0.55;
-    out.push_back({to_world(Box::around(p->centre, p->shape.radius), chain), finer.radius * scale});
+    out.push_back({to_world(Box::around(p->centre, p->shape.radius), chain), finer.radius * scale, cut});
   }
   else if (const auto* s = std::get_if<Segment>(&n.data)) {
     Box b;
@@ -68,12 +69,14 @@ void collect(const Tree& tree, NodeId id, Chain& chain, std::vector<Piece>& out)
       const double ra = k->radius_a + t0 * (k->radius_b - k->radius_a), rb = k->radius_a + t1 * (k->radius_b - k->radius_a);
       Box box = Box::around(a, ra);
       box.expand(Box::around(b, rb));
-      out.push_back({to_world(box, chain), std::min(ra, rb) * scale});
+      out.push_back({to_world(box, chain), std::min(ra, rb) * scale, cut});
     }
   }
   const bool warp = is_warp(kind_of(n.data));
   if (warp) chain.push_back(&n.data);
-  for (NodeId c : n.children) collect(tree, c, chain, out);
+  const bool cuts = kind_of(n.data) == NodeKind::k_difference;
+  for (std::size_t i = 0; i < n.children.size(); ++i)
+    collect(tree, n.children[i], chain, cut || (cuts && i > 0), out);
   if (warp) chain.pop_back();
 }
 
@@ -82,7 +85,9 @@ void collect(const Tree& tree, NodeId id, Chain& chain, std::vector<Piece>& out)
 SizingField::SizingField(const Tree& tree, NodeId root, const SizingSettings& settings) : settings_(settings) {
   std::vector<Piece> pieces;
   Chain chain;
-  collect(tree, root, chain, pieces);
+  collect(tree, root, chain, false, pieces);
+  for (const Piece& p : pieces)
+    if (p.cut) creases_.push_back({p.box, settings_.crease_factor * settings_.radius_factor * p.radius});
   features_ = pieces.size();
   for (const Piece& p : pieces) {
     const vec3 ext = p.box.size();
@@ -133,7 +138,12 @@ double SizingField::operator()(vec3 p) const {
     for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - box_.lo[k]) * inverse_cell_[k]), 0, n_[k] - 1);
     r = cells_[(std::size_t(c[0]) * n_[1] + c[1]) * n_[2] + c[2]];
   }
-  return std::clamp(settings_.radius_factor * r, settings_.min_size, settings_.max_size);
+  double size = settings_.radius_factor * r;
+  for (const Crease& c : creases_) {
+    const vec3 outside = glm::max(glm::max(c.box.lo - p, p - c.box.hi), vec3(0.0));
+    size = std::min(size, c.size + settings_.crease_grading * glm::length(outside));
+  }
+  return std::clamp(size, settings_.min_size, settings_.max_size);
 }
 
 }  // namespace reef

@@ -34,4 +34,18 @@ ControlledResult combine(const ControlledBlend& op, std::span<const FieldSample>
   return best;
 }
 
+double combine_values(const ControlledBlend& op, std::span<const double> children) {
+  double best = 0.0;
+  bool first = true;
+  for (std::size_t g = 0; g < children.size(); ++g) {
+    if (children[g] <= 0.0 && !first) continue;
+    double s = children[g];
+    if (g < op.neighbours.size())
+      for (std::uint32_t h : op.neighbours[g]) s += children[h];
+    if (first || s > best) best = s;
+    first = false;
+  }
+  return best;
+}
+
 }  // namespace reef

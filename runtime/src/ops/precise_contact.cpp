@@ -28,4 +28,16 @@ ContactResult combine(const PreciseContact& op, std::span<const FieldSample> chi
   return best;
 }
 
+double combine_values(const PreciseContact& op, std::span<const double> children) {
+  double best = 0.0;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    double s = children[i];
+    if (s > 0.0)
+      for (std::size_t j = 0; j < children.size(); ++j)
+        if (j != i) s += contact_term(op, children[j]).value;
+    if (i == 0 || s > best) best = s;
+  }
+  return best;
+}
+
 }  // namespace reef

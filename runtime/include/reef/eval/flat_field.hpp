@@ -44,8 +44,12 @@ class FlatField {
 
   std::uint32_t flatten(const Tree& tree, NodeId id);
   void build_grid(std::uint32_t node);
-  template <bool Gradient>
   FieldSample eval(std::uint32_t node, vec3 p) const;
+  // The same walk without gradients: no vectors carried, no directions normalised.
+  double eval_value(std::uint32_t node, vec3 p) const;  // p inside the node's bounds
+  [[gnu::noinline]] double neighbourhood_value(const FlatNode& n, vec3 p) const;
+  template <typename F>
+  void for_slots(const FlatNode& n, vec3 p, F&& f) const;
 
   FlatFieldSettings settings_;
   std::vector<FlatNode> nodes_;

@@ -13,6 +13,7 @@ struct Circle {
 };
 
 FieldSample sample(const Circle& prim, vec3 p);
+double value(const Circle& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Circle& prim);
 
 }  // namespace reef

@@ -25,6 +25,7 @@ struct Distance {
 Distance round_cone_distance(const Cone& prim, vec3 p);
 
 FieldSample sample(const Cone& prim, vec3 p);
+double value(const Cone& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Cone& prim);
 
 }  // namespace reef

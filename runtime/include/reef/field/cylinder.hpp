@@ -14,6 +14,7 @@ struct Cylinder {
 };
 
 FieldSample sample(const Cylinder& prim, vec3 p);
+double value(const Cylinder& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Cylinder& prim);
 
 }  // namespace reef

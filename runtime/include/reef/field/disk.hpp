@@ -12,6 +12,7 @@ struct Disk {
 };
 
 FieldSample sample(const Disk& prim, vec3 p);
+double value(const Disk& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Disk& prim);
 
 }  // namespace reef

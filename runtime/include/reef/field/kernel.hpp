@@ -17,6 +17,8 @@ struct KernelValue {
 };
 
 KernelValue kernel_at(Kernel k, double s);
+// K(s) alone, the same arithmetic as kernel_at's value.
+double kernel_value(Kernel k, double s);
 
 // Distance d / R at which the kernel equals the iso value 0.5.
 double kernel_iso_fraction(Kernel k);

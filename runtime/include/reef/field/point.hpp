@@ -10,6 +10,7 @@ struct Point {
 };
 
 FieldSample sample(const Point& prim, vec3 p);
+double value(const Point& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Point& prim);
 
 }  // namespace reef

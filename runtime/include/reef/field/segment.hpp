@@ -11,6 +11,7 @@ struct Segment {
 };
 
 FieldSample sample(const Segment& prim, vec3 p);
+double value(const Segment& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Segment& prim);
 
 }  // namespace reef

@@ -14,5 +14,7 @@ struct SkeletalShape {
 
 // Field and gradient from the closest skeleton point q of p.
 FieldSample skeletal_sample(Kernel kernel, double support, vec3 p, vec3 q);
+// The same field without its gradient.
+double skeletal_value(Kernel kernel, double support, vec3 p, vec3 q);
 
 }  // namespace reef

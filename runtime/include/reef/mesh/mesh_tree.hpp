@@ -12,10 +12,11 @@ namespace reef {
 
 // How finely to mesh, as bounds relative to the model's size rather than raw CGAL numbers.
 struct MeshQuality {
-  double surface_error = 0.002;  // largest facet distance to the surface, fraction of the bounds diagonal
+  double surface_error = 0.002;  // CGAL's facet distance bound, fraction of the bounds diagonal (faces stray up to twice it)
   double facet_size = 0.05;      // largest triangle circumradius, fraction of the bounds diagonal
   double facet_angle = 30.0;     // smallest triangle angle, degrees
   double radius_factor = 1.5;    // triangles at most this many local surface radii across (the sizing field)
+  double crease_factor = 1.0;    // sizes around what a difference cuts away, as a fraction (1: no change)
   bool sizing = true;            // follow the skeleton radii; off: one global facet size
 };
 
@@ -30,12 +31,23 @@ struct MeshOptions {
   std::size_t max_triangles = 5'000'000;  // a larger mesh is an error, not an out-of-memory
   std::size_t max_components = 1;         // a creature is one piece
   double time_limit_seconds = 0.0;        // 0: no limit
+  IntersectionOracle oracle = IntersectionOracle::illinois;  // bisection only to measure against
+  bool cache_values = true;               // answer the mesher's repeated points from a cache
+  bool concurrent_checks = true;          // test self-intersection on a second thread while shading
   // Called now and then while meshing, with the field evaluations so far and an estimate
   // of how many the whole mesh takes (from the surface the seeding grid found).
   std::function<void(std::size_t evaluations, std::size_t expected)> progress;
 };
 
-// How far the mesh lies from the true surface, by the first-order distance |F - T| / |grad F|.
+// An upper bound on the distance from p to the surface F = T: the distance to a surface
+// point found along the gradient (or, where that finds none, along an axis), capped at
+// `cap`. The first-order |F - T| / |grad F| is no bound at all at the creases of CSG.
+// `value` is F alone, for the steps that need no gradient.
+double surface_distance_bound(const std::function<FieldSample(vec3)>& field, const std::function<double(vec3)>& value,
+                              vec3 p, double cap);
+
+// How far the mesh lies from the true surface: upper bounds on the distance from its
+// vertices and face centroids to the surface (surface_distance_bound).
 struct Fidelity {
   double max_vertex_error = 0, mean_vertex_error = 0;      // model units
   double max_centroid_error = 0, mean_centroid_error = 0;  // model units, at face centroids
@@ -44,7 +56,10 @@ struct Fidelity {
   long genus = 0;  // total over components
   double max_relative() const { return diagonal > 0 ? std::max(max_vertex_error, max_centroid_error) / diagonal : 0; }
 };
-Fidelity measure_fidelity(const Mesh& mesh, const std::function<FieldSample(vec3)>& field);
+// `topology` is the mesh's own check (for components and genus); `concurrent` lets half
+// the work run on a second thread, with the same result.
+Fidelity measure_fidelity(const Mesh& mesh, const TopologyCheck& topology, const std::function<FieldSample(vec3)>& field,
+                          const std::function<double(vec3)>& value, bool concurrent = false);
 
 struct MeshReport {
   MesherSettings settings;     // what CGAL was given

@@ -1,6 +1,8 @@
 #pragma once
 // The one door to CGAL Mesh_3: an implicit surface in, a checked triangle mesh out.
+#include <array>
 #include <cstdint>
+#include <span>
 #include <functional>
 #include <string>
 #include <utility>
@@ -11,11 +13,19 @@
 
 namespace reef {
 
+// How the mesher finds where a segment crosses the surface.
+enum class IntersectionOracle {
+  bisection,  // CGAL's own: halve the segment until it is shorter than the error bound
+  illinois,   // regula falsi with the Illinois correction and a bisection guard: same bound, fewer values
+};
+
 struct MesherSettings {
   double facet_angle = 30.0;     // lower bound on triangle angles, degrees (CGAL allows up to 30)
   double facet_size = 1.0;       // upper bound on triangle circumradius, model units
   double facet_distance = 0.01;  // upper bound on facet-centre to surface distance, model units
   double relative_error = 1e-4;  // precision of the surface intersection oracle, relative to the bounding sphere
+  IntersectionOracle oracle = IntersectionOracle::illinois;
+  bool concurrent = false;       // run independent checks on a second thread (same results)
   std::uint32_t seed = 0;        // CGAL's random generator seed: fixed for reproducible output
   vec3 centre{0.0};              // bounding sphere that holds the whole surface strictly inside
   double radius = 1.0;
@@ -34,7 +44,6 @@ struct MesherOutput {
   TopologyCheck raw;         // the facets as Mesh_3 produced them, before any repair
   std::size_t raw_vertices = 0;
   bool closed = false;
-  bool self_intersecting = false;
   bool outward = false;
   std::size_t components = 0;
   double mesh_seconds = 0.0;   // Mesh_3 itself
@@ -43,5 +52,9 @@ struct MesherOutput {
 
 MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const SizingFunction& sizing,
                                    const MesherSettings& settings);
+
+// Whether two faces of a closed triangle mesh cross (Polygon_mesh_processing). Apart from
+// the mesher so that it can run while the mesh is shaded.
+bool self_intersects(std::span<const vec3> positions, std::span<const std::array<std::uint32_t, 3>> triangles);
 
 }  // namespace reef

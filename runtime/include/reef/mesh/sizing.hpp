@@ -13,6 +13,11 @@ struct SizingSettings {
   double min_size = 0.0;       // never finer than this (model units)
   double max_size = 1.0;       // never coarser than this: the preset's facet size
   int resolution = 48;         // cells along the longest axis of the lookup grid
+  // Around what a difference cuts away, sizes shrink to this fraction of the usual and
+  // grow back with distance: the crease where the two surfaces meet is sharp, and a
+  // triangle across it strays in proportion to its size, not its square.
+  double crease_factor = 0.1;
+  double crease_grading = 0.5;  // size gained per unit of distance from the cut
 };
 
 class SizingField {
@@ -31,6 +36,11 @@ class SizingField {
   int n_[3] = {1, 1, 1};
   vec3 inverse_cell_{0.0};
   std::vector<double> cells_;  // the smallest surface radius reaching each cell
+  struct Crease {
+    Box box;      // the cut piece, world space
+    double size;  // the triangle size at its boundary
+  };
+  std::vector<Crease> creases_;
   std::vector<std::pair<double, double>> thin_;  // (radius, length) of every piece
   double smallest_ = 0.0;
   std::size_t features_ = 0;

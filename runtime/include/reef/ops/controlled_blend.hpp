@@ -25,5 +25,7 @@ struct ControlledResult {
 };
 
 ControlledResult combine(const ControlledBlend& op, std::span<const FieldSample> children);
+// The value of combine() from the children's values alone.
+double combine_values(const ControlledBlend& op, std::span<const double> children);
 
 }  // namespace reef

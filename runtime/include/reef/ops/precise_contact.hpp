@@ -27,5 +27,7 @@ struct ContactTerm {
 ContactTerm contact_term(const PreciseContact& op, double a);
 
 ContactResult combine(const PreciseContact& op, std::span<const FieldSample> children);
+// The value of combine() from the children's values alone.
+double combine_values(const PreciseContact& op, std::span<const double> children);
 
 }  // namespace reef
