@@ -101,26 +101,40 @@ void BM_FieldAcceleratedGradient(benchmark::State& state) {
 }
 BENCHMARK(BM_FieldAcceleratedGradient);
 
+// The meshing levers one by one, each configuration adding one to the last:
+//   0 before: CGAL's bisection, no value cache, values from the full field sample
+//   1 + the Illinois intersection search
+//   2 + the value cache
+//   3 + the value-only field walk: what reefc runs
 void BM_Mesh(benchmark::State& state) {
   const auto preset = static_cast<QualityPreset>(state.range(0));
+  const int levers = static_cast<int>(state.range(1));
   MeshOptions o;
   o.quality = quality_for(preset);
+  o.oracle = levers >= 1 ? IntersectionOracle::illinois : IntersectionOracle::bisection;
+  o.cache_values = levers >= 2;
+  o.value_only = levers >= 3;
   MeshResult r;
   for (auto _ : state) {
     r = mesh_tree(anemone().tree, anemone().items[0].root, o);
     benchmark::DoNotOptimize(r.mesh.triangles.size());
   }
-  state.SetLabel(std::string(preset_name(preset)));
+  static const char* names[] = {"before", "+illinois", "+cache", "+value_only"};
+  state.SetLabel(std::string(preset_name(preset)) + " " + names[levers]);
   state.counters["triangles"] = double(r.mesh.triangles.size());
   state.counters["evals_per_triangle"] = double(r.report.field_evaluations) / double(std::max<std::size_t>(1, r.mesh.triangles.size()));
-  state.counters["surface_error_rel"] = r.report.settings.facet_distance / anemone().tree.node(anemone().items[0].root).bounds.diagonal();
+  state.counters["max_error_rel"] = r.report.fidelity.max_relative();
 }
-BENCHMARK(BM_Mesh)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Mesh)
+    ->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 void BM_Pipeline(benchmark::State& state) {
   const std::string text = example_text();
   const auto preset = static_cast<QualityPreset>(state.range(0));
-  std::size_t bytes = 0;
+  std::size_t bytes = 0, triangles = 0;
+  double error = 0;
   for (auto _ : state) {
     const LoadedSpec loaded = load_spec_text(text, "bench.yaml");
     CompileOptions opt;
@@ -129,11 +143,15 @@ void BM_Pipeline(benchmark::State& state) {
     std::vector<NamedMesh> named;
     for (const auto& m : meshes) named.push_back({m.name, m.result.mesh});
     bytes = encode_gltf(named, gltf_options_for(*loaded.spec, loaded.hash, preset), true).main.size();
+    triangles = meshes[0].result.mesh.triangles.size();
+    error = meshes[0].result.report.fidelity.max_relative();
   }
   state.SetLabel(std::string(preset_name(preset)));
   state.counters["glb_bytes"] = double(bytes);
+  state.counters["triangles"] = double(triangles);
+  state.counters["max_error_rel"] = error;
 }
-BENCHMARK(BM_Pipeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Pipeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

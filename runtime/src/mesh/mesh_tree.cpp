@@ -248,7 +248,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
       if (options.time_limit_seconds > 0 && std::chrono::steady_clock::now() > deadline)
         throw Abort(StatusCode::time_limit, "time limit of " + std::to_string(options.time_limit_seconds) + " s reached while meshing");
     }
-    return kIso - field.value(p);
+    return kIso - (options.value_only ? field.value(p) : field.sample(p).value);
   };
   const ImplicitFunction fn = [&](vec3 p) { return cache.get(p, compute); };
   MesherOutput out;

@@ -33,6 +33,7 @@ struct MeshOptions {
   double time_limit_seconds = 0.0;        // 0: no limit
   IntersectionOracle oracle = IntersectionOracle::illinois;  // bisection only to measure against
   bool cache_values = true;               // answer the mesher's repeated points from a cache
+  bool value_only = true;                 // false: the mesher's values come from the full sample (to measure against)
   bool concurrent_checks = true;          // test self-intersection on a second thread while shading
   // Called now and then while meshing, with the field evaluations so far and an estimate
   // of how many the whole mesh takes (from the surface the seeding grid found).
