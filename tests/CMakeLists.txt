@@ -10,7 +10,9 @@ target_link_libraries(reef_test_support INTERFACE reef_flags GTest::gtest GTest:
 function(reef_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE reef_compiler reef_runtime reef_test_support)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  if(NOT REEF_SANITIZE_THREAD)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 reef_test(reef_runtime_tests
@@ -26,6 +28,16 @@ reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
+
+# Under ThreadSanitizer only what runs threads: scene items meshed side by side at 1 and 2
+# threads, and each mesh's checks and error report beside its shading.
+if(REEF_SANITIZE_THREAD)
+  add_test(NAME tsan.scene_items_in_parallel COMMAND reef_creature_mesh_tests --gtest_filter=*TidePool*)
+  add_test(NAME tsan.checks_beside_shading COMMAND reef_runtime_tests --gtest_filter=Mesher.*:Fidelity.*)
+  set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading PROPERTIES
+    TIMEOUT 1800 ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
+  return()
+endif()
 
 # End to end: compile every example, then check the written file twice, with our own
 # independent manifold check and with the Khronos validator.

@@ -9,6 +9,7 @@
 
 #include "reef/compiler/compile.hpp"
 #include "reef/eval/evaluate.hpp"
+#include "reef/eval/flat_field.hpp"
 #include "support/helpers.hpp"
 
 namespace reef::compiler {
@@ -34,43 +35,54 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
   const CompiledSpec spec = load_example("stomphia_coccinea_bent.yaml");
   const auto meshes = mesh_all(spec);
   ASSERT_EQ(meshes.size(), 1u);
+  EXPECT_EQ(meshes[0].result.report.final_check.components, 1u);
   const Mesh& mesh = meshes[0].result.mesh;
-  // The body alone, in world space: the item's transform, the global bend, then the body.
+  // The body alone, in world space: the item's transform, the curl, the turn, the body.
   const Tree& t = spec.tree;
   const NodeId place = spec.items[0].root;
-  const NodeId bend = t.node(place).children[0];
-  const NodeId body = t.node(t.node(bend).children[0]).children[0];
-  ASSERT_TRUE(std::holds_alternative<Bend>(t.node(bend).data));
+  const NodeId curl = t.node(place).children[0];
+  ASSERT_TRUE(std::holds_alternative<Bend>(t.node(curl).data));
+  EXPECT_NEAR(std::abs(std::get<Bend>(t.node(curl).data).angle()), 270 * kPi / 180, 1e-9);
+  // Below the curl: turn_out, turn (a bend), turn_in, then the anemone's sum.
+  const NodeId turn_out = t.node(curl).children[0];
+  const NodeId turn = t.node(turn_out).children[0];
+  const NodeId turn_in = t.node(turn).children[0];
+  ASSERT_TRUE(std::holds_alternative<Bend>(t.node(turn).data));
+  const NodeId body = t.node(t.node(turn_in).children[0]).children[0];
   ASSERT_EQ(t.node(body).origin, "/scene/0/mouth");
-  auto body_field = [&](vec3 p) {
+  const FlatField body_field(t, body);
+  auto body_at = [&](vec3 p) {
     const vec3 q = warp(std::get<Affine>(t.node(place).data), p).point;
-    std::array<vec3, 4> rest;
-    const int n = bend_preimages(std::get<Bend>(t.node(bend).data), q, rest);
     double best = 0;
-    for (int i = 0; i < n; ++i) best = std::max(best, evaluate(t, body, rest[i]).value);
+    std::array<vec3, 4> curled;
+    for (int i = 0, n = bend_preimages(std::get<Bend>(t.node(curl).data), q, curled); i < n; ++i) {
+      const vec3 r = warp(std::get<Affine>(t.node(turn_out).data), curled[i]).point;
+      std::array<vec3, 4> turned;
+      for (int j = 0, m = bend_preimages(std::get<Bend>(t.node(turn).data), r, turned); j < m; ++j)
+        best = std::max(best, body_field.value(warp(std::get<Affine>(t.node(turn_in).data), turned[j]).point));
+    }
     return best;
   };
-  std::size_t tips = 0, free_tips = 0, free_present = 0;
+  std::size_t tips = 0, free_tips = 0, present = 0;
   for (const Feature& f : spec.features) {
+    // The tentacles followed both bends: their bases still lie on the body's surface.
     if (f.kind == "tentacle_base") {
-      // The tentacles followed the bend: their bases still lie on the bent body's surface,
-      // or inside it where the 270 degree curl presses the disk against the column.
-      EXPECT_GE(body_field(f.position), kIso - 1e-6);
+      EXPECT_NEAR(body_at(f.position), kIso, 1e-6);
     }
     if (f.kind != "tentacle_tip") continue;
     ++tips;
-    // A tip the curl pressed into the column is inside the body: it cannot show.
-    if (body_field(f.position) >= kIso) continue;
-    ++free_tips;
+    // The turned crown looks past the column: hardly a tip touches the body (a plain
+    // 270 degree curl pressed 21 of 72 into it).
+    if (body_at(f.position) < kIso) ++free_tips;
     for (const vec3& v : mesh.positions)
       if (glm::length(v - f.position) <= 3 * f.radius) {
-        ++free_present;
+        ++present;
         break;
       }
   }
   EXPECT_EQ(tips, 72u);
-  EXPECT_GT(free_tips, 40u);
-  EXPECT_EQ(free_present, free_tips);
+  EXPECT_GE(free_tips, tips - 2);
+  EXPECT_EQ(present, tips);
 }
 
 TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {

@@ -241,29 +241,75 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   // Global deformation (figure 8): a bend of the whole anemone above its tentacles.
   const Value& gb = member(spec, "bend");
   const double bend_deg = number(gb, "angle", 0);
+  const double turn_deg = number(gb, "turn", 0);
+  if (bend_deg == 0 && turn_deg == 0) return creature;
+  const std::string gp = pointer_append(ptr, "bend");
+  // Moves the features with every warp added here, the last added outermost.
+  auto move_features = [&](auto&& forward) {
+    for (Feature& f : cx.features) {
+      if (f.item != cx.item_name) continue;
+      const vec3 moved = forward(f.position);
+      f.direction = glm::normalize(forward(f.position + 1e-4 * f.direction) - moved);
+      f.position = moved;
+    }
+  };
+  // The tightest curl that never folds the column: centre of curvature 1.4 radii away.
+  const double tightest = 1.4 * column_r;
+  double top = height - 2 * disk_tube - 0.1;  // the bends stop below the disk, which moves rigidly
+  if (turn_deg != 0) {
+    // The top of the column bends aside (towards +x) so that the crown looks past the
+    // column once the curl below has brought it round: a plain 270 degree curl faces it.
+    const double length = std::abs(turn_deg) * kPi / 180.0 * tightest;
+    const double t_lo = top - length;
+    if (t_lo <= 2 * base_tube * base_flat + 0.1) {
+      semantic(member(gb, "turn"), pointer_append(gp, "turn"),
+               "a turn of " + format_number(turn_deg) + " degrees needs a column at least " +
+                   format_number(length + (height - top) + 2 * base_tube * base_flat + 0.1) + " cm tall; this one is " +
+                   format_number(height) + " cm");
+      return creature;
+    }
+    const Bend turn{turn_deg * kPi / 180.0 / length, t_lo, t_lo, top};
+    // Barr's bend goes towards +z: a quarter turn about y on either side sends it to +x.
+    const Affine aside = Affine::compose({0, 0, 0}, {0, 90, 0}, {1, 1, 1});
+    const Affine back = Affine::from_matrix(aside.inverse);
+    creature = add_node(tree, back, {creature}, pointer_append(gp, "turn_in"));
+    creature = add_node(tree, turn, {creature}, pointer_append(gp, "turn"));
+    creature = add_node(tree, aside, {creature}, pointer_append(gp, "turn_out"));
+    const auto turned = [&](vec3 p) { return deform(aside, deform(turn, deform(back, p))); };
+    // The curl below must stay clear of the turned crown: it ends a crown's reach under it.
+    double reach = disk_r;
+    for (const Feature& f : cx.features)
+      if (f.item == cx.item_name) reach = std::max(reach, glm::length(f.position - vec3(0, height, 0)));
+    move_features(turned);
+    top = std::min(t_lo, turned(vec3(0, height, 0)).y - reach - 0.2);
+  }
   if (bend_deg != 0) {
-    // The bend takes the top of the column into the tightest curl that never folds it
-    // (centre of curvature 1.4 column radii away); base and disk, wider than that,
-    // move rigidly, and the column below the curl stays upright.
-    const double hi = height - 2 * disk_tube - 0.1;
-    const double lo = std::max(2 * base_tube * base_flat + 0.1, hi - std::abs(bend_deg) * kPi / 180.0 * 1.4 * column_r);
+    // The curl: by default the tightest, or a wider one. Base and disk move rigidly, and
+    // the column below the curl stays upright.
+    const double curl = std::max(tightest, number(gb, "radius", 0));
+    const double hi = top;
+    const double lo = std::max(2 * base_tube * base_flat + 0.1, hi - std::abs(bend_deg) * kPi / 180.0 * curl);
+    const double wanted = number(gb, "radius", 0);
+    if (wanted > 0 && (hi - lo) < std::abs(bend_deg) * kPi / 180.0 * wanted * (1 - 1e-9)) {
+      semantic(member(gb, "radius"), pointer_append(gp, "radius"),
+               "a curl of radius " + format_number(wanted) + " through " + format_number(bend_deg) +
+                   " degrees needs a column at least " +
+                   format_number(std::abs(bend_deg) * kPi / 180.0 * wanted + (height - hi) + lo) + " cm tall; this one is " +
+                   format_number(height) + " cm (make the column taller or the radius smaller)");
+      return creature;
+    }
     const double rate = bend_deg * kPi / 180.0 / (hi - lo);
     // A column too short for the curl leaves an empty or reversed range (an infinite rate).
     const bool no_range = !(hi > lo);
     if (no_range || std::abs(rate) * column_r * 1.15 >= 1.0)
-      semantic(member(gb, "angle"), pointer_append(pointer_append(ptr, "bend"), "angle"),
+      semantic(member(gb, "angle"), pointer_append(gp, "angle"),
                "a bend of " + format_number(bend_deg) + " degrees would fold this column onto itself: it needs a column at least " +
                    format_number(std::abs(bend_deg) * kPi / 180.0 * 1.15 * column_r + (height - hi) + lo) +
                    " cm tall for its radius (make the column taller or thinner)");
     if (no_range) return creature;
     const Bend whole{rate, lo, lo, hi};
-    creature = add_node(tree, whole, {creature}, pointer_append(ptr, "bend"));
-    for (Feature& f : cx.features) {
-      if (f.item != cx.item_name) continue;
-      const vec3 moved = deform(whole, f.position);
-      f.direction = glm::normalize(deform(whole, f.position + 1e-4 * f.direction) - moved);
-      f.position = moved;
-    }
+    creature = add_node(tree, whole, {creature}, gp);
+    move_features([&](vec3 p) { return deform(whole, p); });
   }
   return creature;
 }
