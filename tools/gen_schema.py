@@ -216,6 +216,9 @@ schema = O([
             ("facet_size", num("Largest triangle circumradius, as a fraction of the diagonal; overrides the preset.", minimum=0.001, maximum=0.5)),
             ("facet_angle", num("Smallest triangle angle, degrees; overrides the preset.", minimum=5, maximum=30)),
             ("max_triangles", num("Triangle budget per scene item; a larger mesh is an error.", 5000000, minimum=100, maximum=50000000, integer=True)),
+            ("bounds", O([("type", "object"), ("additionalProperties", False), ("required", ["min", "max"]),
+                          ("description", "The box every scene item's surface must lie in, in the spec's units; a surface reaching outside it is an error."),
+                          ("properties", O([("min", vec3("The box's lowest corner.")), ("max", vec3("The box's highest corner."))]))])),
         ]))),
         ("output", obj("What the glTF holds.", O([
             ("transmission", O([("type", "boolean"), ("default", False), ("description", "Add KHR_materials_transmission, for translucent tissue.")])),

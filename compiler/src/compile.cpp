@@ -59,6 +59,7 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
   base.quality = options.quality ? quality_for(*options.quality) : spec.quality;
   base.max_triangles = spec.max_triangles;
   base.time_limit_seconds = options.time_limit_seconds;
+  base.must_fit = spec.bounds;
   unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   const bool concurrent_checks = threads > 1;  // the same answer either way
   std::atomic<std::size_t> next{0};

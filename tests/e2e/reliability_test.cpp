@@ -88,6 +88,23 @@ TEST(Reliability, NothingToMeshIsAClearError) {
   EXPECT_NE(o.err.find("nothing to mesh"), std::string::npos) << o.err;
 }
 
+TEST(Reliability, ASurfaceOutsideTheDeclaredBoundsIsAClearError) {
+  const fs::path out = scratch("bounded.glb");
+  fs::remove(out);
+  // A sphere of radius 1 at the origin: it fits [-2, 2]^3 but not a box that stops at x = 0.5.
+  const std::string fits = write("fits.yaml", "version: 1\nmesh: {bounds: {min: [-2, -2, -2], max: [2, 2, 2]}}\n"
+                                              "scene:\n  - kind: point\n    radius: 1\n");
+  EXPECT_EQ(reefc("compile " + fits + " -o " + out.string()).code, 0);
+  fs::remove(out);
+  const std::string spills = write("spills.yaml", "version: 1\nmesh: {bounds: {min: [-2, -2, -2], max: [0.5, 2, 2]}}\n"
+                                                  "scene:\n  - kind: point\n    radius: 1\n");
+  const Outcome o = reefc("compile " + spills + " -o " + out.string());
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find("the surface reaches x = 0.99"), std::string::npos) << o.err;  // the mesh, inside the sphere
+  EXPECT_NE(o.err.find("beyond the declared bounds (/mesh/bounds/max x = 0.5)"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Reliability, PrimitiveLimitIsAClearError) {
   std::string spec = "version: 1\nscene:\n  - kind: sum\n    children:\n";
   for (int g = 0; g < 3; ++g) {

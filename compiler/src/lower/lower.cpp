@@ -199,6 +199,14 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
   if (has(mesh, "facet_size")) out.quality.facet_size = number(mesh, "facet_size");
   if (has(mesh, "facet_angle")) out.quality.facet_angle = number(mesh, "facet_angle");
   out.max_triangles = static_cast<std::size_t>(number(mesh, "max_triangles", 5e6));
+  if (has(mesh, "bounds")) {
+    const Value& b = member(mesh, "bounds");
+    const Box box{vector3(b, "min"), vector3(b, "max")};
+    if (box.lo.x >= box.hi.x || box.lo.y >= box.hi.y || box.lo.z >= box.hi.z)
+      diagnostics.error(DiagnosticCode::semantic, member(b, "max").position, "/mesh/bounds/max",
+                        "the bounds' max must exceed their min on every axis");
+    else out.bounds = box;
+  }
   const Value& output = member(spec, "output");
   out.transmission = member(output, "transmission").boolean;
   out.roughness = number(output, "roughness", 0.45);

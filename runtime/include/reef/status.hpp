@@ -17,6 +17,7 @@ enum class StatusCode : std::uint8_t {
   time_limit,          // the wall-clock budget ran out
   io_error,
   invalid_argument,
+  outside_bounds,      // the surface reaches outside the box the spec declared
 };
 
 struct Status {

@@ -4,6 +4,7 @@
 #include <future>
 #include <cmath>
 #include <optional>
+#include <cstdio>
 #include <stdexcept>
 #include <cstdio>
 
@@ -47,6 +48,12 @@ struct Abort : std::runtime_error {
   StatusCode code;
   Abort(StatusCode c, const std::string& m) : std::runtime_error(m), code(c) {}
 };
+
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
 
 vec3 face_normal(const Mesh& m, const std::array<std::uint32_t, 3>& t) {
   return glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
@@ -304,6 +311,19 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     return fail(StatusCode::mesh_components, "the mesh has " + std::to_string(fin.components) +
                                                  " separate pieces where " + std::to_string(options.max_components) +
                                                  " was expected: parts of the model do not touch");
+  if (options.must_fit) {
+    const Box got = result.mesh.bounds(), want = *options.must_fit;
+    static const char* axes = "xyz";
+    for (int k = 0; k < 3; ++k) {
+      auto describe = [&](double reach, const char* side, double limit) {
+        return fail(StatusCode::outside_bounds, std::string("the surface reaches ") + axes[k] + " = " + short_number(reach) +
+                                                    ", beyond the declared bounds (/mesh/bounds/" + side + " " + axes[k] +
+                                                    " = " + short_number(limit) + ")");
+      };
+      if (got.lo[k] < want.lo[k]) return describe(got.lo[k], "min", want.lo[k]);
+      if (got.hi[k] > want.hi[k]) return describe(got.hi[k], "max", want.hi[k]);
+    }
+  }
   if (result.mesh.triangles.size() > options.max_triangles)
     return fail(StatusCode::triangle_budget, "the mesh has " + std::to_string(result.mesh.triangles.size()) +
                                                  " triangles, over the budget of " + std::to_string(options.max_triangles));

@@ -31,6 +31,7 @@ struct MeshOptions {
   std::size_t max_triangles = 5'000'000;  // a larger mesh is an error, not an out-of-memory
   std::size_t max_components = 1;         // a creature is one piece
   double time_limit_seconds = 0.0;        // 0: no limit
+  std::optional<Box> must_fit;            // the surface must lie inside this box, or it is an error
   IntersectionOracle oracle = IntersectionOracle::illinois;  // bisection only to measure against
   bool cache_values = true;               // answer the mesher's repeated points from a cache
   bool value_only = true;                 // false: the mesher's values come from the full sample (to measure against)

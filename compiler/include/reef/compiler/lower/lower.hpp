@@ -42,6 +42,7 @@ struct CompiledSpec {
   QualityPreset preset = QualityPreset::preview;
   MeshQuality quality;
   std::size_t max_triangles = 5'000'000;
+  std::optional<Box> bounds;  // mesh.bounds: every surface must lie inside
   bool transmission = false;
   double roughness = 0.45;
 };
