@@ -158,6 +158,28 @@ TEST(Sizing, CreasesOfADifferenceGetFinerTriangles) {
   EXPECT_NEAR(creased({0, 1.7, 0}), 0.015 + 0.5 * 0.6, 1e-9);
 }
 
+// Thick parts take relatively larger triangles, by the square root of their radius over
+// the thinnest part's, up to thick_factor; the thinnest keeps radius_factor.
+TEST(Sizing, ThickPartsTakeRelativelyLargerTriangles) {
+  Tree t;
+  const NodeId thin = leaf(t, Segment{{5, 0, 0}, {6, 0, 0}, {Kernel::wyvill, 0.04}});
+  const NodeId mid = leaf(t, Point{{-5, 0, 0}, {Kernel::wyvill, 0.16 / 0.55}});   // a bump: 0.16 after its 0.55
+  const NodeId thick = leaf(t, Point{{0, 0, -6}, {Kernel::wyvill, 4.0 / 0.55}});
+  Node s;
+  s.data = Sum{};
+  s.children = {thin, mid, thick};
+  t.set_root(t.add(s));
+  t.finalise();
+  SizingSettings set;
+  set.radius_factor = 1.5;
+  set.thick_factor = 2.0;
+  set.max_size = 100.0;
+  const SizingField f(t, t.root(), set);
+  EXPECT_NEAR(f({5.5, 0, 0}), 1.5 * 0.04, 1e-12);
+  EXPECT_NEAR(f({-5, 0, 0}), 1.5 * 0.16 * 2.0, 1e-9);        // sqrt(0.16 / 0.04) = 2
+  EXPECT_NEAR(f({0, 0, -6}), 1.5 * 4.0 * 2.0, 1e-9);         // sqrt(100) capped at 2
+}
+
 // The bound is the distance to a surface point, so never below the true distance; on a
 // union of spheres the gradient points straight at the nearer one and the bound is tight.
 TEST(Fidelity, DistanceBoundIsAnUpperBoundAndTightOnSpheres) {

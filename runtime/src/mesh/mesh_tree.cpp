@@ -17,11 +17,11 @@ namespace reef {
 
 MeshQuality quality_for(QualityPreset preset) {
   switch (preset) {
-    // Final keeps the largest distance from the 72 anemone's mesh to its surface within
-    // 0.1% of its size; coarser sizes than preview's lose thin tips and bumps.
-    case QualityPreset::draft: return {0.004, 0.08, 25.0, 1.5, 1.0, true};
-    case QualityPreset::preview: return {0.002, 0.05, 30.0, 1.5, 1.0, true};
-    case QualityPreset::final: return {0.00045, 0.03, 30.0, 1.5, 0.08, true};
+    // Preview keeps every thin tip and bump at the fewest triangles; final keeps the
+    // largest distance from the 72 anemone's mesh to its surface within 0.1% of its size.
+    case QualityPreset::draft: return {0.004, 0.08, 25.0, 1.5, 1.0, 1.0, true};
+    case QualityPreset::preview: return {0.002, 0.05, 25.0, 1.5, 1.0, 2.0, true};
+    case QualityPreset::final: return {0.00045, 0.03, 30.0, 1.5, 0.08, 1.0, true};
   }
   return {};
 }
@@ -246,8 +246,8 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
 
   std::size_t evaluations = 0;
   const auto deadline = start + std::chrono::duration<double>(options.time_limit_seconds);
-  // 2^14 slots (640 kB) answered as many repeats as 2^16 and stayed in the L2 cache.
-  ValueCache cache(options.cache_values ? 14 : 0);
+  // 2^12 slots (160 kB): larger tables answer a few more repeats but miss the CPU's cache.
+  ValueCache cache(options.cache_values ? 12 : 0);
   const auto compute = [&](vec3 p) {
     ++evaluations;
     if ((evaluations & 0xffff) == 0) {
@@ -268,6 +268,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
       ss.max_size = s.facet_size;
       ss.min_size = 0.02 * s.facet_size;
       ss.crease_factor = options.quality.crease_factor;
+      ss.thick_factor = options.quality.thick_factor;
       sizing.emplace(tree, node, ss);
       size_fn = [&sizing](vec3 p) { return (*sizing)(p); };
     }

@@ -112,11 +112,13 @@ SizingField::SizingField(const Tree& tree, NodeId root, const SizingSettings& se
       lo[k] = std::clamp(static_cast<int>(std::floor((b.lo[k] - box_.lo[k]) * inverse_cell_[k])), 0, n_[k] - 1);
       hi[k] = std::clamp(static_cast<int>(std::floor((b.hi[k] - box_.lo[k]) * inverse_cell_[k])), 0, n_[k] - 1);
     }
+    // Stored as the size it allows, over radius_factor.
+    const double allowed = p.radius * std::min(settings_.thick_factor, std::sqrt(p.radius / smallest_));
     for (int x = lo[0]; x <= hi[0]; ++x)
       for (int y = lo[1]; y <= hi[1]; ++y)
         for (int z = lo[2]; z <= hi[2]; ++z) {
           double& c = cells_[(std::size_t(x) * n_[1] + y) * n_[2] + z];
-          c = std::min(c, p.radius);
+          c = std::min(c, allowed);
         }
   }
 }

@@ -17,6 +17,7 @@ struct MeshQuality {
   double facet_angle = 30.0;     // smallest triangle angle, degrees
   double radius_factor = 1.5;    // triangles at most this many local surface radii across (the sizing field)
   double crease_factor = 1.0;    // sizes around what a difference cuts away, as a fraction (1: no change)
+  double thick_factor = 1.0;     // thicker parts take relatively larger triangles, up to this factor (sizing)
   bool sizing = true;            // follow the skeleton radii; off: one global facet size
 };
 

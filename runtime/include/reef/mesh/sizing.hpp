@@ -18,6 +18,10 @@ struct SizingSettings {
   // triangle across it strays in proportion to its size, not its square.
   double crease_factor = 0.1;
   double crease_grading = 0.5;  // size gained per unit of distance from the cut
+  // Parts thicker than the thinnest may take relatively larger triangles, up to this
+  // factor, growing as the square root of their radius over the thinnest one's: thin
+  // tips keep radius_factor, broad surfaces need fewer triangles across.
+  double thick_factor = 1.0;
 };
 
 class SizingField {
