@@ -95,6 +95,35 @@ void BM_FieldAccelerated(benchmark::State& state) {
 }
 BENCHMARK(BM_FieldAccelerated);
 
+// Where the mesher asks: points near the surface (the preview mesh's vertices, moved by up
+// to 2% of the diagonal), where many primitives overlap and few are culled.
+const std::vector<vec3>& near_surface() {
+  static const std::vector<vec3> pts = [] {
+    MeshOptions o;
+    o.quality = quality_for(QualityPreset::preview);
+    const MeshResult r = mesh_tree(anemone().tree, anemone().items[0].root, o);
+    const double d = 0.02 * anemone().tree.bounds().diagonal();
+    Pcg32 rng(7);
+    std::vector<vec3> out(4096);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = r.mesh.positions[(i * 7919) % r.mesh.positions.size()] +
+               vec3{rng.uniform(-d, d), rng.uniform(-d, d), rng.uniform(-d, d)};
+    return out;
+  }();
+  return pts;
+}
+
+void BM_FieldAcceleratedNearSurface(benchmark::State& state) {
+  const FlatField f(anemone().tree, anemone().items[0].root);
+  const auto& pts = near_surface();
+  std::size_t i = 0;
+  double sum = 0;
+  for (auto _ : state) sum += f.value(pts[i++ & 4095]);
+  benchmark::DoNotOptimize(sum);
+  state.counters["ns_per_eval"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FieldAcceleratedNearSurface);
+
 void BM_FieldAcceleratedGradient(benchmark::State& state) {
   const FlatField f(anemone().tree, anemone().items[0].root);
   field_loop(state, [&](vec3 p) { return f.sample(p).value; });

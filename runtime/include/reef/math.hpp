@@ -25,7 +25,8 @@ struct Box {
   static Box around(vec3 p, double r) { return {p - vec3(r), p + vec3(r)}; }
   bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
   bool contains(vec3 p) const {
-    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+    // One branch, not six: in the field walk most tests fail in no predictable order.
+    return (p.x >= lo.x) & (p.x <= hi.x) & (p.y >= lo.y) & (p.y <= hi.y) & (p.z >= lo.z) & (p.z <= hi.z);
   }
   void expand(vec3 p) {
     lo = glm::min(lo, p);
