@@ -9,16 +9,12 @@
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
-#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
 #include <CGAL/make_mesh_3.h>
 
 #include <chrono>
-#include <future>
 #include <unordered_map>
 
 #include "reef/mesh/mesher.hpp"
@@ -178,55 +174,37 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
 
   MesherOutput out;
   out.mesh_seconds = std::chrono::duration<double>(meshed - start).count();
-  // Raw facets, indexed in the complex's own order, before orient_polygon_soup can split
-  // a non-manifold vertex and hide it. Their check runs beside the conversion below.
-  std::future<TopologyCheck> raw_check;
+  // The facets as they are in the complex, each turned to face out of the inside cell
+  // (CGAL's own rule in facets_in_complex_3_to_triangle_soup), with nothing repaired: a
+  // non-manifold vertex or edge stays visible to the check, and no polygon soup is
+  // oriented or converted, which took a tenth of the whole time at the final preset.
   {
     std::unordered_map<Tr::Vertex_handle, std::uint32_t> index;
-    std::vector<std::array<std::uint32_t, 3>> faces;
+    index.reserve(c3t3.number_of_facets_in_complex());
+    out.mesh.triangles.reserve(c3t3.number_of_facets_in_complex());
     for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+      const auto cell = f->first;
+      const int side = f->second;
       std::array<std::uint32_t, 3> tri{};
-      for (int j = 0, k = 0; j < 4; ++j) {
-        if (j == f->second) continue;
-        const auto v = f->first->vertex(j);
-        auto it = index.try_emplace(v, static_cast<std::uint32_t>(index.size())).first;
-        tri[k++] = it->second;
+      for (int i = 1; i < 4; ++i) {
+        const auto v = cell->vertex((side + i) & 3);
+        const auto [it, added] = index.try_emplace(v, static_cast<std::uint32_t>(index.size()));
+        if (added) {
+          const Point3& p = v->point().point();
+          out.mesh.positions.push_back({p.x(), p.y(), p.z()});
+        }
+        tri[i - 1] = it->second;
       }
-      faces.push_back(tri);
+      if ((c3t3.subdomain_index(cell) > c3t3.subdomain_index(cell->neighbor(side))) == (side % 2 == 1))
+        std::swap(tri[0], tri[1]);
+      out.mesh.triangles.push_back(tri);
     }
-    out.raw_vertices = index.size();
-    auto check = [n = index.size(), faces = std::move(faces)] { return check_topology(n, faces, false); };
-    raw_check = std::async(s.concurrent ? std::launch::async : std::launch::deferred, std::move(check));
   }
-
-  SurfaceMesh sm;
-  CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, sm);
-  out.closed = CGAL::is_closed(sm);
-  if (out.closed && !sm.is_empty()) {
-    if (!PMP::is_outward_oriented(sm)) PMP::reverse_face_orientations(sm);
-    out.outward = PMP::is_outward_oriented(sm);
-  }
-  auto fcc = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:cc", 0).first;
-  out.components = sm.is_empty() ? 0 : PMP::connected_components(sm, fcc);
-
-  std::vector<std::uint32_t> remap(sm.number_of_vertices() + sm.number_of_removed_vertices(), 0);
-  out.mesh.positions.reserve(sm.number_of_vertices());
-  for (auto v : sm.vertices()) {
-    remap[v.idx()] = static_cast<std::uint32_t>(out.mesh.positions.size());
-    const Point3& p = sm.point(v);
-    out.mesh.positions.push_back({p.x(), p.y(), p.z()});
-  }
-  out.mesh.triangles.reserve(sm.number_of_faces());
-  for (auto f : sm.faces()) {
-    std::array<std::uint32_t, 3> tri{};
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
-      if (k < 3) tri[k] = remap[v.idx()];
-      ++k;
-    }
-    if (k == 3) out.mesh.triangles.push_back(tri);
-  }
-  out.raw = raw_check.get();
+  out.raw_vertices = out.mesh.positions.size();
+  out.raw = check_topology(out.mesh.positions.size(), out.mesh.triangles, true);
+  out.closed = out.raw.manifold();
+  out.outward = out.raw.oriented() && signed_volume(out.mesh) > 0;
+  out.components = out.raw.components;
   out.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - meshed).count();
   return out;
 }

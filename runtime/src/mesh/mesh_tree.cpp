@@ -190,7 +190,6 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   s.facet_size = options.quality.facet_size * diag;
   s.seed = options.seed;
   s.oracle = options.oracle;
-  s.concurrent = options.concurrent_checks;
   s.centre = box.centre();
   s.radius = 0.5 * diag * 1.05;
 
@@ -292,7 +291,8 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   };
   std::future<std::pair<bool, double>> check;
   if (options.concurrent_checks) check = std::async(std::launch::async, timed_check);
-  result.report.final_check = check_topology(result.mesh.positions.size(), result.mesh.triangles, true);
+  // The written mesh is the complex's facets as they are, so the check of them is its check.
+  result.report.final_check = out.raw;
   const TopologyCheck& fin = result.report.final_check;
 
   auto fail = [&](StatusCode c, const std::string& m) {

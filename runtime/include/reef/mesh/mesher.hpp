@@ -25,7 +25,6 @@ struct MesherSettings {
   double facet_distance = 0.01;  // upper bound on facet-centre to surface distance, model units
   double relative_error = 1e-4;  // precision of the surface intersection oracle, relative to the bounding sphere
   IntersectionOracle oracle = IntersectionOracle::illinois;
-  bool concurrent = false;       // run independent checks on a second thread (same results)
   std::uint32_t seed = 0;        // CGAL's random generator seed: fixed for reproducible output
   vec3 centre{0.0};              // bounding sphere that holds the whole surface strictly inside
   double radius = 1.0;
@@ -40,8 +39,8 @@ using ImplicitFunction = std::function<double(vec3)>;
 using SizingFunction = std::function<double(vec3)>;
 
 struct MesherOutput {
-  Mesh mesh;                 // oriented, outward, positions and triangles only
-  TopologyCheck raw;         // the facets as Mesh_3 produced them, before any repair
+  Mesh mesh;                 // the facets in the complex, turned out of the inside cells; positions and triangles only
+  TopologyCheck raw;         // that mesh checked as it is: nothing is repaired
   std::size_t raw_vertices = 0;
   bool closed = false;
   bool outward = false;
