@@ -19,7 +19,7 @@ MeshQuality quality_for(QualityPreset preset) {
   switch (preset) {
     // Preview keeps every thin tip and bump at the fewest triangles; final keeps the
     // largest distance from the 72 anemone's mesh to its surface within 0.1% of its size.
-    case QualityPreset::draft: return {0.004, 0.08, 25.0, 1.5, 1.0, 1.0, true};
+    case QualityPreset::draft: return {0.003, 0.06, 25.0, 1.5, 1.0, 2.0, true};
     case QualityPreset::preview: return {0.002, 0.05, 25.0, 1.5, 1.0, 2.0, true};
     case QualityPreset::final: return {0.00045, 0.03, 30.0, 1.5, 0.08, 1.0, true};
   }
