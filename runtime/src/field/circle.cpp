@@ -4,28 +4,47 @@
 
 namespace reef {
 
-FieldSample sample(const Circle& prim, vec3 p) {
-  const vec3 n = glm::normalize(prim.normal);
-  const vec3 rel = p - prim.centre;
-  const vec3 v = rel - glm::dot(rel, n) * n;
+namespace {
+
+// Where p lies against the circle: its closest circle point, unless p is on the axis,
+// where every circle point is closest.
+struct Nearest {
+  vec3 axis;            // the unit normal
+  vec3 rel;             // p - centre
+  bool on_axis;
+  vec3 point;           // the closest circle point, off the axis
+  double axis_s = 0.0;  // on the axis: d^2 / R^2, the same for every circle point
+};
+
+Nearest nearest(const Circle& prim, vec3 p, double support) {
+  Nearest out{glm::normalize(prim.normal), p - prim.centre, false, vec3(0.0)};
+  const vec3 v = out.rel - glm::dot(out.rel, out.axis) * out.axis;
   const double len = glm::length(v);
+  if (len > 1e-300) {
+    out.point = prim.centre + (prim.ring_radius / len) * v;
+  } else {
+    out.on_axis = true;
+    out.axis_s = (prim.ring_radius * prim.ring_radius + glm::dot(out.rel, out.rel)) / (support * support);
+  }
+  return out;
+}
+
+}  // namespace
+
+FieldSample sample(const Circle& prim, vec3 p) {
   const double support = prim.shape.support();
-  if (len > 1e-300) return skeletal_sample(prim.shape.kernel, support, p, prim.centre + (prim.ring_radius / len) * v);
-  // On the axis every circle point is closest; the gradient of d^2 points along the axis.
+  const Nearest q = nearest(prim, p, support);
+  if (!q.on_axis) return skeletal_sample(prim.shape.kernel, support, p, q.point);
+  // The gradient of d^2 points along the axis there.
   const double inv_r2 = 1.0 / (support * support);
-  const KernelValue k = kernel_at(prim.shape.kernel, (prim.ring_radius * prim.ring_radius + glm::dot(rel, rel)) * inv_r2);
-  return {k.value, (2.0 * k.derivative * inv_r2 * glm::dot(rel, n)) * n};
+  const KernelValue k = kernel_at(prim.shape.kernel, q.axis_s);
+  return {k.value, (2.0 * k.derivative * inv_r2 * glm::dot(q.rel, q.axis)) * q.axis};
 }
 
 double value(const Circle& prim, vec3 p) {
-  const vec3 n = glm::normalize(prim.normal);
-  const vec3 rel = p - prim.centre;
-  const vec3 v = rel - glm::dot(rel, n) * n;
-  const double len = glm::length(v);
   const double support = prim.shape.support();
-  if (len > 1e-300) return skeletal_value(prim.shape.kernel, support, p, prim.centre + (prim.ring_radius / len) * v);
-  const double inv_r2 = 1.0 / (support * support);
-  return kernel_value(prim.shape.kernel, (prim.ring_radius * prim.ring_radius + glm::dot(rel, rel)) * inv_r2);
+  const Nearest q = nearest(prim, p, support);
+  return q.on_axis ? kernel_value(prim.shape.kernel, q.axis_s) : skeletal_value(prim.shape.kernel, support, p, q.point);
 }
 
 Box bounds(const Circle& prim) {
