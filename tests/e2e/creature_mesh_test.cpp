@@ -99,6 +99,10 @@ TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
     if (q == QualityPreset::final) {
       EXPECT_LE(meshes[0].result.report.fidelity.max_relative(), 1e-3);
     }
+    // The progress bar's estimate of the work stays within a factor of two of it.
+    const MeshReport& r = meshes[0].result.report;
+    EXPECT_GT(double(r.expected_evaluations), 0.5 * double(r.field_evaluations)) << preset_name(q);
+    EXPECT_LT(double(r.expected_evaluations), 2.0 * double(r.field_evaluations)) << preset_name(q);
   }
 }
 

@@ -1,12 +1,11 @@
 #include "reef/mesh/mesh_tree.hpp"
 
 #include <chrono>
-#include <future>
 #include <cmath>
+#include <cstdio>
+#include <future>
 #include <optional>
-#include <cstdio>
 #include <stdexcept>
-#include <cstdio>
 
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
@@ -193,6 +192,17 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   s.centre = box.centre();
   s.radius = 0.5 * diag * 1.05;
 
+  // One sizing field: it estimates the work below and then guides the mesher.
+  std::optional<SizingField> sizing;
+  if (options.quality.sizing) {
+    SizingSettings ss;
+    ss.radius_factor = options.quality.radius_factor;
+    ss.max_size = s.facet_size;
+    ss.min_size = 0.02 * s.facet_size;
+    ss.crease_factor = options.quality.crease_factor;
+    ss.thick_factor = options.quality.thick_factor;
+    sizing.emplace(tree, node, ss);
+  }
   std::size_t expected_evaluations = 0;
   // A grid over the bounds: it tells whether there is anything to mesh at all, and its
   // inside-outside edges seed Mesh_3 on every piece larger than a grid cell.
@@ -222,23 +232,19 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
       return result;
     }
     // Each crossing edge stands for about a cell's area of surface; meshed at the local
-    // size that gives the triangles to expect, at about 130 evaluations each.
+    // size that gives the triangles to expect, at about 40 evaluations each (the
+    // benchmark measures 39 to 43 with the cache and the Illinois search).
     const vec3 cell = box.size() / double(n);
     const double cell_area = (cell.x * cell.y + cell.y * cell.z + cell.x * cell.z) / 3.0;
-    std::optional<SizingField> estimate;
-    SizingSettings es;
-    es.radius_factor = options.quality.radius_factor;
-    es.max_size = options.quality.facet_size * diag;
-    if (options.quality.sizing) estimate.emplace(tree, node, es);
     double triangles = 0;
     for (const auto& [a, b] : crossings) {
-      const double size = estimate ? (*estimate)(0.5 * (a + b)) : es.max_size;
+      const double size = sizing ? (*sizing)(0.5 * (a + b)) : s.facet_size;
       triangles += 0.9 * cell_area / (size * size);
     }
-    if (estimate) triangles += 0.9 * estimate->thin_triangles(0.5 * glm::length(cell));
+    if (sizing) triangles += 0.9 * sizing->thin_triangles(0.5 * glm::length(cell));
     // Finer surface error refines curved parts further, about as its square root.
     triangles *= std::sqrt(0.002 / options.quality.surface_error);
-    expected_evaluations = static_cast<std::size_t>(130.0 * std::max(200.0, triangles));
+    expected_evaluations = static_cast<std::size_t>(40.0 * std::max(200.0, triangles));
     const std::size_t want = 64, stride = std::max<std::size_t>(1, crossings.size() / want);
     for (std::size_t i = 0; i < crossings.size(); i += stride) s.seeds.push_back(crossings[i]);
   }
@@ -260,17 +266,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   MesherOutput out;
   try {
     SizingFunction size_fn;
-    std::optional<SizingField> sizing;
-    if (options.quality.sizing) {
-      SizingSettings ss;
-      ss.radius_factor = options.quality.radius_factor;
-      ss.max_size = s.facet_size;
-      ss.min_size = 0.02 * s.facet_size;
-      ss.crease_factor = options.quality.crease_factor;
-      ss.thick_factor = options.quality.thick_factor;
-      sizing.emplace(tree, node, ss);
-      size_fn = [&sizing](vec3 p) { return (*sizing)(p); };
-    }
+    if (sizing) size_fn = [&sizing](vec3 p) { return (*sizing)(p); };
     out = mesh_implicit_surface(fn, size_fn, s);
   } catch (const Abort& a) {
     result.status = Status::error(a.code, a.what());
