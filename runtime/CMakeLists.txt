@@ -19,13 +19,16 @@ target_include_directories(reef_runtime PUBLIC
 # build-only. Installed, reef_runtime links what they link (CGAL's GMP and MPFR, tinygltf),
 # link-only, so no CGAL header or flag reaches a consumer.
 target_link_libraries(reef_runtime PUBLIC glm::glm
-  PRIVATE $<BUILD_INTERFACE:reef_flags> PkgConfig::STB $<BUILD_INTERFACE:reef_cgal> $<BUILD_INTERFACE:reef_gltf>
-  INTERFACE $<INSTALL_INTERFACE:$<LINK_ONLY:CGAL::CGAL>> $<INSTALL_INTERFACE:$<LINK_ONLY:TinyGLTF::TinyGLTF>>)
+  PRIVATE $<BUILD_INTERFACE:reef_flags> PkgConfig::STB TBB::tbb $<BUILD_INTERFACE:reef_cgal> $<BUILD_INTERFACE:reef_gltf>
+  INTERFACE $<INSTALL_INTERFACE:$<LINK_ONLY:CGAL::CGAL>> $<INSTALL_INTERFACE:$<LINK_ONLY:TinyGLTF::TinyGLTF>>
+            $<INSTALL_INTERFACE:$<LINK_ONLY:TBB::tbb>> $<INSTALL_INTERFACE:$<LINK_ONLY:TBB::tbbmalloc>>)
 
-# CGAL lives in this one translation unit (about 60 s and 3 GB to compile).
+# CGAL lives in this one translation unit (about two minutes and 3 GB to compile). TBB is
+# for Mesh_3's parallel mode, which only the unreproducible option turns on.
 add_library(reef_cgal OBJECT src/mesh/cgal_mesher.cpp)
 target_include_directories(reef_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(reef_cgal PUBLIC CGAL::CGAL glm::glm PRIVATE reef_flags)
+target_compile_definitions(reef_cgal PRIVATE CGAL_LINKED_WITH_TBB)
+target_link_libraries(reef_cgal PUBLIC CGAL::CGAL glm::glm TBB::tbb TBB::tbbmalloc PRIVATE reef_flags)
 set_target_properties(reef_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # boost::optional inside CGAL trips g++ 12's -Wmaybe-uninitialized (a known false positive) once
 # sanitizers change inlining.

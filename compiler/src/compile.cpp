@@ -60,6 +60,7 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
   base.max_triangles = spec.max_triangles;
   base.time_limit_seconds = options.time_limit_seconds;
   base.must_fit = spec.bounds;
+  base.parallel_mesher = options.parallel_mesher;
   unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   const bool concurrent_checks = threads > 1;  // the same answer either way
   std::atomic<std::size_t> next{0};
@@ -111,11 +112,13 @@ Coverage feature_coverage(const Mesh& mesh, const std::vector<Feature>& features
   return c;
 }
 
-GltfOptions gltf_options_for(const CompiledSpec& spec, const std::string& hash, QualityPreset preset) {
+GltfOptions gltf_options_for(const CompiledSpec& spec, const std::string& hash, QualityPreset preset, bool reproducible) {
   GltfOptions o;
   o.metres_per_unit = spec.tree.metres_per_unit;
   o.generator = std::string("Reef ") + kReefVersion;
   o.extras = {{"spec_hash", hash}, {"seed", std::to_string(spec.seed)}, {"quality", std::string(preset_name(preset))}};
+  // Said only when it is so, so that reproducible files keep their bytes.
+  if (!reproducible) o.extras["reproducible"] = "false";
   o.roughness = spec.roughness;
   o.transmission = spec.transmission;
   return o;

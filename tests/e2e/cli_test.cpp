@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -123,6 +124,38 @@ TEST(Cli, CompileWritesAGlbAndAFailureWritesNothing) {
   EXPECT_EQ(bad.code, 1);
   EXPECT_FALSE(fs::exists(failed));
   EXPECT_NE(bad.err.find("error:"), std::string::npos);
+}
+
+// The .glb's JSON chunk: after the 12-byte header, a chunk length, a type, then the text.
+nlohmann::json glb_json(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+  if (bytes.size() < 20) return {};
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, sizeof length);
+  return nlohmann::json::parse(bytes.substr(20, length));
+}
+
+// Mesh_3's parallel mode only by name: the summary, the file and stderr all say that the
+// output is not reproducible; without the flag the file says nothing of it.
+TEST(Cli, ParallelMeshOnlyByNameAndSaysItIsNotReproducible) {
+  const std::string spec = write_spec("parallel.yaml", kValid);
+  const fs::path plain = fs::temp_directory_path() / ("reef_cli_plain_" + std::to_string(::getpid()) + ".glb");
+  const fs::path fast = fs::temp_directory_path() / ("reef_cli_fast_" + std::to_string(::getpid()) + ".glb");
+  const CommandResult a = reefc("compile " + spec + " -o " + plain.string() + " --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(nlohmann::json::parse(a.out)["reproducible"], true);
+  EXPECT_FALSE(glb_json(plain)["asset"]["extras"].contains("reproducible"));
+
+  const CommandResult b = reefc("compile " + spec + " -o " + fast.string() + " --json --unreproducible-parallel-mesh");
+  ASSERT_EQ(b.code, 0) << b.err;
+  const auto summary = nlohmann::json::parse(b.out);
+  EXPECT_EQ(summary["reproducible"], false);
+  EXPECT_GT(summary["items"][0]["triangles"].get<int>(), 100);
+  EXPECT_EQ(glb_json(fast)["asset"]["extras"]["reproducible"], "false");
+  EXPECT_NE(b.err.find("differs from run to run"), std::string::npos);
+  fs::remove(plain);
+  fs::remove(fast);
 }
 
 TEST(Cli, SchemaPrintsTheCommittedSchema) {

@@ -79,6 +79,23 @@ TEST(Mesher, IllinoisOracleFindsTheSurfaceWithFewerValues) {
   EXPECT_LT(double(evaluations[1]), 0.6 * double(evaluations[0]));
 }
 
+// Mesh_3's parallel mode, on two threads: a different mesh each run, but still closed,
+// manifold, of the right genus and on the surface; the count covers every thread's values.
+TEST(Mesher, ParallelModeIsStillAClosedManifoldOnTheSurface) {
+  const Tree t = single(Circle{{0, 0, 0}, {0, 1, 0}, 1.0, {Kernel::wyvill, 0.3}});
+  MeshOptions o;
+  o.parallel_mesher = true;
+  o.mesher_threads = 2;
+  const MeshResult r = mesh_tree(t, t.root(), o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_TRUE(r.report.settings.parallel);
+  EXPECT_TRUE(test::is_closed_manifold(r.mesh));
+  EXPECT_EQ(r.report.final_check.euler_characteristic, 0);
+  const double tolerance = r.report.settings.relative_error * r.report.settings.radius * std::sqrt(3.0);
+  for (const vec3& p : r.mesh.positions) ASSERT_NEAR(std::hypot(std::hypot(p.x, p.z) - 1.0, p.y), 0.3, tolerance);
+  EXPECT_GT(r.report.field_evaluations, 10 * r.mesh.triangles.size());
+}
+
 TEST(Mesher, SameSeedSameMesh) {
   const Tree t = single(Segment{{0, 0, 0}, {1, 1, 0}, {Kernel::wyvill, 0.4}});
   MeshOptions o;

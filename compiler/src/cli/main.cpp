@@ -119,6 +119,7 @@ int cmd_tree(const std::string& path, const std::string& out) {
 struct CompileArgs {
   std::string spec, out, quality;
   bool json = false, quiet = false, report = false;
+  bool parallel_mesher = false;  // --unreproducible-parallel-mesh
   double time_limit = 0;
   unsigned threads = 0;
 };
@@ -170,6 +171,9 @@ std::optional<int> compile_meshes(const CompileArgs& a, LoadedSpec& loaded, std:
   preset = opt.quality.value_or(loaded.spec->preset);
   opt.time_limit_seconds = a.time_limit;
   opt.threads = a.threads;
+  opt.parallel_mesher = a.parallel_mesher;
+  if (a.parallel_mesher && !a.quiet)
+    std::cerr << "reefc: warning: --unreproducible-parallel-mesh: the mesh differs from run to run\n";
   Clock mesh_clock;
   opt.progress = [&](const std::string& item, std::size_t e, std::size_t expected) {
     progress.meshing(item, e, expected, mesh_clock.seconds());
@@ -199,7 +203,7 @@ int cmd_compile(const CompileArgs& a) {
   Clock total;
   if (auto code = compile_meshes(a, loaded, meshes, summary, preset)) return *code;
   Clock write_clock;
-  const Status s = write_gltf(meshes, gltf_options_for(*loaded.spec, loaded.hash, preset), a.out);
+  const Status s = write_gltf(meshes, gltf_options_for(*loaded.spec, loaded.hash, preset, !a.parallel_mesher), a.out);
   if (!s.ok()) {
     std::cerr << "reefc: error: " << s.message << "\n";
     return kUsage;
@@ -208,6 +212,7 @@ int cmd_compile(const CompileArgs& a) {
   summary["stages"].push_back({{"stage", "write"}, {"seconds", write_clock.seconds()}});
   summary["output"] = a.out;
   summary["quality"] = std::string(preset_name(preset));
+  summary["reproducible"] = !a.parallel_mesher;
   summary["seconds"] = total.seconds();
   if (a.json) std::cout << summary.dump(2) << "\n";
   else if (a.report) {
@@ -292,6 +297,9 @@ int main(int argc, char** argv) {
   compile->add_option("--quality", ca.quality, "Override the spec's mesh preset: draft, preview or final");
   compile->add_option("--time-limit", ca.time_limit, "Give up after this many seconds of meshing")->check(CLI::NonNegativeNumber);
   compile->add_option("--threads", ca.threads, "Scene items meshed at once (default: all cores)");
+  compile->add_flag("--unreproducible-parallel-mesh", ca.parallel_mesher,
+                    "Mesh each item on every core with Mesh_3's parallel mode: faster, but the output then differs "
+                    "from run to run");
   compile->add_flag("--json", ca.json, "Print a machine-readable summary to stdout");
   compile->add_flag("--report", ca.report, "Print the mesh report to stderr");
   compile->add_flag("-q,--quiet", ca.quiet, "No progress output");
@@ -320,6 +328,8 @@ int main(int argc, char** argv) {
   rend->add_option("--size", size, "Image size WxH (default 1024x1024)");
   rend->add_flag("--sheet", sheet, "Four views (front, side, top, iso) in one image");
   rend->add_option("--quality", ra.quality, "Mesh preset when compiling a spec");
+  rend->add_flag("--unreproducible-parallel-mesh", ra.parallel_mesher,
+                 "Mesh on every core with Mesh_3's parallel mode: faster, not reproducible");
   rend->add_flag("-q,--quiet", ra.quiet, "No progress output");
 
   bool markdown = false;

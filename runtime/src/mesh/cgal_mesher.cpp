@@ -1,5 +1,6 @@
-// The only translation unit that includes CGAL: Mesh_3 and the Polygon_mesh_processing
-// checks. Compiling it takes about a minute and 3 GB, so it stays small and stable.
+// The only translation unit that includes CGAL: Mesh_3 (sequential, and TBB-parallel for
+// the unreproducible mode) and the Polygon_mesh_processing checks. Compiling it takes about
+// two minutes and 3 GB, so it stays small and stable.
 
 // Mesh_3 would test every dual segment for a crossing and then search it again: with this
 // the one search answers both.
@@ -14,6 +15,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
 
+#include <tbb/task_arena.h>
+
 #include <chrono>
 #include <unordered_map>
 
@@ -27,9 +30,10 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using FT = K::FT;
 using Point3 = K::Point_3;
 using Domain = CGAL::Labeled_mesh_domain_3<K>;
-using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
-using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
-using Criteria = CGAL::Mesh_criteria_3<Tr>;
+template <typename Concurrency>
+using Tr = typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default, Concurrency>::type;
+template <typename Concurrency>
+using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr<Concurrency>>;
 using SurfaceMesh = CGAL::Surface_mesh<Point3>;
 namespace params = CGAL::parameters;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -146,15 +150,62 @@ class SeededDomain : public Domain {
   double tolerance_ = 0.0;  // CGAL's own bound: half the bracket the bisection stops at
 };
 
-C3t3 run_mesh_3(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s) {
+template <typename Concurrency>
+C3t3<Concurrency> run_mesh_3(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s) {
+  using Criteria = CGAL::Mesh_criteria_3<Tr<Concurrency>>;
   if (sizing) {
     Criteria criteria(params::facet_angle = s.facet_angle, params::facet_size = SizeField{&sizing},
                       params::facet_distance = s.facet_distance);
-    return CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(), params::manifold());
+    return CGAL::make_mesh_3<C3t3<Concurrency>>(domain, criteria, params::no_perturb(), params::no_exude(),
+                                                params::manifold());
   }
   Criteria criteria(params::facet_angle = s.facet_angle, params::facet_size = s.facet_size,
                     params::facet_distance = s.facet_distance);
-  return CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(), params::manifold());
+  return CGAL::make_mesh_3<C3t3<Concurrency>>(domain, criteria, params::no_perturb(), params::no_exude(),
+                                              params::manifold());
+}
+
+// The facets as they are in the complex, each turned to face out of the inside cell
+// (CGAL's own rule in facets_in_complex_3_to_triangle_soup), with nothing repaired: a
+// non-manifold vertex or edge stays visible to the check, and no polygon soup is oriented
+// or converted, which took a tenth of the whole time at the final preset.
+template <typename Complex>
+Mesh facets_of(const Complex& c3t3) {
+  Mesh mesh;
+  std::unordered_map<typename Complex::Vertex_handle, std::uint32_t> index;
+  index.reserve(c3t3.number_of_facets_in_complex());
+  mesh.triangles.reserve(c3t3.number_of_facets_in_complex());
+  for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    const auto cell = f->first;
+    const int side = f->second;
+    std::array<std::uint32_t, 3> tri{};
+    for (int i = 1; i < 4; ++i) {
+      const auto v = cell->vertex((side + i) & 3);
+      const auto [it, added] = index.try_emplace(v, static_cast<std::uint32_t>(index.size()));
+      if (added) {
+        const Point3& p = v->point().point();
+        mesh.positions.push_back({p.x(), p.y(), p.z()});
+      }
+      tri[i - 1] = it->second;
+    }
+    if ((c3t3.subdomain_index(cell) > c3t3.subdomain_index(cell->neighbor(side))) == (side % 2 == 1))
+      std::swap(tri[0], tri[1]);
+    mesh.triangles.push_back(tri);
+  }
+  return mesh;
+}
+
+template <typename Concurrency>
+MesherOutput mesh_with(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s) {
+  const auto start = std::chrono::steady_clock::now();
+  const C3t3<Concurrency> c3t3 = run_mesh_3<Concurrency>(domain, sizing, s);
+  const auto meshed = std::chrono::steady_clock::now();
+  MesherOutput out;
+  out.mesh_seconds = std::chrono::duration<double>(meshed - start).count();
+  out.mesh = facets_of(c3t3);
+  out.raw = check_topology(out.mesh.positions.size(), out.mesh.triangles, true);
+  out.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - meshed).count();
+  return out;
 }
 
 }  // namespace
@@ -168,45 +219,10 @@ MesherOutput mesh_implicit_surface(const ImplicitFunction& function, const Sizin
                                  fn, K::Sphere_3(Point3(s.centre.x, s.centre.y, s.centre.z), s.radius * s.radius),
                                  params::relative_error_bound = s.relative_error, params::p_rng = &rng),
                              field, s);
-  const auto start = std::chrono::steady_clock::now();
-  const C3t3 c3t3 = run_mesh_3(domain, sizing, s);
-  const auto meshed = std::chrono::steady_clock::now();
-
-  MesherOutput out;
-  out.mesh_seconds = std::chrono::duration<double>(meshed - start).count();
-  // The facets as they are in the complex, each turned to face out of the inside cell
-  // (CGAL's own rule in facets_in_complex_3_to_triangle_soup), with nothing repaired: a
-  // non-manifold vertex or edge stays visible to the check, and no polygon soup is
-  // oriented or converted, which took a tenth of the whole time at the final preset.
-  {
-    std::unordered_map<Tr::Vertex_handle, std::uint32_t> index;
-    index.reserve(c3t3.number_of_facets_in_complex());
-    out.mesh.triangles.reserve(c3t3.number_of_facets_in_complex());
-    for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
-      const auto cell = f->first;
-      const int side = f->second;
-      std::array<std::uint32_t, 3> tri{};
-      for (int i = 1; i < 4; ++i) {
-        const auto v = cell->vertex((side + i) & 3);
-        const auto [it, added] = index.try_emplace(v, static_cast<std::uint32_t>(index.size()));
-        if (added) {
-          const Point3& p = v->point().point();
-          out.mesh.positions.push_back({p.x(), p.y(), p.z()});
-        }
-        tri[i - 1] = it->second;
-      }
-      if ((c3t3.subdomain_index(cell) > c3t3.subdomain_index(cell->neighbor(side))) == (side % 2 == 1))
-        std::swap(tri[0], tri[1]);
-      out.mesh.triangles.push_back(tri);
-    }
-  }
-  out.raw_vertices = out.mesh.positions.size();
-  out.raw = check_topology(out.mesh.positions.size(), out.mesh.triangles, true);
-  out.closed = out.raw.manifold();
-  out.outward = out.raw.oriented() && signed_volume(out.mesh) > 0;
-  out.components = out.raw.components;
-  out.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - meshed).count();
-  return out;
+  if (!s.parallel) return mesh_with<CGAL::Sequential_tag>(domain, sizing, s);
+  // An arena of its own, so the thread count holds for this mesh alone.
+  tbb::task_arena arena(s.threads > 0 ? static_cast<int>(s.threads) : tbb::task_arena::automatic);
+  return arena.execute([&] { return mesh_with<CGAL::Parallel_tag>(domain, sizing, s); });
 }
 
 bool self_intersects(std::span<const vec3> positions, std::span<const std::array<std::uint32_t, 3>> triangles) {

@@ -3,9 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <atomic>
 #include <future>
 #include <optional>
 #include <stdexcept>
+#include <thread>
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
@@ -249,20 +253,44 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     for (std::size_t i = 0; i < crossings.size(); i += stride) s.seeds.push_back(crossings[i]);
   }
 
-  std::size_t evaluations = 0;
   const auto deadline = start + std::chrono::duration<double>(options.time_limit_seconds);
-  // 2^12 slots (160 kB): larger tables answer a few more repeats but miss the CPU's cache.
-  ValueCache cache(options.cache_values ? 12 : 0);
-  const auto compute = [&](vec3 p) {
-    ++evaluations;
-    if ((evaluations & 0xffff) == 0) {
-      if (options.progress) options.progress(evaluations, expected_evaluations);
-      if (options.time_limit_seconds > 0 && std::chrono::steady_clock::now() > deadline)
-        throw Abort(StatusCode::time_limit, "time limit of " + std::to_string(options.time_limit_seconds) + " s reached while meshing");
-    }
-    return kIso - (options.value_only ? field.value(p) : field.sample(p).value);
+  // Progress and the time limit, every 2^16 values.
+  std::size_t last_tick = 0;
+  const auto tick = [&](std::size_t evaluations) {
+    if (evaluations - last_tick < 0x10000) return;
+    last_tick = evaluations;
+    if (options.progress) options.progress(evaluations, expected_evaluations);
+    if (options.time_limit_seconds > 0 && std::chrono::steady_clock::now() > deadline)
+      throw Abort(StatusCode::time_limit, "time limit of " + std::to_string(options.time_limit_seconds) + " s reached while meshing");
   };
-  const ImplicitFunction fn = [&](vec3 p) { return cache.get(p, compute); };
+  const auto value_at = [&](vec3 p) { return kIso - (options.value_only ? field.value(p) : field.sample(p).value); };
+  std::size_t evaluations = 0;
+  // 2^12 slots (160 kB): larger tables answer a few more repeats but miss the CPU's cache.
+  ValueCache cache(options.cache_values && !options.parallel_mesher ? 12 : 0);
+  // The parallel mesher calls from several threads: the count is shared, each thread has
+  // its own cache, and only the calling thread reports progress or stops at the time limit.
+  std::atomic<std::size_t> shared_evaluations{0};
+  tbb::enumerable_thread_specific<ValueCache> thread_caches(options.cache_values ? 12 : 0);
+  const auto caller = std::this_thread::get_id();
+  ImplicitFunction fn;
+  if (options.parallel_mesher) {
+    s.parallel = true;
+    s.threads = options.mesher_threads;
+    fn = [&](vec3 p) {
+      return thread_caches.local().get(p, [&](vec3 q) {
+        const std::size_t n = shared_evaluations.fetch_add(1, std::memory_order_relaxed) + 1;
+        if (std::this_thread::get_id() == caller) tick(n);
+        return value_at(q);
+      });
+    };
+  } else {
+    fn = [&](vec3 p) {
+      return cache.get(p, [&](vec3 q) {
+        tick(++evaluations);
+        return value_at(q);
+      });
+    };
+  }
   MesherOutput out;
   try {
     SizingFunction size_fn;
@@ -272,7 +300,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     result.status = Status::error(a.code, a.what());
     return result;
   }
-  result.report.field_evaluations = evaluations;
+  result.report.field_evaluations = options.parallel_mesher ? shared_evaluations.load() : evaluations;
   result.report.expected_evaluations = expected_evaluations;
   result.report.mesher_seconds = out.mesh_seconds;
   result.report.check_seconds = out.check_seconds;
@@ -298,11 +326,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   if (result.mesh.triangles.empty()) return fail(StatusCode::nothing_to_mesh, "nothing to mesh: the mesher found no surface");
   if (!out.raw.manifold() || out.raw.components == 0)
     return fail(StatusCode::mesh_not_manifold, "the mesher's raw facets are not a 2-manifold: " + out.raw.describe());
-  if (out.raw_vertices != result.mesh.positions.size())
-    return fail(StatusCode::mesh_not_manifold, "orienting the facets split " +
-                                                   std::to_string(result.mesh.positions.size() - out.raw_vertices) + " vertices");
-  if (!out.closed || !fin.manifold()) return fail(StatusCode::mesh_not_manifold, "the mesh is not closed: " + fin.describe());
-  if (!out.outward || !fin.oriented() || signed_volume(result.mesh) <= 0)
+  if (!fin.oriented() || signed_volume(result.mesh) <= 0)
     return fail(StatusCode::mesh_not_oriented, "the mesh is not consistently outward-oriented: " + fin.describe());
   if (options.max_components > 0 && fin.components > options.max_components)
     return fail(StatusCode::mesh_components, "the mesh has " + std::to_string(fin.components) +

@@ -30,6 +30,9 @@ struct CompileOptions {
   std::optional<QualityPreset> quality;  // overrides the spec's preset
   double time_limit_seconds = 0;          // 0: none
   unsigned threads = 0;                   // scene items meshed at once; 0: hardware
+  // Mesh_3's own parallel refinement inside each item, on every core. Faster, but the mesh
+  // then differs from run to run: only for a quick look, never for goldens or CI.
+  bool parallel_mesher = false;
   std::function<void(const std::string& item, std::size_t evaluations, std::size_t expected)> progress;
 };
 
@@ -53,6 +56,7 @@ struct Coverage {
 Coverage feature_coverage(const Mesh& mesh, const std::vector<Feature>& features, const std::string& item,
                           const std::string& kind, double slack = 3.0);
 
-GltfOptions gltf_options_for(const CompiledSpec& spec, const std::string& hash, QualityPreset preset);
+GltfOptions gltf_options_for(const CompiledSpec& spec, const std::string& hash, QualityPreset preset,
+                             bool reproducible = true);
 
 }  // namespace reef::compiler

@@ -37,6 +37,10 @@ struct MeshOptions {
   bool cache_values = true;               // answer the mesher's repeated points from a cache
   bool value_only = true;                 // false: the mesher's values come from the full sample (to measure against)
   bool concurrent_checks = true;          // test self-intersection on a second thread while shading
+  // Mesh_3's own parallel refinement on `mesher_threads` (0: every core). Faster, but NOT
+  // reproducible: the triangles differ from run to run. Off unless asked for by name.
+  bool parallel_mesher = false;
+  unsigned mesher_threads = 0;
   // Called now and then while meshing, with the field evaluations so far and an estimate
   // of how many the whole mesh takes (from the surface the seeding grid found).
   std::function<void(std::size_t evaluations, std::size_t expected)> progress;

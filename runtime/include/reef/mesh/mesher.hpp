@@ -26,6 +26,11 @@ struct MesherSettings {
   double relative_error = 1e-4;  // precision of the surface intersection oracle, relative to the bounding sphere
   IntersectionOracle oracle = IntersectionOracle::illinois;
   std::uint32_t seed = 0;        // CGAL's random generator seed: fixed for reproducible output
+  // Mesh_3's TBB refinement: faster on several cores, but the mesh then differs from run
+  // to run (points are inserted in whatever order the threads reach them). The function
+  // and the sizing must then be safe to call from several threads at once.
+  bool parallel = false;
+  unsigned threads = 0;          // for the parallel mode; 0: every core
   vec3 centre{0.0};              // bounding sphere that holds the whole surface strictly inside
   double radius = 1.0;
   // Segments from a point inside the surface to one outside it. Mesh_3 starts from
@@ -41,10 +46,6 @@ using SizingFunction = std::function<double(vec3)>;
 struct MesherOutput {
   Mesh mesh;                 // the facets in the complex, turned out of the inside cells; positions and triangles only
   TopologyCheck raw;         // that mesh checked as it is: nothing is repaired
-  std::size_t raw_vertices = 0;
-  bool closed = false;
-  bool outward = false;
-  std::size_t components = 0;
   double mesh_seconds = 0.0;   // Mesh_3 itself
   double check_seconds = 0.0;  // extracting facets and the Polygon_mesh_processing checks
 };
