@@ -33,7 +33,9 @@ add_dependencies(reef_cli_tests reefc)
 # threads, and each mesh's checks and error report beside its shading.
 if(REEF_SANITIZE_THREAD)
   add_test(NAME tsan.scene_items_in_parallel COMMAND reef_creature_mesh_tests --gtest_filter=*TidePool*)
-  add_test(NAME tsan.checks_beside_shading COMMAND reef_runtime_tests --gtest_filter=Mesher.*:Fidelity.*)
+  # Not Mesh_3's parallel mode: Debian's TBB is not instrumented, so TSan cannot see its
+  # synchronisation and reports races inside CGAL's refinement queues (none in Reef's code).
+  add_test(NAME tsan.checks_beside_shading COMMAND reef_runtime_tests --gtest_filter=Mesher.*:Fidelity.*:-Mesher.Parallel*)
   set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading PROPERTIES
     TIMEOUT 1800 ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
   return()

@@ -76,5 +76,28 @@ TEST(FlatField, AgreesWithTheTreeForEveryNodeKind) {
   EXPECT_GT(inside, 100);
 }
 
+// The grid lists a child only in the cells it can reach, looking through its affine map:
+// near the tentacles, where that skips the most, the values are those of no grid at all.
+TEST(FlatField, GridSkipsOnlyCellsAChildCannotReach) {
+  const compiler::LoadedSpec loaded = compiler::load_spec(std::string(REEF_SOURCE_DIR) + "/examples/stomphia_coccinea_72.yaml");
+  ASSERT_TRUE(loaded.spec);
+  const Tree& tree = loaded.spec->tree;
+  const FlatField flat(tree, tree.root());
+  FlatFieldSettings no_grid;
+  no_grid.grids = false;
+  const FlatField plain(tree, tree.root(), no_grid);
+  Pcg32 rng(5);
+  int near_surface = 0;
+  for (const compiler::Feature& f : loaded.spec->features)
+    for (int i = 0; i < 300; ++i) {
+      const vec3 p = f.position + 4.0 * f.radius * vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+      const double v = plain.value(p);
+      ASSERT_EQ(flat.value(p), v) << f.kind << " at " << p.x << " " << p.y << " " << p.z;
+      ASSERT_EQ(flat.sample(p).value, v);
+      near_surface += std::abs(v - kIso) < 0.25 ? 1 : 0;
+    }
+  EXPECT_GT(near_surface, 1000);
+}
+
 }  // namespace
 }  // namespace reef

@@ -44,6 +44,9 @@ class FlatField {
 
   std::uint32_t flatten(const Tree& tree, NodeId id);
   void build_grid(std::uint32_t node);
+  // Whether the subtree can be non-zero in the region, looking through its affine maps:
+  // a turned child's world box is loose, and a grid cell it cannot reach skips it.
+  bool reaches(std::uint32_t node, const Box& region) const;
   FieldSample eval(std::uint32_t node, vec3 p) const;
   // The same walk without gradients: no vectors carried, no directions normalised.
   double eval_value(std::uint32_t node, vec3 p) const;  // p inside the node's bounds
