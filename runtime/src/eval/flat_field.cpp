@@ -307,10 +307,12 @@ double FlatField::eval_value(std::uint32_t index, vec3 p) const {
         const Box& rest_box = nodes_[kids[0]].bounds;
         if (p.x < rest_box.lo.x || p.x > rest_box.hi.x) return 0.0;
       }
+      // Only the preimages inside the child's bounds, so no test is left for the child.
       std::array<vec3, 4> rest;
-      const int count = bend_preimages(bends_[n.param], bend_ends_[n.param], p, rest);
-      double best = child(0, rest[0]);
-      for (int i = 1; i < count; ++i) best = std::max(best, child(0, rest[i]));
+      const int count = bend_preimages(bends_[n.param], bend_ends_[n.param], p, rest,
+                                       settings_.cull ? &nodes_[kids[0]].bounds : nullptr);
+      double best = 0.0;  // every field is >= 0
+      for (int i = 0; i < count; ++i) best = std::max(best, eval_value(kids[0], rest[i]));
       return best;
     }
     case NodeKind::k_twist: return child(0, warp(twists_[n.param], p).point);

@@ -127,33 +127,52 @@ BendEnds bend_ends(const Bend& w) {
 
 int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out) { return bend_preimages(w, bend_ends(w), p, out); }
 
-int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3, 4>& out) {
+int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3, 4>& out, const Box* keep) {
+  int n = 0;
+  const auto emit = [&](vec3 q) {
+    if (!keep || keep->contains(q)) out[n++] = q;
+  };
   if (w.rate == 0.0) {
-    out[0] = p;
-    return 1;
+    emit(p);
+    return n;
   }
   const double k = w.rate;
   const double u = p.y - w.centre;
   const double v = 1.0 / k - p.z;
-  const double theta0 = k > 0 ? std::atan2(u, v) : std::atan2(-u, -v);
-  const double t_min = k * (w.range_min - w.centre);
-  const double t_max = k * (w.range_max - w.centre);
-  const double lo = std::min(t_min, t_max), hi = std::max(t_min, t_max);
-  int n = 0;
+  // Past the ends the shape moves rigidly, so any depth is valid there.
+  std::array<double, 2> along{};
+  std::array<bool, 2> outward{};
+  for (int end = 0; end < 2; ++end) {
+    const double c = end == 0 ? ends.cos_max : ends.cos_min, s = end == 0 ? ends.sin_max : ends.sin_min;
+    along[end] = c * u - s * v;
+    outward[end] = end == 0 ? along[end] > 0 : along[end] < 0;
+  }
   const double r = std::sqrt(u * u + v * v);
-  for (int m = -2; m <= 2 && n < 2; ++m) {
-    const double theta = theta0 + 2.0 * kPi * m;
-    if (theta >= lo && theta <= hi) out[n++] = {p.x, w.centre + theta / k, 1.0 / k - (k > 0 ? r : -r)};
+  const double depth = 1.0 / k - (k > 0 ? r : -r);  // every arc preimage's z
+  bool on_arc = false;
+  // Without an end to fall back on, the angle decides whether the point has any preimage.
+  if (!keep || (depth >= keep->lo.z && depth <= keep->hi.z) || !(outward[0] || outward[1])) {
+    const double theta0 = k > 0 ? std::atan2(u, v) : std::atan2(-u, -v);
+    const double t_min = k * (w.range_min - w.centre);
+    const double t_max = k * (w.range_max - w.centre);
+    const double lo = std::min(t_min, t_max), hi = std::max(t_min, t_max);
+    int arcs = 0;
+    for (int m = -2; m <= 2 && arcs < 2; ++m) {
+      const double theta = theta0 + 2.0 * kPi * m;
+      if (theta >= lo && theta <= hi) {
+        ++arcs;
+        emit({p.x, w.centre + theta / k, depth});
+      }
+    }
+    on_arc = arcs > 0;
   }
   for (int end = 0; end < 2; ++end) {
+    if (!outward[end]) continue;
     const double yh = end == 0 ? w.range_max : w.range_min;
     const double c = end == 0 ? ends.cos_max : ends.cos_min, s = end == 0 ? ends.sin_max : ends.sin_min;
-    const double d = c * u - s * v;
-    // Past the ends the shape moves rigidly, so any depth is valid there.
-    const bool outward = end == 0 ? d > 0 : d < 0;
-    if (outward) out[n++] = {p.x, yh + d, 1.0 / k - (s * u + c * v)};
+    emit({p.x, yh + along[end], 1.0 / k - (s * u + c * v)});
   }
-  if (n == 0) out[n++] = unbend(w, p);
+  if (!on_arc && !outward[0] && !outward[1]) emit(unbend(w, p));
   return n;
 }
 

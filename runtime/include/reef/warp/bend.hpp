@@ -28,7 +28,9 @@ struct BendEnds {
   double cos_min = 1, sin_min = 0, cos_max = 1, sin_max = 0;
 };
 BendEnds bend_ends(const Bend& w);
-int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3, 4>& out);
+// With `keep`, only the preimages inside it (the child's bounds: the rest are culled),
+// and no angle (an atan2) worked out where none of the arc's can be inside.
+int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3, 4>& out, const Box* keep = nullptr);
 vec3 deform(const Bend& w, vec3 p);        // Barr's forward bend: rest space -> bent space
 Box deform_bounds(const Bend& w, const Box& child);
 
