@@ -1,5 +1,6 @@
 #include "reef/attr/pattern.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "reef/attr/noise.hpp"
@@ -25,15 +26,24 @@ Colour colour_of(const Bands& bands, double t) {
 }
 
 Colour colour_of(const Mottle& m, vec3 p) {
-  // A noise per seed; patterns are few, so building the table here stays cheap next to
-  // meshing, and keeps Pattern a plain value.
-  thread_local std::uint64_t cached_seed = ~0ULL;
-  thread_local GradientNoise noise(0);
-  if (cached_seed != m.seed) {
-    noise = GradientNoise(m.seed);
-    cached_seed = m.seed;
+  // A noise per seed, built here so Pattern stays a plain value. A creature's parts blend
+  // patterns of a few seeds at every vertex: a table per seed, a few kept per thread, not
+  // one rebuilt each time the seed changes.
+  struct Kept {
+    std::uint64_t seed = ~0ULL;
+    GradientNoise noise{0};
+  };
+  thread_local std::array<Kept, 8> kept;
+  thread_local std::size_t next = 0;
+  const GradientNoise* noise = nullptr;
+  for (const Kept& k : kept)
+    if (k.seed == m.seed) noise = &k.noise;
+  if (!noise) {
+    Kept& k = kept[next++ % kept.size()];
+    k = {m.seed, GradientNoise(m.seed)};
+    noise = &k.noise;
   }
-  const double n = noise.fractal(p * m.frequency, 3);
+  const double n = noise->fractal(p * m.frequency, 3);
   const double blotch = smooth_step(m.threshold - 0.02, m.threshold + 0.02, n);
   Colour c = mix(m.base, m.blotch, blotch);
   if (m.outline_width > 0.0) {
