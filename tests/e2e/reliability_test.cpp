@@ -14,6 +14,8 @@
 #include <sstream>
 #include <thread>
 
+#include "reef/compiler/compile.hpp"
+#include "reef/export/gltf.hpp"
 #include "support/helpers.hpp"
 
 extern char** environ;
@@ -170,6 +172,30 @@ TEST(Reliability, EveryExampleGivesTheSameBytesAtOneAndTwoThreads) {
         EXPECT_TRUE(read_all(tree) == first_tree) << "run " << run << " wrote a different tree";
       }
     }
+  }
+}
+
+// reefc tunes how glibc hands out memory (prepare_heap_for_meshing); this test process
+// does not. The same spec compiled both ways gives the same bytes: no output depends on
+// where the allocator puts things.
+TEST(Reliability, HowTheHeapIsTunedLeavesTheBytesAlone) {
+  for (const char* name : {"stomphia_coccinea_72.yaml", "tide_pool.yaml"}) {
+    SCOPED_TRACE(name);
+    const fs::path glb = scratch(std::string("heap_") + name + ".glb");
+    ASSERT_EQ(reefc("compile " + example(name) + " -q -o " + glb.string()).code, 0);
+    const compiler::LoadedSpec loaded = compiler::load_spec(example(name));
+    ASSERT_TRUE(loaded.spec);
+    compiler::CompileOptions options;
+    options.threads = 1;
+    std::vector<NamedMesh> named;
+    for (const auto& m : compiler::mesh_spec(*loaded.spec, options)) {
+      ASSERT_TRUE(m.result.status.ok()) << m.result.status.message;
+      named.push_back({m.name, m.result.mesh});
+    }
+    const GltfBytes bytes =
+        encode_gltf(named, compiler::gltf_options_for(*loaded.spec, loaded.hash, loaded.spec->preset), true);
+    const std::string in_process(bytes.main.begin(), bytes.main.end());
+    EXPECT_TRUE(read_all(glb) == in_process) << "reefc and this process wrote different bytes";
   }
 }
 

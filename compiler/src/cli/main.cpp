@@ -16,6 +16,7 @@
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
+#include "reef/mesh/heap.hpp"
 #include "reef/render/render.hpp"
 
 using namespace reef;
@@ -286,6 +287,7 @@ int cmd_render(const CompileArgs& a, const std::string& from, const std::string&
 }  // namespace
 
 int main(int argc, char** argv) {
+  prepare_heap_for_meshing();
   CLI::App app{"reefc: compiles creature specs (YAML or JSON) into watertight, 2-manifold, coloured glTF."};
   app.set_version_flag("--version", std::string("reefc ") + kReefVersion);
   app.require_subcommand(1);
