@@ -12,6 +12,7 @@
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
 #include "reef/export/gltf.hpp"
+#include "reef/mesh/heap.hpp"
 
 namespace {
 
@@ -186,4 +187,12 @@ BENCHMARK(BM_Pipeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iteration
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The heap as reefc prepares it, so that the figures are the command's.
+int main(int argc, char** argv) {
+  reef::prepare_heap_for_meshing();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
