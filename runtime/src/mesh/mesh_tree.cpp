@@ -86,29 +86,53 @@ double surface_distance_bound(const std::function<FieldSample(vec3)>& field, con
   const FieldSample s = field(p);
   const double f0 = s.value - kIso;
   if (f0 == 0.0) return 0.0;
-  const auto same_side = [&](vec3 q) { return (value(q) - kIso > 0) == (f0 > 0); };
+  const auto same = [&](double v) { return (v > 0) == (f0 > 0); };  // on p's side of the surface
   // The first crossing along dir from p, searched from `guess` on: (lo, hi] brackets it.
   auto crossing_along = [&](vec3 dir, double guess) -> std::optional<double> {
+    const auto at = [&](double t) { return value(p + t * dir) - kIso; };
     guess = std::min(guess, cap);
-    double lo = 0.0, hi = guess;
+    double lo = 0.0, hi = 0.0, f_lo = f0, f_hi = 0.0;
     // Where the first-order guess is good, a step either side of it brackets the crossing;
     // otherwise march out from near p, so that a guess past the whole surface finds it too.
-    if (same_side(p + 0.9 * guess * dir) && !same_side(p + std::min(cap, 1.1 * guess) * dir)) {
-      lo = 0.9 * guess;
-      hi = std::min(cap, 1.1 * guess);
+    const double a = 0.9 * guess, b = std::min(cap, 1.1 * guess);
+    const double f_a = at(a);
+    if (same(f_a) && !same(f_hi = at(b))) {
+      lo = a;
+      f_lo = f_a;
+      hi = b;
     } else {
       hi = guess / 64.0;
-      while (same_side(p + hi * dir)) {
+      while (same(f_hi = at(hi))) {
         if (hi >= cap) return std::nullopt;
         lo = hi;
+        f_lo = f_hi;
         hi = std::min(cap, hi * 1.5);
       }
     }
-    // Narrow it until the bound is tight to 1% of itself.
+    // Narrow it until the bound is tight to 1% of itself: a regula falsi step (with the
+    // Illinois halving) lands near the crossing, and a probe just past it closes the
+    // bracket, about two values where halving took five.
+    int kept = -1;  // which end the last step kept
     while (hi - lo > 0.01 * hi) {
-      const double mid = 0.5 * (lo + hi);
-      if (same_side(p + mid * dir)) lo = mid;
-      else hi = mid;
+      const double w = hi - lo;
+      const double t = std::clamp(lo + w * f_lo / (f_lo - f_hi), lo + 0.001 * w, hi - 0.001 * w);
+      const double f_t = at(t);
+      const bool near_side = same(f_t);
+      if (near_side) {
+        lo = t, f_lo = f_t;
+        if (kept == 0) f_hi *= 0.5;
+        kept = 0;
+      } else {
+        hi = t, f_hi = f_t;
+        if (kept == 1) f_lo *= 0.5;
+        kept = 1;
+      }
+      if (hi - lo <= 0.01 * hi) break;
+      const double probe = near_side ? lo + 0.009 * hi : hi - 0.009 * hi;
+      if (probe <= lo || probe >= hi) continue;
+      const double f_p = at(probe);
+      if (same(f_p)) lo = probe, f_lo = f_p;
+      else hi = probe, f_hi = f_p;
     }
     return hi;
   };
