@@ -289,7 +289,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   };
   const auto value_at = [&](vec3 p) { return kIso - (options.value_only ? field.value(p) : field.sample(p).value); };
   std::size_t evaluations = 0;
-  // 2^12 slots (160 kB): larger tables answer a few more repeats but miss the CPU's cache.
+  // 2^12 slots (128 kB): larger tables answer a few more repeats but miss the CPU's cache.
   ValueCache cache(options.cache_values && !options.parallel_mesher ? 12 : 0);
   // The parallel mesher calls from several threads: the count is shared, each thread has
   // its own cache, and only the calling thread reports progress or stops at the time limit.

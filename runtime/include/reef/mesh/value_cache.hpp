@@ -4,6 +4,7 @@
 // queries repeat, and a direct-mapped cache of recent values answers them.
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "reef/math.hpp"
@@ -20,15 +21,15 @@ class ValueCache {
   double get(vec3 p, F&& compute) {
     if (slots_.empty()) return compute(p);
     Slot& s = slots_[slot_of(p)];
-    if (s.filled && s.x == p.x && s.y == p.y && s.z == p.z) return s.value;
-    s = {p.x, p.y, p.z, compute(p), true};
+    if (s.x == p.x && s.y == p.y && s.z == p.z) return s.value;
+    s = {p.x, p.y, p.z, compute(p)};
     return s.value;
   }
 
  private:
+  // 32 bytes, two to a cache line. An empty slot's x is NaN, which equals no point.
   struct Slot {
-    double x = 0, y = 0, z = 0, value = 0;
-    bool filled = false;
+    double x = std::numeric_limits<double>::quiet_NaN(), y = 0, z = 0, value = 0;
   };
   std::size_t slot_of(vec3 p) const {
     std::uint64_t h = 0x9e3779b97f4a7c15ull;
