@@ -18,7 +18,9 @@ option(REEF_FUZZ "Build the libFuzzer spec fuzzer (clang only); instruments ever
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # Paths under the source tree hashed as relative ones, so a fresh clone elsewhere (as CI
+  # makes) reuses what an earlier build compiled.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${CCACHE_PROGRAM})
 endif()
 
 # One place for warning and sanitizer flags, applied per target so that
