@@ -33,6 +33,12 @@ set_target_properties(reef_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # boost::optional inside CGAL trips g++ 12's -Wmaybe-uninitialized (a known false positive) once
 # sanitizers change inlining.
 target_compile_options(reef_cgal PRIVATE -Wno-maybe-uninitialized)
+# Mesh_3's parallel refinement copies a conflict zone whose locate_type it never set
+# (CGAL 5.5, Meshes/Triangulation_mesher_level_traits_3.h:62): UBSan's enum check stops
+# there. A source property, so that it comes after the sanitizer flags.
+if(REEF_SANITIZE)
+  set_source_files_properties(src/mesh/cgal_mesher.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=enum)
+endif()
 
 # tinygltf lives in this one translation unit.
 add_library(reef_gltf OBJECT src/export/gltf_io.cpp)
