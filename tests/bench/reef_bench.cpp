@@ -144,20 +144,22 @@ void BM_Mesh(benchmark::State& state) {
   o.oracle = levers >= 1 ? IntersectionOracle::illinois : IntersectionOracle::bisection;
   o.cache_values = levers >= 2;
   o.value_only = levers >= 3;
-  o.parallel_mesher = levers >= 4;  // not reproducible: only to measure what it would give
+  o.defer_manifold = levers >= 4;
+  o.parallel_mesher = levers >= 5;  // not reproducible: only to measure what it would give
   MeshResult r;
   for (auto _ : state) {
     r = mesh_tree(anemone().tree, anemone().items[0].root, o);
     benchmark::DoNotOptimize(r.mesh.triangles.size());
   }
-  static const char* names[] = {"before", "+illinois", "+cache", "+value_only", "+parallel_unreproducible"};
+  static const char* names[] = {"before",          "+illinois",     "+cache", "+value_only",
+                                "+defer_manifold", "+parallel_unreproducible"};
   state.SetLabel(std::string(preset_name(preset)) + " " + names[levers]);
   state.counters["triangles"] = double(r.mesh.triangles.size());
   state.counters["evals_per_triangle"] = double(r.report.field_evaluations) / double(std::max<std::size_t>(1, r.mesh.triangles.size()));
   state.counters["max_error_rel"] = r.report.fidelity.max_relative();
 }
 BENCHMARK(BM_Mesh)
-    ->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3, 4}})
+    ->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3, 4, 5}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()  // the parallel lever works on every core
     ->Iterations(1);

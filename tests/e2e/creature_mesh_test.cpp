@@ -106,6 +106,25 @@ TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
   }
 }
 
+// Mesh_3 first refines to the facet criteria alone and goes on in manifold mode only when
+// the facets are not yet a manifold. The 72 anemone's preview needs that second pass, and
+// the mesh is the very one manifold mode from the start makes.
+TEST(CreatureMesh, DeferredManifoldModeGivesTheSameMesh) {
+  const CompiledSpec spec = load_example("stomphia_coccinea_72.yaml");
+  MeshOptions o;
+  o.quality = quality_for(QualityPreset::preview);
+  const MeshResult deferred = mesh_tree(spec.tree, spec.items[0].root, o);
+  o.defer_manifold = false;
+  const MeshResult from_start = mesh_tree(spec.tree, spec.items[0].root, o);
+  ASSERT_TRUE(deferred.status.ok()) << deferred.status.message;
+  ASSERT_TRUE(from_start.status.ok()) << from_start.status.message;
+  EXPECT_TRUE(deferred.report.manifold_pass);  // the case this test is for
+  EXPECT_FALSE(from_start.report.manifold_pass);
+  EXPECT_TRUE(test::is_closed_manifold(deferred.mesh));
+  EXPECT_TRUE(deferred.mesh.positions == from_start.mesh.positions);
+  EXPECT_TRUE(deferred.mesh.triangles == from_start.mesh.triangles);
+}
+
 TEST(CreatureMesh, ThinTentacleTipsSurviveThePreviewPreset) {
   // Tips of 0.2 mm surface radius (0.02 cm).
   LoadedSpec s = load_spec_text(

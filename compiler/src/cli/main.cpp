@@ -144,6 +144,7 @@ nlohmann::ordered_json report_json(const ItemMesh& m, const CompiledSpec& spec) 
                            {"facet_size", r.settings.facet_size},
                            {"seconds", r.seconds},
                            {"mesher_seconds", r.mesher_seconds},
+                           {"manifold_pass", r.manifold_pass},
                            {"check_seconds", r.check_seconds}};
   for (const char* kind : {"tentacle_tip", "arm", "bump"}) {
     const Coverage c = feature_coverage(m.result.mesh, spec.features, m.name, kind);

@@ -187,32 +187,41 @@ Mesh facets_of(const Complex& c3t3) {
 // manifold, go on from there in manifold mode. At final the 72 anemone needs no second
 // pass, and its mesh is byte for byte the one manifold mode makes.
 template <typename Concurrency, typename Criteria>
-C3t3<Concurrency> refine(const SeededDomain& domain, const Criteria& criteria) {
+C3t3<Concurrency> refine(const SeededDomain& domain, const Criteria& criteria, bool defer_manifold, bool& second_pass) {
+  if (!defer_manifold)
+    return CGAL::make_mesh_3<C3t3<Concurrency>>(domain, criteria, params::no_perturb(), params::no_exude(),
+                                                params::manifold());
   C3t3<Concurrency> c3t3 =
       CGAL::make_mesh_3<C3t3<Concurrency>>(domain, criteria, params::no_perturb(), params::no_exude(), params::non_manifold());
   const Mesh facets = facets_of(c3t3);
-  if (!check_topology(facets.positions.size(), facets.triangles, true).manifold())
+  second_pass = !check_topology(facets.positions.size(), facets.triangles, true).manifold();
+  if (second_pass)
     CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude(), params::no_reset_c3t3(),
                         params::manifold());
   return c3t3;
 }
 
 template <typename Concurrency>
-C3t3<Concurrency> run_mesh_3(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s) {
+C3t3<Concurrency> run_mesh_3(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s,
+                             bool& second_pass) {
   using Criteria = CGAL::Mesh_criteria_3<Tr<Concurrency>>;
   if (sizing)
-    return refine<Concurrency>(domain, Criteria(params::facet_angle = s.facet_angle, params::facet_size = SizeField{&sizing},
-                                                params::facet_distance = s.facet_distance));
-  return refine<Concurrency>(domain, Criteria(params::facet_angle = s.facet_angle, params::facet_size = s.facet_size,
-                                              params::facet_distance = s.facet_distance));
+    return refine<Concurrency>(domain,
+                               Criteria(params::facet_angle = s.facet_angle, params::facet_size = SizeField{&sizing},
+                                        params::facet_distance = s.facet_distance),
+                               s.defer_manifold, second_pass);
+  return refine<Concurrency>(domain,
+                             Criteria(params::facet_angle = s.facet_angle, params::facet_size = s.facet_size,
+                                      params::facet_distance = s.facet_distance),
+                             s.defer_manifold, second_pass);
 }
 
 template <typename Concurrency>
 MesherOutput mesh_with(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s) {
   const auto start = std::chrono::steady_clock::now();
-  const C3t3<Concurrency> c3t3 = run_mesh_3<Concurrency>(domain, sizing, s);
-  const auto meshed = std::chrono::steady_clock::now();
   MesherOutput out;
+  const C3t3<Concurrency> c3t3 = run_mesh_3<Concurrency>(domain, sizing, s, out.manifold_pass);
+  const auto meshed = std::chrono::steady_clock::now();
   out.mesh_seconds = std::chrono::duration<double>(meshed - start).count();
   out.mesh = facets_of(c3t3);
   out.raw = check_topology(out.mesh.positions.size(), out.mesh.triangles, true);

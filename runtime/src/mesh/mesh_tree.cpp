@@ -217,6 +217,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   s.facet_size = options.quality.facet_size * diag;
   s.seed = options.seed;
   s.oracle = options.oracle;
+  s.defer_manifold = options.defer_manifold;
   s.centre = box.centre();
   s.radius = 0.5 * diag * 1.05;
 
@@ -292,7 +293,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   // 2^16 slots (2 MB): where the facets need Mesh_3's manifold pass, it scans them all
   // again, and a table this size still holds most of the first pass's values (23% fewer
   // evaluations at preview than 2^12 slots; 2^18 misses the CPU's cache too often).
-  ValueCache cache(options.cache_values && !options.parallel_mesher ? 16 : 0);
+  ValueCache cache(!options.cache_values || options.parallel_mesher ? 0 : options.defer_manifold ? 16 : 12);
   // The parallel mesher calls from several threads: the count is shared, each thread has
   // its own cache, and only the calling thread reports progress or stops at the time limit.
   std::atomic<std::size_t> shared_evaluations{0};
@@ -331,6 +332,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   result.report.mesher_seconds = out.mesh_seconds;
   result.report.check_seconds = out.check_seconds;
   result.report.raw = out.raw;
+  result.report.manifold_pass = out.manifold_pass;
   result.mesh = std::move(out.mesh);
   // The self-intersection test is the slowest check: it runs beside the other checks and
   // the shading (which only writes normals and colours), with the same answer either way.

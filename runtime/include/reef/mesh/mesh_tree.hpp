@@ -36,6 +36,7 @@ struct MeshOptions {
   IntersectionOracle oracle = IntersectionOracle::illinois;  // bisection only to measure against
   bool cache_values = true;               // answer the mesher's repeated points from a cache
   bool value_only = true;                 // false: the mesher's values come from the full sample (to measure against)
+  bool defer_manifold = true;             // false: Mesh_3's manifold mode from the start (to measure against)
   bool concurrent_checks = true;          // test self-intersection on a second thread while shading
   // Mesh_3's own parallel refinement on `mesher_threads` (0: every core). Faster, but NOT
   // reproducible: the triangles differ from run to run. Off unless asked for by name.
@@ -71,6 +72,7 @@ Fidelity measure_fidelity(const Mesh& mesh, const TopologyCheck& topology, const
 struct MeshReport {
   MesherSettings settings;     // what CGAL was given
   TopologyCheck raw;           // Mesh_3's facets before any repair
+  bool manifold_pass = false;  // Mesh_3 needed its manifold mode after the facet criteria
   TopologyCheck final_check;   // the written mesh, checked independently of CGAL
   std::size_t field_evaluations = 0;
   std::size_t expected_evaluations = 0;  // the progress estimate made before meshing

@@ -25,6 +25,10 @@ struct MesherSettings {
   double facet_distance = 0.01;  // upper bound on facet-centre to surface distance, model units
   double relative_error = 1e-4;  // precision of the surface intersection oracle, relative to the bounding sphere
   IntersectionOracle oracle = IntersectionOracle::illinois;
+  // Refine to the facet criteria first and go on in manifold mode only if the facets are not
+  // yet a manifold: the same mesh, without the manifold bookkeeping through the whole
+  // refinement. false: manifold mode from the start (to measure against).
+  bool defer_manifold = true;
   std::uint32_t seed = 0;        // CGAL's random generator seed: fixed for reproducible output
   // Mesh_3's TBB refinement: faster on several cores, but the mesh then differs from run
   // to run (points are inserted in whatever order the threads reach them). The function
@@ -46,6 +50,7 @@ using SizingFunction = std::function<double(vec3)>;
 struct MesherOutput {
   Mesh mesh;                 // the facets in the complex, turned out of the inside cells; positions and triangles only
   TopologyCheck raw;         // that mesh checked as it is: nothing is repaired
+  bool manifold_pass = false;  // the facets met the criteria but were not a manifold: Mesh_3 went on in manifold mode
   double mesh_seconds = 0.0;   // Mesh_3 itself
   double check_seconds = 0.0;  // extracting facets and the Polygon_mesh_processing checks
 };
