@@ -144,7 +144,7 @@ void BM_Mesh(benchmark::State& state) {
   o.oracle = levers >= 1 ? IntersectionOracle::illinois : IntersectionOracle::bisection;
   o.cache_values = levers >= 2;
   o.value_only = levers >= 3;
-  o.defer_manifold = levers >= 4;
+  o.quality.defer_manifold = levers >= 4;  // the final preset's choice; draft and preview leave it off
   o.parallel_mesher = levers >= 5;  // not reproducible: only to measure what it would give
   MeshResult r;
   for (auto _ : state) {

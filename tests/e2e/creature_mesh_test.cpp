@@ -113,8 +113,9 @@ TEST(CreatureMesh, DeferredManifoldModeGivesTheSameMesh) {
   const CompiledSpec spec = load_example("stomphia_coccinea_72.yaml");
   MeshOptions o;
   o.quality = quality_for(QualityPreset::preview);
+  o.quality.defer_manifold = true;
   const MeshResult deferred = mesh_tree(spec.tree, spec.items[0].root, o);
-  o.defer_manifold = false;
+  o.quality.defer_manifold = false;
   const MeshResult from_start = mesh_tree(spec.tree, spec.items[0].root, o);
   ASSERT_TRUE(deferred.status.ok()) << deferred.status.message;
   ASSERT_TRUE(from_start.status.ok()) << from_start.status.message;

@@ -22,9 +22,11 @@ MeshQuality quality_for(QualityPreset preset) {
   switch (preset) {
     // Preview keeps every thin tip and bump at the fewest triangles; final keeps the
     // largest distance from the 72 anemone's mesh to its surface within 0.1% of its size.
-    case QualityPreset::draft: return {0.003, 0.06, 25.0, 1.5, 1.0, 2.0, true};
-    case QualityPreset::preview: return {0.002, 0.05, 25.0, 1.5, 1.0, 2.0, true};
-    case QualityPreset::final: return {0.00045, 0.03, 30.0, 1.5, 0.08, 1.0, true};
+    // Deferring manifold mode: 72 anemone final 1.27x faster (no second pass); draft and
+    // preview 1.34x slower (a second pass), so they keep manifold mode from the start.
+    case QualityPreset::draft: return {0.003, 0.06, 25.0, 1.5, 1.0, 2.0, true, false};
+    case QualityPreset::preview: return {0.002, 0.05, 25.0, 1.5, 1.0, 2.0, true, false};
+    case QualityPreset::final: return {0.00045, 0.03, 30.0, 1.5, 0.08, 1.0, true, true};
   }
   return {};
 }
@@ -217,7 +219,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   s.facet_size = options.quality.facet_size * diag;
   s.seed = options.seed;
   s.oracle = options.oracle;
-  s.defer_manifold = options.defer_manifold;
+  s.defer_manifold = options.quality.defer_manifold;
   s.centre = box.centre();
   s.radius = 0.5 * diag * 1.05;
 
@@ -290,10 +292,10 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   };
   const auto value_at = [&](vec3 p) { return kIso - (options.value_only ? field.value(p) : field.sample(p).value); };
   std::size_t evaluations = 0;
-  // 2^16 slots (2 MB): where the facets need Mesh_3's manifold pass, it scans them all
-  // again, and a table this size still holds most of the first pass's values (23% fewer
-  // evaluations at preview than 2^12 slots; 2^18 misses the CPU's cache too often).
-  ValueCache cache(!options.cache_values || options.parallel_mesher ? 0 : options.defer_manifold ? 16 : 12);
+  // 2^12 slots (128 kB), or 2^16 (2 MB) when manifold mode is deferred: a second pass
+  // scans every facet again, and a table that size still holds most of the first pass's
+  // values (23% fewer evaluations than 2^12 slots; 2^18 misses the CPU's cache too often).
+  ValueCache cache(!options.cache_values || options.parallel_mesher ? 0 : s.defer_manifold ? 16 : 12);
   // The parallel mesher calls from several threads: the count is shared, each thread has
   // its own cache, and only the calling thread reports progress or stops at the time limit.
   std::atomic<std::size_t> shared_evaluations{0};

@@ -19,6 +19,11 @@ struct MeshQuality {
   double crease_factor = 1.0;    // sizes around what a difference cuts away, as a fraction (1: no change)
   double thick_factor = 1.0;     // thicker parts take relatively larger triangles, up to this factor (sizing)
   bool sizing = true;            // follow the skeleton radii; off: one global facet size
+  // Refine to the facet criteria first and enter Mesh_3's manifold mode only if the facets
+  // are then not a manifold (MesherSettings::defer_manifold). It pays where the criteria
+  // alone give a manifold (the fine preset); at coarse sizes thin tips leave a few bad edges,
+  // and the second scan costs more than the bookkeeping it saves.
+  bool defer_manifold = false;
 };
 
 enum class QualityPreset : std::uint8_t { draft, preview, final };
@@ -36,7 +41,6 @@ struct MeshOptions {
   IntersectionOracle oracle = IntersectionOracle::illinois;  // bisection only to measure against
   bool cache_values = true;               // answer the mesher's repeated points from a cache
   bool value_only = true;                 // false: the mesher's values come from the full sample (to measure against)
-  bool defer_manifold = true;             // false: Mesh_3's manifold mode from the start (to measure against)
   bool concurrent_checks = true;          // test self-intersection on a second thread while shading
   // Mesh_3's own parallel refinement on `mesher_threads` (0: every core). Faster, but NOT
   // reproducible: the triangles differ from run to run. Off unless asked for by name.

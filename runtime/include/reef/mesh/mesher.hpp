@@ -27,8 +27,8 @@ struct MesherSettings {
   IntersectionOracle oracle = IntersectionOracle::illinois;
   // Refine to the facet criteria first and go on in manifold mode only if the facets are not
   // yet a manifold: the same mesh, without the manifold bookkeeping through the whole
-  // refinement. false: manifold mode from the start (to measure against).
-  bool defer_manifold = true;
+  // refinement, but a second scan of every facet when that pass is needed.
+  bool defer_manifold = false;
   std::uint32_t seed = 0;        // CGAL's random generator seed: fixed for reproducible output
   // Mesh_3's TBB refinement: faster on several cores, but the mesh then differs from run
   // to run (points are inserted in whatever order the threads reach them). The function
