@@ -24,6 +24,15 @@ NodeId leaf(Tree& t, NodeData data) {
   return t.add(std::move(n));
 }
 
+// Makes an operator over `children` the tree's root and finalises the tree.
+void root_over(Tree& t, NodeData op, std::vector<NodeId> children) {
+  Node n;
+  n.data = std::move(op);
+  n.children = std::move(children);
+  t.set_root(t.add(std::move(n)));
+  t.finalise();
+}
+
 TEST(Mesher, SphereIsAClosedManifoldOnItsTrueSurface) {
   const Tree t = single(Point{{0, 0, 0}, {Kernel::wyvill, 1.0}});
   MeshOptions o;
@@ -107,26 +116,15 @@ TEST(Mesher, SameSeedSameMesh) {
 
 TEST(Mesher, NothingToMeshIsAnError) {
   Tree t;
-  Node a, b, top;
-  a.data = Point{{0, 0, 0}, {Kernel::wyvill, 0.5}};
-  b.data = Point{{5, 0, 0}, {Kernel::wyvill, 0.5}};
-  top.data = Intersection{};
-  top.children = {t.add(a), t.add(b)};
-  t.set_root(t.add(top));
-  t.finalise();
+  root_over(t, Intersection{},
+            {leaf(t, Point{{0, 0, 0}, {Kernel::wyvill, 0.5}}), leaf(t, Point{{5, 0, 0}, {Kernel::wyvill, 0.5}})});
   const MeshResult r = mesh_tree(t, t.root(), MeshOptions{});
   EXPECT_EQ(r.status.code, StatusCode::nothing_to_mesh);
 }
 
 TEST(Mesher, SeparatePiecesAreAnErrorForOneCreature) {
   Tree t;
-  Node a, b, top;
-  a.data = Point{{0, 0, 0}, {Kernel::wyvill, 0.5}};
-  b.data = Point{{3, 0, 0}, {Kernel::wyvill, 0.5}};
-  top.data = Sum{};
-  top.children = {t.add(a), t.add(b)};
-  t.set_root(t.add(top));
-  t.finalise();
+  root_over(t, Sum{}, {leaf(t, Point{{0, 0, 0}, {Kernel::wyvill, 0.5}}), leaf(t, Point{{3, 0, 0}, {Kernel::wyvill, 0.5}})});
   MeshOptions o;
   o.quality.facet_size = 0.02;
   const MeshResult r = mesh_tree(t, t.root(), o);
@@ -155,11 +153,7 @@ TEST(Sizing, CreasesOfADifferenceGetFinerTriangles) {
   Tree t;
   const NodeId body = leaf(t, Point{{0, 0, 0}, {Kernel::wyvill, 1.0}});
   const NodeId cut = leaf(t, Segment{{-0.3, 1.0, 0}, {0.3, 1.0, 0}, {Kernel::wyvill, 0.1}});
-  Node d;
-  d.data = Difference{};
-  d.children = {body, cut};
-  t.set_root(t.add(d));
-  t.finalise();
+  root_over(t, Difference{}, {body, cut});
   SizingSettings s;
   s.radius_factor = 1.5;
   s.crease_factor = 0.1;
@@ -182,11 +176,7 @@ TEST(Sizing, ThickPartsTakeRelativelyLargerTriangles) {
   const NodeId thin = leaf(t, Segment{{5, 0, 0}, {6, 0, 0}, {Kernel::wyvill, 0.04}});
   const NodeId mid = leaf(t, Point{{-5, 0, 0}, {Kernel::wyvill, 0.16 / 0.55}});   // a bump: 0.16 after its 0.55
   const NodeId thick = leaf(t, Point{{0, 0, -6}, {Kernel::wyvill, 4.0 / 0.55}});
-  Node s;
-  s.data = Sum{};
-  s.children = {thin, mid, thick};
-  t.set_root(t.add(s));
-  t.finalise();
+  root_over(t, Sum{}, {thin, mid, thick});
   SizingSettings set;
   set.radius_factor = 1.5;
   set.thick_factor = 2.0;
@@ -203,11 +193,7 @@ TEST(Fidelity, DistanceBoundIsAnUpperBoundAndTightOnSpheres) {
   Tree t;
   const NodeId a = leaf(t, Point{{0, 0, 0}, {Kernel::wyvill, 1.0}});
   const NodeId b = leaf(t, Point{{1.5, 0, 0}, {Kernel::wyvill, 1.0}});
-  Node u;
-  u.data = Union{};
-  u.children = {a, b};
-  t.set_root(t.add(u));
-  t.finalise();
+  root_over(t, Union{}, {a, b});
   const auto field = [&](vec3 p) { return evaluate(t, t.root(), p); };
   const auto value = [&](vec3 p) { return evaluate(t, t.root(), p).value; };
   Pcg32 rng(3);

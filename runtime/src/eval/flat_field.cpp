@@ -301,12 +301,6 @@ double FlatField::eval_value(std::uint32_t index, vec3 p) const {
     case NodeKind::k_precise_contact: return neighbourhood_value(n, p);
     case NodeKind::k_affine: return child(0, vec3(affines_[n.param].inverse * glm::dvec4(p, 1.0)));
     case NodeKind::k_bend: {
-      // The bend keeps x: a point beside the child's box has no preimage in it, and the
-      // angle (an atan2) need not be worked out.
-      if (settings_.cull) {
-        const Box& rest_box = nodes_[kids[0]].bounds;
-        if (p.x < rest_box.lo.x || p.x > rest_box.hi.x) return 0.0;
-      }
       // Only the preimages inside the child's bounds, so no test is left for the child.
       std::array<vec3, 4> rest;
       const int count = bend_preimages(bends_[n.param], bend_ends_[n.param], p, rest,

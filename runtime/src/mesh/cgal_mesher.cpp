@@ -181,51 +181,44 @@ Mesh facets_of(const Complex& c3t3) {
   return mesh;
 }
 
-// Mesh_3's manifold mode keeps manifold bookkeeping through the whole refinement, a fifth
-// to a third of its time here, though it refines nothing more until the facet criteria
-// are met. So: refine to the criteria alone, and only where the facets are then not a
-// manifold, go on from there in manifold mode. At final the 72 anemone needs no second
-// pass, and its mesh is byte for byte the one manifold mode makes.
-template <typename Concurrency, typename Criteria>
-C3t3<Concurrency> refine(const SeededDomain& domain, const Criteria& criteria, bool defer_manifold, bool& second_pass) {
-  if (!defer_manifold)
-    return CGAL::make_mesh_3<C3t3<Concurrency>>(domain, criteria, params::no_perturb(), params::no_exude(),
-                                                params::manifold());
-  C3t3<Concurrency> c3t3 =
-      CGAL::make_mesh_3<C3t3<Concurrency>>(domain, criteria, params::no_perturb(), params::no_exude(), params::non_manifold());
-  const Mesh facets = facets_of(c3t3);
-  second_pass = !check_topology(facets.positions.size(), facets.triangles, true).manifold();
-  if (second_pass)
-    CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude(), params::no_reset_c3t3(),
-                        params::manifold());
-  return c3t3;
-}
-
 template <typename Concurrency>
-C3t3<Concurrency> run_mesh_3(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s,
-                             bool& second_pass) {
+CGAL::Mesh_criteria_3<Tr<Concurrency>> criteria_for(const SizingFunction& sizing, const MesherSettings& s) {
   using Criteria = CGAL::Mesh_criteria_3<Tr<Concurrency>>;
   if (sizing)
-    return refine<Concurrency>(domain,
-                               Criteria(params::facet_angle = s.facet_angle, params::facet_size = SizeField{&sizing},
-                                        params::facet_distance = s.facet_distance),
-                               s.defer_manifold, second_pass);
-  return refine<Concurrency>(domain,
-                             Criteria(params::facet_angle = s.facet_angle, params::facet_size = s.facet_size,
-                                      params::facet_distance = s.facet_distance),
-                             s.defer_manifold, second_pass);
+    return Criteria(params::facet_angle = s.facet_angle, params::facet_size = SizeField{&sizing},
+                    params::facet_distance = s.facet_distance);
+  return Criteria(params::facet_angle = s.facet_angle, params::facet_size = s.facet_size,
+                  params::facet_distance = s.facet_distance);
 }
 
+// Mesh_3's manifold mode keeps manifold bookkeeping through the whole refinement, a fifth
+// to a third of its time here, though it refines nothing more until the facet criteria
+// are met. Deferred, it refines to the criteria alone, and only where the facets are then
+// not a manifold goes on from there in manifold mode. At final the 72 anemone needs no
+// second pass, and its mesh is byte for byte the one manifold mode makes.
 template <typename Concurrency>
 MesherOutput mesh_with(const SeededDomain& domain, const SizingFunction& sizing, const MesherSettings& s) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto criteria = criteria_for<Concurrency>(sizing, s);
   MesherOutput out;
-  const C3t3<Concurrency> c3t3 = run_mesh_3<Concurrency>(domain, sizing, s, out.manifold_pass);
-  const auto meshed = std::chrono::steady_clock::now();
-  out.mesh_seconds = std::chrono::duration<double>(meshed - start).count();
-  out.mesh = facets_of(c3t3);
-  out.raw = check_topology(out.mesh.positions.size(), out.mesh.triangles, true);
-  out.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - meshed).count();
+  double extract_seconds = 0.0;
+  const auto extract = [&](const C3t3<Concurrency>& c3t3) {
+    const auto t0 = std::chrono::steady_clock::now();
+    out.mesh = facets_of(c3t3);
+    out.raw = check_topology(out.mesh.positions.size(), out.mesh.triangles, true);
+    extract_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const auto start = std::chrono::steady_clock::now();
+  C3t3<Concurrency> c3t3 = CGAL::make_mesh_3<C3t3<Concurrency>>(
+      domain, criteria, params::no_perturb(), params::no_exude(), s.defer_manifold ? params::non_manifold() : params::manifold());
+  extract(c3t3);
+  if (s.defer_manifold && !out.raw.manifold()) {
+    out.manifold_pass = true;
+    CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude(), params::no_reset_c3t3(),
+                        params::manifold());
+    extract(c3t3);
+  }
+  out.check_seconds = extract_seconds;
+  out.mesh_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - extract_seconds;
   return out;
 }
 

@@ -136,6 +136,8 @@ int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3,
     emit(p);
     return n;
   }
+  // The bend keeps x: beside the kept box there is no preimage to find.
+  if (keep && (p.x < keep->lo.x || p.x > keep->hi.x)) return 0;
   const double k = w.rate;
   const double u = p.y - w.centre;
   const double v = 1.0 / k - p.z;
