@@ -37,7 +37,8 @@ if(REEF_SANITIZE_THREAD)
   # synchronisation and reports races inside CGAL's refinement queues (none in Reef's code).
   add_test(NAME tsan.checks_beside_shading COMMAND reef_runtime_tests --gtest_filter=Mesher.*:Fidelity.*:-Mesher.Parallel*)
   set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading PROPERTIES
-    TIMEOUT 1800 ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
+    TIMEOUT 1800
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
   return()
 endif()
 
