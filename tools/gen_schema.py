@@ -86,7 +86,7 @@ ops["ricci_blend"] = node("ricci_blend", "Ricci's super-elliptic blend (sum f^n)
 ops["union"] = node("union", "CSG union: the largest field.", O([("children", CHILDREN)]), ["children"])
 ops["intersection"] = node("intersection", "CSG intersection: the smallest field.", O([("children", CHILDREN)]), ["children"])
 ops["difference"] = node("difference", "CSG difference: the first child minus all the others.", O([("children", O(CHILDREN, minItems=2))]), ["children"])
-ops["controlled_blend"] = node("controlled_blend", "Controlled blending (Guy and Wyvill): children blend only with their neighbours in a blend graph, the rest join as a union.", O([
+ops["controlled_blend"] = node("controlled_blend", "Controlled blending (Guy and Wyvill 1995): the value is the largest, over the groups of mutually neighbouring children in the blend graph (its maximal cliques), of the group's sum, so children that are not neighbours never add: for edges A-B and B-C, max(A + B, B + C).", O([
     ("edges", O([("type", "array"), ("items", O([("type", "array"), ("items", O([("type", "integer"), ("minimum", 0)])), ("minItems", 2), ("maxItems", 2)])), ("default", []), ("maxItems", 100000), ("description", "Pairs [i, j] of child indices (from 0) that blend with each other.")])),
     ("children", CHILDREN)]), ["children"])
 ops["precise_contact"] = node("precise_contact", "Precise contact (Cani-Gascuel): the children press together along a contact surface, with no gap and no overlap, and bulge around it.", O([

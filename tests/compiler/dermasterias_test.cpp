@@ -7,6 +7,7 @@
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/eval/evaluate.hpp"
+#include "support/helpers.hpp"
 
 namespace reef::compiler {
 namespace {
@@ -131,6 +132,41 @@ TEST(Dermasterias, SmoothVariantHasAFewBumpsAtTheCentre) {
   const auto bumps = of_kind(c, "bump");
   EXPECT_EQ(bumps.size(), 10u);
   for (const Feature& b : bumps) EXPECT_LT(std::hypot(b.position.x, b.position.z), 4.0);
+}
+
+TEST(Dermasterias, BumpsNeverBlendWithTheNeighbouringArm) {
+  // The star's top node: disk, five arms, then a bump group per arm. Each bump group is in
+  // one group with its own arm and the disk, never with another arm.
+  const CompiledSpec c = compile_text("version: 1\nscene:\n  - kind: dermasterias_imbricata\n");
+  const NodeId top = find_origin(c.tree, "/scene/0");
+  const Node& node = c.tree.node(top);
+  const auto* cb = std::get_if<ControlledBlend>(&node.data);
+  ASSERT_TRUE(cb);
+  ASSERT_EQ(node.children.size(), 11u);
+  std::set<std::vector<std::uint32_t>> groups(cb->groups.begin(), cb->groups.end());
+  for (std::uint32_t i = 0; i < 5; ++i) {
+    EXPECT_TRUE(groups.count({0, 1 + i, 6 + i})) << i;                  // disk, arm, its bumps
+    EXPECT_TRUE(groups.count({0, std::min(1 + i, 1 + (i + 1) % 5), std::max(1 + i, 1 + (i + 1) % 5)})) << i;  // the web
+  }
+  EXPECT_EQ(groups.size(), 10u);
+  // Where a bump group reaches into the next arm, the field is below the plain sum.
+  Pcg32 rng(47);
+  int differ = 0, met = 0;
+  for (int k = 0; k < 200000 && differ < 50; ++k) {
+    const vec3 p = test::random_point(rng, c.tree.bounds());
+    std::vector<double> f(node.children.size());
+    double sum = 0;
+    for (std::size_t j = 0; j < f.size(); ++j) sum += f[j] = evaluate(c.tree, node.children[j], p).value;
+    bool meets = false;
+    for (std::size_t i = 0; i < 5; ++i) meets = meets || (f[6 + i] > 0.05 && f[1 + (i + 1) % 5] > 0.05);
+    if (!meets) continue;
+    ++met;
+    const double v = evaluate(c.tree, top, p).value;
+    EXPECT_LE(v, sum + 1e-12);
+    if (sum - v > 0.05) ++differ;
+  }
+  EXPECT_GT(met, 0);
+  EXPECT_GE(differ, 50);
 }
 
 TEST(Dermasterias, BadShapesAreSemanticErrors) {

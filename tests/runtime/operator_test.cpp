@@ -150,14 +150,10 @@ TEST(ControlledBlend, OnlyNeighboursBlend) {
   EXPECT_NEAR(evaluate(ac, c_side).value, evaluate(uni, c_side).value, 1e-12);
 }
 
-TEST(ControlledBlend, IsNotTransitive) {
-  // With edges A-B and B-C, A and C never blend: at B's centre the field is B plus the
-  // larger neighbour, not the sum of all three.
+// Three overlapping spheres in a row, each reaching its neighbours' centres.
+Tree close_chain(const ControlledBlend& cb) {
   Tree t;
   Node top;
-  ControlledBlend cb;
-  cb.edges = {{0, 1}, {1, 2}};
-  cb.prepare(3);
   top.data = cb;
   for (double x : {-0.6, 0.0, 0.6}) {
     Node n;
@@ -166,32 +162,107 @@ TEST(ControlledBlend, IsNotTransitive) {
   }
   t.set_root(t.add(top));
   t.finalise();
-  const vec3 p{-0.3, 0.3, 0};
-  double f[3];
-  for (int i = 0; i < 3; ++i) f[i] = evaluate(t, t.node(t.root()).children[i], p).value;
-  const double expected = std::max({f[0] + f[1], f[0] + f[1] + f[2], f[1] + f[2]});
-  EXPECT_NEAR(evaluate(t, p).value, expected, 1e-12);  // B's neighbourhood holds all three
-  ControlledBlend line;
-  line.edges = {{0, 1}, {1, 2}};
-  line.prepare(3);
-  // From A's side, A's own neighbourhood is A + B only.
-  std::vector<FieldSample> s{{0.6, vec3(0)}, {0.3, vec3(0)}, {0.0, vec3(0)}};
-  EXPECT_NEAR(combine(line, s).sample.value, 0.9, 1e-12);
-  std::vector<FieldSample> ends{{0.4, vec3(0)}, {0.0, vec3(0)}, {0.4, vec3(0)}};
-  EXPECT_NEAR(combine(line, ends).sample.value, 0.4, 1e-12);  // A and C alone: a union
+  return t;
 }
 
-TEST(ControlledBlend, IsContinuous) {
+ControlledBlend graph(std::vector<std::pair<std::uint32_t, std::uint32_t>> edges, std::size_t children) {
   ControlledBlend cb;
-  cb.edges = {{0, 1}, {1, 2}};
-  cb.prepare(3);
-  const Tree t = chain(cb);
-  Pcg32 rng(23);
-  for (int i = 0; i < 2000; ++i) {
+  cb.edges = std::move(edges);
+  EXPECT_TRUE(cb.prepare(children));
+  return cb;
+}
+
+TEST(ControlledBlend, GroupsAreTheMaximalCliques) {
+  // A triangle 0-1-2 with a tail 2-3 and a lone child 4.
+  const ControlledBlend cb = graph({{0, 1}, {1, 2}, {0, 2}, {2, 3}}, 5);
+  const std::vector<std::vector<std::uint32_t>> expected{{0, 1, 2}, {2, 3}, {4}};
+  EXPECT_EQ(cb.groups, expected);
+  EXPECT_EQ(graph({{0, 1}, {1, 2}}, 3).groups, (std::vector<std::vector<std::uint32_t>>{{0, 1}, {1, 2}}));
+}
+
+TEST(ControlledBlend, AChainNeverAddsItsEnds) {
+  // Edges A-B and B-C: the value is max(A + B, B + C) wherever all three reach, never A + B + C.
+  const Tree t = close_chain(graph({{0, 1}, {1, 2}}, 3));
+  Pcg32 rng(41);
+  int all_three = 0;
+  for (int i = 0; i < 20000; ++i) {
     const vec3 p = test::random_point(rng, t.bounds());
-    const vec3 q = p + vec3(1e-7, -1e-7, 1e-7);
-    ASSERT_NEAR(evaluate(t, p).value, evaluate(t, q).value, 1e-5);
+    double f[3];
+    for (int k = 0; k < 3; ++k) f[k] = evaluate(t, t.node(t.root()).children[k], p).value;
+    ASSERT_NEAR(evaluate(t, p).value, std::max(f[0] + f[1], f[1] + f[2]), 1e-12);
+    if (f[0] > 0.01 && f[1] > 0.01 && f[2] > 0.01) {
+      ++all_three;
+      EXPECT_LT(evaluate(t, p).value, f[0] + f[1] + f[2] - 0.005);
+    }
   }
+  EXPECT_GT(all_three, 100);
+}
+
+TEST(ControlledBlend, NoJumpAtZero) {
+  // A child at zero or at 1e-9 gives values 1e-9 apart: nothing is skipped at zero.
+  const ControlledBlend line = graph({{0, 1}, {1, 2}}, 3);
+  std::vector<FieldSample> zero{{0.4, vec3(0)}, {0.0, vec3(0)}, {0.4, vec3(0)}};
+  std::vector<FieldSample> tiny{{0.4, vec3(0)}, {1e-9, vec3(0)}, {0.4, vec3(0)}};
+  EXPECT_NEAR(combine(line, zero).sample.value, 0.4, 1e-15);
+  EXPECT_NEAR(combine(line, tiny).sample.value, 0.4 + 1e-9, 1e-15);
+  const std::vector<double> v{0.4, 1e-9, 0.4};
+  EXPECT_NEAR(combine_values(line, v), 0.4 + 1e-9, 1e-15);
+}
+
+TEST(ControlledBlend, EveryEdgeIsTheSumAndNoEdgeIsTheUnion) {
+  const Tree full = close_chain(graph({{0, 1}, {1, 2}, {0, 2}}, 3));
+  const Tree none = close_chain(graph({}, 3));
+  Tree sum = chain(Sum{}), uni = chain(Union{});
+  // The same three spheres as close_chain, under Sum and Union.
+  for (Tree* t : {&sum, &uni})
+    for (int k = 0; k < 3; ++k) {
+      Node& n = t->node(t->node(t->root()).children[static_cast<std::size_t>(k)]);
+      n.data = Point{{-0.6 + 0.6 * k, 0, 0}, {Kernel::wyvill, 0.5}};
+    }
+  sum.finalise();
+  uni.finalise();
+  Pcg32 rng(43);
+  for (int i = 0; i < 5000; ++i) {
+    const vec3 p = test::random_point(rng, full.bounds());
+    ASSERT_NEAR(evaluate(full, p).value, evaluate(sum, p).value, 1e-12);
+    ASSERT_NEAR(evaluate(none, p).value, evaluate(uni, p).value, 1e-12);
+  }
+}
+
+TEST(ControlledBlend, IsContinuousAcrossEverySwitchBetweenGroups) {
+  // Dense lines through the chain cross the switch A + B <-> B + C and each child's
+  // support border; the largest step along them stays within the field's slope times
+  // the step (the slope of three Wyvill spheres of radius 0.5 is below 10).
+  const Tree t = close_chain(graph({{0, 1}, {1, 2}}, 3));
+  const double h = 1e-4, epsilon = 10 * h;
+  int switches = 0;
+  for (double y = -0.5; y <= 0.5; y += 0.125)
+    for (double z = -0.25; z <= 0.25; z += 0.25) {
+      int last = -1;
+      double prev = evaluate(t, {-1.2, y, z}).value;
+      for (double x = -1.2 + h; x <= 1.2; x += h) {
+        const vec3 p{x, y, z};
+        const double v = evaluate(t, p).value;
+        ASSERT_LE(std::abs(v - prev), epsilon) << x << " " << y << " " << z;
+        prev = v;
+        double f[3];
+        for (int k = 0; k < 3; ++k) f[k] = evaluate(t, t.node(t.root()).children[k], p).value;
+        const int group = f[0] + f[1] >= f[1] + f[2] ? 0 : 1;
+        if (last >= 0 && group != last && f[1] > 0) ++switches;
+        last = group;
+      }
+    }
+  EXPECT_GT(switches, 10);
+}
+
+TEST(ControlledBlend, AGraphWithTooManyGroupsIsRefused) {
+  // The complement of a perfect matching on 2n vertices has 2^n maximal cliques.
+  ControlledBlend cb;
+  const std::uint32_t n = 13;  // 8192 groups
+  for (std::uint32_t a = 0; a < 2 * n; ++a)
+    for (std::uint32_t b = a + 1; b < 2 * n; ++b)
+      if (b != a + n) cb.edges.emplace_back(a, b);
+  EXPECT_FALSE(cb.prepare(2 * n));
 }
 
 Tree pressed_spheres(double band) {

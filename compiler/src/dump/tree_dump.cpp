@@ -60,7 +60,9 @@ struct Params {
   json operator()(const ControlledBlend& x) const {
     json edges = json::array();
     for (const auto& [a, b] : x.edges) edges.push_back(json::array({a, b}));
-    return {{"edges", edges}};
+    json groups = json::array();
+    for (const auto& g : x.groups) groups.push_back(g);
+    return {{"edges", edges}, {"groups", groups}};
   }
   json operator()(const PreciseContact& x) const { return {{"band", x.band}}; }
   json operator()(const Affine& x) const { return {{"matrix", matrix(x.forward)}}; }

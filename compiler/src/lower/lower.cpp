@@ -97,7 +97,10 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
         cx.diagnostics.error(DiagnosticCode::semantic, e.position, ep, "an edge must join two different children");
       cb.edges.emplace_back(a, b);
     }
-    cb.prepare(n);
+    if (!cb.prepare(n))
+      cx.diagnostics.error(DiagnosticCode::limit, member(v, "edges").position, pointer_append(ptr, "edges"),
+                           "the blend graph has more than " + std::to_string(ControlledBlend::kMaxGroups) +
+                               " groups of mutually neighbouring children: expected a sparser graph");
     node.data = cb;
   } else if (kind == "precise_contact") {
     node.data = PreciseContact{number(v, "band", 0.2)};

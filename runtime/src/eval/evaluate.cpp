@@ -128,11 +128,10 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
     default: break;
   }
   if (kind == NodeKind::k_controlled_blend) {
-    // The winning neighbourhood's members, weighted by their fields.
+    // The winning group's members, weighted by their fields: the rule that gives the value.
     const auto& op = std::get<ControlledBlend>(node.data);
-    const std::size_t c = combine(op, samples).centre;
-    std::vector<std::size_t> members{c};
-    if (c < op.neighbours.size()) members.insert(members.end(), op.neighbours[c].begin(), op.neighbours[c].end());
+    if (op.groups.empty()) return kDefaultColour;
+    const auto& members = op.groups[combine(op, samples).group];
     double total = 0.0;
     Colour acc{0, 0, 0};
     for (std::size_t i : members) {
@@ -142,7 +141,7 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
       acc = {acc.r + w * col.r, acc.g + w * col.g, acc.b + w * col.b};
       total += w;
     }
-    if (total <= 0.0) return pick(c);
+    if (total <= 0.0) return pick(members.front());
     return {acc.r / total, acc.g / total, acc.b / total};
   }
   double total = 0.0;

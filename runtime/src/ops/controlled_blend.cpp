@@ -4,46 +4,93 @@
 
 namespace reef {
 
-void ControlledBlend::prepare(std::size_t children) {
-  neighbours.assign(children, {});
+namespace {
+
+using Set = std::vector<std::uint32_t>;  // sorted child indices
+
+Set intersect(const Set& a, const Set& b) {
+  Set out;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+// Bron-Kerbosch with a pivot: every maximal clique of the graph exactly once.
+struct Cliques {
+  const std::vector<Set>& adjacent;
+  std::vector<Set>& out;
+  std::size_t limit;
+  bool overflow = false;
+
+  void extend(Set& r, Set p, Set x) {
+    if (overflow) return;
+    if (p.empty() && x.empty()) {
+      if (out.size() >= limit) overflow = true;
+      else out.push_back(r);
+      return;
+    }
+    // The pivot with most neighbours in p leaves the fewest branches.
+    std::uint32_t pivot = p.empty() ? x.front() : p.front();
+    std::size_t best = 0;
+    for (const Set* s : {&p, &x})
+      for (std::uint32_t u : *s) {
+        const std::size_t n = intersect(adjacent[u], p).size();
+        if (n > best) best = n, pivot = u;
+      }
+    Set candidates;
+    std::set_difference(p.begin(), p.end(), adjacent[pivot].begin(), adjacent[pivot].end(),
+                        std::back_inserter(candidates));
+    for (std::uint32_t v : candidates) {
+      r.insert(std::upper_bound(r.begin(), r.end(), v), v);
+      extend(r, intersect(p, adjacent[v]), intersect(x, adjacent[v]));
+      r.erase(std::lower_bound(r.begin(), r.end(), v));
+      p.erase(std::lower_bound(p.begin(), p.end(), v));
+      x.insert(std::upper_bound(x.begin(), x.end(), v), v);
+    }
+  }
+};
+
+}  // namespace
+
+bool ControlledBlend::prepare(std::size_t children) {
+  std::vector<Set> adjacent(children);
   for (const auto& [a, b] : edges) {
     if (a >= children || b >= children || a == b) continue;
-    neighbours[a].push_back(b);
-    neighbours[b].push_back(a);
+    adjacent[a].push_back(b);
+    adjacent[b].push_back(a);
   }
-  for (auto& n : neighbours) {
+  for (Set& n : adjacent) {
     std::sort(n.begin(), n.end());
     n.erase(std::unique(n.begin(), n.end()), n.end());
   }
+  groups.clear();
+  Set all(children), r;
+  for (std::size_t i = 0; i < children; ++i) all[i] = static_cast<std::uint32_t>(i);
+  Cliques search{adjacent, groups, kMaxGroups};
+  search.extend(r, all, {});
+  // The search's order depends on pivots; a sorted list keeps ties and dumps canonical.
+  std::sort(groups.begin(), groups.end());
+  return !search.overflow;
 }
 
 ControlledResult combine(const ControlledBlend& op, std::span<const FieldSample> children) {
   ControlledResult best{{}, 0};
-  bool first = true;
-  for (std::size_t g = 0; g < children.size(); ++g) {
-    if (children[g].value <= 0.0 && !first) continue;  // a zero centre cannot beat a neighbourhood that holds it
-    FieldSample s = children[g];
-    if (g < op.neighbours.size())
-      for (std::uint32_t h : op.neighbours[g]) {
-        s.value += children[h].value;
-        s.gradient += children[h].gradient;
-      }
-    if (first || s.value > best.sample.value) best = {s, g};
-    first = false;
+  for (std::size_t g = 0; g < op.groups.size(); ++g) {
+    FieldSample s;
+    for (std::uint32_t i : op.groups[g]) {
+      s.value += children[i].value;
+      s.gradient += children[i].gradient;
+    }
+    if (g == 0 || s.value > best.sample.value) best = {s, g};
   }
   return best;
 }
 
 double combine_values(const ControlledBlend& op, std::span<const double> children) {
-  double best = 0.0;
-  bool first = true;
-  for (std::size_t g = 0; g < children.size(); ++g) {
-    if (children[g] <= 0.0 && !first) continue;
-    double s = children[g];
-    if (g < op.neighbours.size())
-      for (std::uint32_t h : op.neighbours[g]) s += children[h];
-    if (first || s > best) best = s;
-    first = false;
+  double best = 0.0;  // every field is >= 0, and an empty graph has no children
+  for (const auto& group : op.groups) {
+    double s = 0.0;
+    for (std::uint32_t i : group) s += children[i];
+    best = std::max(best, s);
   }
   return best;
 }

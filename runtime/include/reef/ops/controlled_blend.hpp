@@ -9,19 +9,23 @@
 namespace reef {
 
 // Controlled blending after Guy and Wyvill (1995): children blend (sum) only with their
-// neighbours in a blend graph; the others join as a union. Evaluated as the maximum
-// over children g of (f_g + sum of f_h over g's neighbours h), the tree form
-// max(blend(A, B), blend(B, C)): continuous, and non-transitive (A and C never blend).
+// neighbours in a blend graph. The value is the largest, over the groups of mutually
+// neighbouring children (the graph's maximal cliques), of the group's sum: for a chain
+// A-B-C, max(A + B, B + C), so A and C never add. A maximum of continuous sums is
+// continuous; a graph with every edge is the plain sum, one with none the union.
 struct ControlledBlend {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // undirected child index pairs
-  // neighbours[i]: the children that blend with child i (filled by prepare()).
-  std::vector<std::vector<std::uint32_t>> neighbours;
-  void prepare(std::size_t children);
+  // The maximal cliques, each sorted, in a canonical order (filled by prepare()).
+  std::vector<std::vector<std::uint32_t>> groups;
+  // Finds the groups; false when the graph has more than kMaxGroups of them, which no
+  // evaluation could afford (edges out of range or joining a child to itself are ignored).
+  bool prepare(std::size_t children);
+  static constexpr std::size_t kMaxGroups = 4096;
 };
 
 struct ControlledResult {
   FieldSample sample;
-  std::size_t centre;  // the child whose neighbourhood won
+  std::size_t group;  // the index in groups of the group whose sum won
 };
 
 ControlledResult combine(const ControlledBlend& op, std::span<const FieldSample> children);
