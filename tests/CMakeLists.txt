@@ -24,7 +24,7 @@ reef_test(reef_compiler_tests
   compiler/invalid_specs_test.cpp compiler/fuzz_regression_test.cpp)
 reef_test(reef_golden_tests e2e/golden_test.cpp)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
-reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
+reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp e2e/contact_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)

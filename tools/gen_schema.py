@@ -225,6 +225,16 @@ schema = O([
             ("roughness", num("PBR roughness of the wet skin.", 0.45, minimum=0, maximum=1)),
         ]))),
         ("scene", O([("type", "array"), ("minItems", 1), ("maxItems", 64), ("items", O([("$ref", "#/definitions/node")])), ("description", "The scene items; each is meshed on its own into one glTF node.")])),
+        ("contact", O([("type", "array"), ("maxItems", 64), ("default", []),
+                       ("description", "Scene items pressed against each other by precise contact (Cani-Gascuel 1993): where two items' fields overlap, each is deformed by the other so that their surfaces meet with no gap and no interpenetration, with a bulge around the contact; each item stays its own mesh."),
+                       ("items", O([("type", "object"), ("additionalProperties", False), ("required", ["between"]),
+                                    ("description", "One contact between two scene items."),
+                                    ("properties", O([
+                                        ("between", O([("type", "array"), ("minItems", 2), ("maxItems", 2),
+                                                       ("items", O([("type", "string"), ("minLength", 1), ("maxLength", 64), ("description", "A scene item's name.")])),
+                                                       ("description", "The names of the two scene items in contact.")])),
+                                        ("band", num("Width of the bulge's propagation band around the contact, in field units (the iso value is 0.5).", 0.2, exmin=0, maximum=0.5)),
+                                    ]))]))])),
     ])),
     ("definitions", defs),
 ])

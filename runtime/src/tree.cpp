@@ -65,7 +65,8 @@ struct BoundsOf {
   Box operator()(const Difference&) const { return first_child(); }
   Box operator()(const ControlledBlend&) const { return children_union(); }
   // Contact only moves surfaces by less than the band: the union of supports holds them.
-  Box operator()(const PreciseContact&) const { return children_union(); }
+  // Pressed alone, child 0 stays inside its own support: the bulge is too small to reach T.
+  Box operator()(const PreciseContact& x) const { return x.deform_first ? first_child() : children_union(); }
   Box operator()(const Affine& w) const { return deform_bounds(w, first_child()); }
   Box operator()(const Bend& w) const { return deform_bounds(w, first_child()); }
   Box operator()(const Twist& w) const { return deform_bounds(w, first_child()); }

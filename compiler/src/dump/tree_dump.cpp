@@ -64,7 +64,10 @@ struct Params {
     for (const auto& g : x.groups) groups.push_back(g);
     return {{"edges", edges}, {"groups", groups}};
   }
-  json operator()(const PreciseContact& x) const { return {{"band", x.band}}; }
+  json operator()(const PreciseContact& x) const {
+    if (!x.deform_first) return {{"band", x.band}};
+    return {{"band", x.band}, {"deform_first", true}};
+  }
   json operator()(const Affine& x) const { return {{"matrix", matrix(x.forward)}}; }
   json operator()(const Bend& x) const {
     return {{"rate", x.rate}, {"centre", x.centre}, {"range", json::array({x.range_min, x.range_max})}};

@@ -1,6 +1,7 @@
 #include "reef/compiler/lower/lower.hpp"
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "reef/compiler/lower/access.hpp"
@@ -156,6 +157,93 @@ Affine transform_of(const Value& t) {
   return Affine::compose(vector3(t, "translate"), vector3(t, "rotate"), s);
 }
 
+// How far apart two boxes are (0 when they overlap).
+double gap_between(const Box& a, const Box& b) {
+  const vec3 d = glm::max(vec3(0.0), glm::max(a.lo - b.hi, b.lo - a.hi));
+  return glm::length(d);
+}
+
+// The spec's `contact`: each item in contact becomes its own field pressed by its
+// partners' undeformed fields, so both sides meet on one surface and keep their meshes.
+void press_contacts(const Value& spec, CompiledSpec& out, Diagnostics& diagnostics) {
+  const Value& contacts = member(spec, "contact");
+  if (contacts.items.empty()) return;
+  std::map<std::string, std::size_t> index;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < out.items.size(); ++i) {
+    index[out.items[i].name] = i;
+    names.push_back(out.items[i].name);
+  }
+  std::vector<std::vector<std::size_t>> partners(out.items.size());
+  std::vector<double> bands(out.items.size(), -1.0);
+  std::set<std::pair<std::size_t, std::size_t>> seen;
+  for (std::size_t k = 0; k < contacts.items.size(); ++k) {
+    const Value& entry = contacts.items[k];
+    const std::string ptr = pointer_append(pointer_append("/contact", k), "between");
+    const Value& between = member(entry, "between");
+    std::size_t side[2] = {0, 0};
+    bool known = true;
+    for (std::size_t j = 0; j < 2; ++j) {
+      const Value& name = between.items[j];
+      const auto it = index.find(name.text);
+      if (it != index.end()) {
+        side[j] = it->second;
+        continue;
+      }
+      known = false;
+      const std::string near = closest_match(name.text, names);
+      std::string listed;
+      for (std::size_t n = 0; n < names.size(); ++n) listed += (n ? ", '" : "'") + names[n] + "'";
+      diagnostics.error(DiagnosticCode::unknown_name, name.position, pointer_append(ptr, j),
+                        "no scene item is named '" + name.text + "': expected one of " + listed,
+                        near.empty() ? std::string() : "did you mean '" + near + "'?");
+    }
+    if (!known) continue;
+    if (side[0] == side[1]) {
+      diagnostics.error(DiagnosticCode::semantic, between.items[1].position, pointer_append(ptr, 1),
+                        "the item '" + between.items[1].text + "' cannot be in contact with itself: expected two different scene items");
+      continue;
+    }
+    const Box& a = out.tree.node(out.items[side[0]].root).bounds;
+    const Box& b = out.tree.node(out.items[side[1]].root).bounds;
+    if (!a.empty() && !b.empty() && a.intersected(b).empty()) {
+      diagnostics.error(DiagnosticCode::semantic, between.position, ptr,
+                        "the items '" + between.items[0].text + "' and '" + between.items[1].text +
+                            "' cannot reach each other: their fields' supports are " + format_number(gap_between(a, b)) +
+                            " apart, expected them to overlap where they touch");
+      continue;
+    }
+    if (!seen.insert(std::minmax(side[0], side[1])).second) {
+      diagnostics.error(DiagnosticCode::semantic, between.position, ptr,
+                        "the items '" + between.items[0].text + "' and '" + between.items[1].text +
+                            "' are already in contact: expected each pair once");
+      continue;
+    }
+    const double band = number(entry, "band", 0.2);
+    for (std::size_t j = 0; j < 2; ++j) {
+      const std::size_t item = side[j];
+      if (bands[item] >= 0 && bands[item] != band)
+        diagnostics.error(DiagnosticCode::semantic, member(entry, "band").position, pointer_append(pointer_append("/contact", k), "band"),
+                          "the item '" + out.items[item].name + "' is already in contact with band " + format_number(bands[item]) +
+                              ": expected one band for all of an item's contacts");
+      bands[item] = band;
+      partners[item].push_back(side[1 - j]);
+    }
+  }
+  std::vector<NodeId> undeformed;
+  for (const SceneItem& item : out.items) undeformed.push_back(item.root);
+  for (std::size_t i = 0; i < out.items.size(); ++i) {
+    if (partners[i].empty()) continue;
+    Node pressed;
+    pressed.data = PreciseContact{bands[i], true};
+    pressed.children = {undeformed[i]};
+    for (std::size_t p : partners[i]) pressed.children.push_back(undeformed[p]);
+    pressed.origin = "/contact";
+    out.items[i].root = out.tree.add(std::move(pressed));
+    out.tree.finalise(out.items[i].root);
+  }
+}
+
 }  // namespace
 
 NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
@@ -234,6 +322,9 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
     roots.push_back(si.root);
     out.items.push_back(si);
   }
+  press_contacts(spec, out, diagnostics);
+  roots.clear();
+  for (const SceneItem& item : out.items) roots.push_back(item.root);
   Node top;
   top.data = Union{};
   top.children = roots;

@@ -75,8 +75,19 @@ void collect(const Tree& tree, NodeId id, Chain& chain, bool cut, std::vector<Pi
   const bool warp = is_warp(kind_of(n.data));
   if (warp) chain.push_back(&n.data);
   const bool cuts = kind_of(n.data) == NodeKind::k_difference;
-  for (std::size_t i = 0; i < n.children.size(); ++i)
+  const auto* contact = std::get_if<PreciseContact>(&n.data);
+  for (std::size_t i = 0; i < n.children.size(); ++i) {
+    if (contact && contact->deform_first && i > 0) {
+      // A partner shapes this item only where it presses on it.
+      std::vector<Piece> partner;
+      collect(tree, n.children[i], chain, cut, partner);
+      const Box own = to_world(tree.node(n.children[0]).bounds, chain);
+      for (const Piece& p : partner)
+        if (!p.box.intersected(own).empty()) out.push_back(p);
+      continue;
+    }
     collect(tree, n.children[i], chain, cut || (cuts && i > 0), out);
+  }
   if (warp) chain.pop_back();
 }
 

@@ -1,5 +1,7 @@
 #include "reef/ops/precise_contact.hpp"
 
+#include <algorithm>
+
 namespace reef {
 
 ContactTerm contact_term(const PreciseContact& op, double a) {
@@ -13,7 +15,8 @@ ContactTerm contact_term(const PreciseContact& op, double a) {
 
 ContactResult combine(const PreciseContact& op, std::span<const FieldSample> children) {
   ContactResult best{{}, 0};
-  for (std::size_t i = 0; i < children.size(); ++i) {
+  const std::size_t deformed = op.deform_first ? std::min<std::size_t>(1, children.size()) : children.size();
+  for (std::size_t i = 0; i < deformed; ++i) {
     FieldSample s = children[i];
     // Only where the object exists does it deform: outside its support it stays 0.
     if (s.value > 0.0)
@@ -25,19 +28,22 @@ ContactResult combine(const PreciseContact& op, std::span<const FieldSample> chi
       }
     if (i == 0 || s.value > best.sample.value) best = {s, i};
   }
+  // Deep inside the partner the pressed field goes below 0, which no field may.
+  if (op.deform_first && best.sample.value < 0.0) best.sample = {};
   return best;
 }
 
 double combine_values(const PreciseContact& op, std::span<const double> children) {
   double best = 0.0;
-  for (std::size_t i = 0; i < children.size(); ++i) {
+  const std::size_t deformed = op.deform_first ? std::min<std::size_t>(1, children.size()) : children.size();
+  for (std::size_t i = 0; i < deformed; ++i) {
     double s = children[i];
     if (s > 0.0)
       for (std::size_t j = 0; j < children.size(); ++j)
         if (j != i) s += contact_term(op, children[j]).value;
     if (i == 0 || s > best) best = s;
   }
-  return best;
+  return op.deform_first ? std::max(best, 0.0) : best;
 }
 
 }  // namespace reef

@@ -1,0 +1,106 @@
+// Scene items in precise contact: each meshed on its own, the two surfaces meet on one
+// surface, neither enters the other, and a bulge rises around the contact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reef/compiler/compile.hpp"
+#include "reef/eval/evaluate.hpp"
+#include "support/helpers.hpp"
+
+namespace reef::compiler {
+namespace {
+
+CompiledSpec compile_text(const std::string& text) {
+  LoadedSpec s = load_spec_text(text, "contact.yaml");
+  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
+  EXPECT_TRUE(s.spec);
+  return s.spec ? std::move(*s.spec) : CompiledSpec{};
+}
+
+const std::string kSpheres =
+    "version: 1\nmesh: {quality: preview}\nscene:\n"
+    "  - {kind: point, name: a, radius: 1, centre: [-0.9, 0, 0]}\n"
+    "  - {kind: point, name: b, radius: 1, centre: [0.9, 0, 0]}\n";
+
+// How far p lies inside the surface of the item's field (negative: outside), to first order.
+double depth_inside(const Tree& t, NodeId root, vec3 p) {
+  const FieldSample s = evaluate(t, root, p);
+  const double g = glm::length(s.gradient);
+  return g > 0 ? (s.value - kIso) / g : (s.value > kIso ? 1.0 : -1.0);
+}
+
+struct Meeting {
+  double deepest = -1e9;      // the deepest vertex of A inside B
+  double contact_area = 0.0;  // A's triangles lying on B's surface
+  double farthest = 0.0;      // A's farthest vertex from its centre
+};
+
+Meeting meet(const CompiledSpec& spec, const Mesh& a, NodeId b_root, double tolerance) {
+  Meeting m;
+  std::vector<char> on_b(a.positions.size(), 0);
+  for (std::size_t i = 0; i < a.positions.size(); ++i) {
+    const double d = depth_inside(spec.tree, b_root, a.positions[i]);
+    m.deepest = std::max(m.deepest, d);
+    on_b[i] = std::abs(d) <= tolerance;
+    m.farthest = std::max(m.farthest, glm::length(a.positions[i] - vec3(-0.9, 0, 0)));
+  }
+  for (const auto& t : a.triangles)
+    if (on_b[t[0]] && on_b[t[1]] && on_b[t[2]])
+      m.contact_area += 0.5 * glm::length(glm::cross(a.positions[t[1]] - a.positions[t[0]], a.positions[t[2]] - a.positions[t[0]]));
+  return m;
+}
+
+TEST(Contact, PressedSpheresMeetWithNoGapNoOverlapAndABulge) {
+  const CompiledSpec spec = compile_text(kSpheres + "contact:\n  - between: [a, b]\n");
+  const auto meshes = mesh_spec(spec, CompileOptions{});
+  ASSERT_EQ(meshes.size(), 2u);
+  for (const ItemMesh& m : meshes) {
+    ASSERT_TRUE(m.result.status.ok()) << m.result.status.message;
+    EXPECT_TRUE(test::is_closed_manifold(m.result.mesh)) << m.name;
+  }
+  // Both sides meet on f_a = f_b: the plane x = 0, a disc of radius about 0.44.
+  const double tolerance = 0.01;
+  const Meeting m = meet(spec, meshes[0].result.mesh, spec.items[1].root, tolerance);
+  EXPECT_LE(m.deepest, tolerance);
+  EXPECT_GT(m.contact_area, 0.3);
+  EXPECT_LT(m.contact_area, 1.0);
+  // The bulge: the pressed sphere swells past its radius of 1 around the contact.
+  EXPECT_GT(m.farthest, 1.02);
+  // B's mesh reaches the same plane from its side: no gap.
+  double nearest = 1e9;
+  for (const vec3& v : meshes[1].result.mesh.positions) nearest = std::min(nearest, v.x);
+  EXPECT_NEAR(nearest, 0.0, tolerance);
+}
+
+TEST(Contact, WithoutContactTheSpheresInterpenetrate) {
+  // The trivial alternative the contact replaces: each sphere meshed alone enters the other.
+  const CompiledSpec spec = compile_text(kSpheres);
+  const auto meshes = mesh_spec(spec, CompileOptions{});
+  ASSERT_EQ(meshes.size(), 2u);
+  const Meeting m = meet(spec, meshes[0].result.mesh, spec.items[1].root, 0.01);
+  EXPECT_GT(m.deepest, 0.1);
+  EXPECT_LT(m.farthest, 1.01);
+}
+
+TEST(Contact, EachItemIsPressedByItsPartnersUndeformedField) {
+  const CompiledSpec spec = compile_text(kSpheres + "contact:\n  - between: [a, b]\n    band: 0.1\n");
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Node& pressed = spec.tree.node(spec.items[i].root);
+    const auto* op = std::get_if<PreciseContact>(&pressed.data);
+    ASSERT_TRUE(op);
+    EXPECT_TRUE(op->deform_first);
+    EXPECT_DOUBLE_EQ(op->band, 0.1);
+    ASSERT_EQ(pressed.children.size(), 2u);
+    // The partner is the other item's own field, not its pressed one.
+    EXPECT_FALSE(std::holds_alternative<PreciseContact>(spec.tree.node(pressed.children[1]).data));
+  }
+  // Outside the other's reach each item is its plain self; inside it, below it.
+  const NodeId a = spec.items[0].root, plain = spec.tree.node(a).children[0];
+  EXPECT_DOUBLE_EQ(evaluate(spec.tree, a, {-2.5, 0, 0}).value, evaluate(spec.tree, plain, {-2.5, 0, 0}).value);
+  EXPECT_LT(evaluate(spec.tree, a, {0.2, 0, 0}).value, evaluate(spec.tree, plain, {0.2, 0, 0}).value);
+  EXPECT_GE(evaluate(spec.tree, a, {0.9, 0, 0}).value, 0.0);  // never below 0, deep in the partner
+}
+
+}  // namespace
+}  // namespace reef::compiler
