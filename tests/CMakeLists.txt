@@ -21,7 +21,7 @@ reef_test(reef_runtime_tests
   runtime/render_test.cpp runtime/heap_test.cpp runtime/value_cache_test.cpp)
 reef_test(reef_compiler_tests
   compiler/flat_field_test.cpp compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp compiler/dermasterias_test.cpp
-  compiler/invalid_specs_test.cpp compiler/fuzz_regression_test.cpp)
+  compiler/invalid_specs_test.cpp compiler/fuzz_regression_test.cpp compiler/pattern_test.cpp)
 reef_test(reef_golden_tests e2e/golden_test.cpp)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp e2e/contact_test.cpp)

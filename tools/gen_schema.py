@@ -102,6 +102,48 @@ warps["twist"] = node("twist", "Twist about the y axis.", O([
 warps["taper"] = node("taper", "Taper along y: cross-sections scale by 1 + rate * y.", O([
     ("rate", num("Change of scale per unit of height.", minimum=-100, maximum=100)), ("child", CHILD)]), ["rate", "child"])
 
+# Patterns: expanded at lowering into ordinary nodes, one per copy of `child`.
+TEMPLATE = O([("$ref", "#/definitions/node"), ("description", "The node copied: each copy is placed by the pattern and may vary (see vary).")])
+VARY = O([("type", "array"), ("maxItems", 64), ("default", []),
+          ("description", "Per-copy variation of the template's numeric fields, from Reef's seeded generator: the same seed gives the same copies."),
+          ("items", O([("type", "object"), ("additionalProperties", False), ("required", ["field"]),
+                       ("description", "One numeric field of the template and how it varies: {min, max} draws a value per copy; {noise, frequency} adds coherent noise over the copies' positions."),
+                       ("properties", O([
+                           ("field", O([("type", "string"), ("pattern", "^/"), ("minLength", 2), ("maxLength", 256), ("description", "JSON pointer into the template to a number, e.g. /radius or /b/1.")])),
+                           ("min", num("Low end of the per-copy draw.", minimum=-1000000, maximum=1000000)),
+                           ("max", num("High end of the per-copy draw.", minimum=-1000000, maximum=1000000)),
+                           ("noise", num("Amplitude of coherent noise added to the template's value.", minimum=0, maximum=1000000)),
+                           ("frequency", num("Frequency of the noise over the copies' positions, per unit length.", 1, exmin=0, maximum=1000)),
+                       ]))]))])
+def join(with_base):
+    values = ["sum", "union"] + (["controlled"] if with_base else [])
+    desc = "How copies join: sum (they blend with each other), union (they never blend)" + (
+        ", or controlled: each copy blends with the node it sits on and never with another copy (controlled blending with the graph on-copy, which is the sum of on and the union of the copies)." if with_base else ".")
+    return enum(desc, values, "union")
+ON = O([("$ref", "#/definitions/node"), ("description", "The node the copies sit on: they are moved onto its surface by surface search. It is part of the pattern's result.")])
+SEED = num("Seed of this pattern's randomness, mixed with the spec's seed.", 0, minimum=0, maximum=4294967295, integer=True)
+patterns = O()
+patterns["ring"] = node("ring", "Copies of child evenly around an axis.", O([
+    ("count", num("Number of copies.", minimum=1, maximum=10000, integer=True)),
+    ("radius", num("Distance of each copy from the axis.", minimum=0, maximum=100000)),
+    ("centre", vec3("A point of the axis.", [0, 0, 0])),
+    ("axis", vec3("Direction of the axis.", [0, 1, 0])),
+    ("start_angle", num("Angle of the first copy about the axis, degrees, from the axis's reference direction.", 0, minimum=-360, maximum=360)),
+    ("orient", O([("type", "boolean"), ("default", True), ("description", "Turn each copy with the ring, so that its +x points away from the axis; otherwise only move it.")])),
+    ("join", join(False)), ("seed", SEED), ("vary", VARY), ("child", TEMPLATE)]), ["count", "radius", "child"])
+patterns["grid"] = node("grid", "Copies of child on a rectangular grid, or along a line (counts [n, 1, 1]).", O([
+    ("counts", O([("type", "array"), ("items", O([("type", "integer"), ("minimum", 1), ("maximum", 10000)])), ("minItems", 3), ("maxItems", 3), ("description", "Copies along x, y and z.")])),
+    ("spacing", vec3("Distance between neighbouring copies along x, y and z.", [1, 1, 1])),
+    ("centre", vec3("Centre of the grid.", [0, 0, 0])),
+    ("join", join(False)), ("seed", SEED), ("vary", VARY), ("child", TEMPLATE)]), ["counts", "child"])
+patterns["scatter"] = node("scatter", "Seeded copies of child over the surface of another node with a minimum spacing (dart throwing, a Poisson-disk set), each moved onto the surface by surface search and pushed in by a seeded offset (the star's bumps, section 5.2).", O([
+    ("on", ON),
+    ("spacing", num("Smallest distance between two copies.", exmin=0, maximum=100000)),
+    ("count", num("Largest number of copies; 0: as many as fit.", 0, minimum=0, maximum=10000, integer=True)),
+    ("inset", O([("$ref", "#/definitions/range"), ("default", [0, 0]), ("description", "[low, high]: each copy is pushed into the surface by a seeded distance from this range, so that some sink in.")])),
+    ("orient", O([("type", "boolean"), ("default", True), ("description", "Turn each copy so that its +y is the surface normal; otherwise only move it.")])),
+    ("join", join(True)), ("seed", SEED), ("vary", VARY), ("child", TEMPLATE)]), ["on", "spacing", "child"])
+
 def obj(desc, props):
     return O([("type", "object"), ("additionalProperties", False), ("description", desc), ("default", {}), ("properties", props)])
 
@@ -191,9 +233,9 @@ dermasterias = node("dermasterias_imbricata", "The leather star Dermasterias imb
     ]))),
 ]), [])
 
-kinds = list(prims) + list(ops) + list(warps) + ["stomphia_coccinea", "dermasterias_imbricata"]
+kinds = list(prims) + list(ops) + list(warps) + list(patterns) + ["stomphia_coccinea", "dermasterias_imbricata"]
 alls = []
-for name, d in list(prims.items()) + list(ops.items()) + list(warps.items()) + [("stomphia_coccinea", stomphia), ("dermasterias_imbricata", dermasterias)]:
+for name, d in list(prims.items()) + list(ops.items()) + list(warps.items()) + list(patterns.items()) + [("stomphia_coccinea", stomphia), ("dermasterias_imbricata", dermasterias)]:
     defs[name] = d
     alls.append(O([("if", O([("properties", O([("kind", O([("const", name)]))])), ("required", ["kind"])])), ("then", O([("$ref", "#/definitions/" + name)]))]))
 defs["node"] = O([("type", "object"), ("description", "A scene node: a creature or a raw BlobTree node, selected by 'kind'."), ("required", ["kind"]),

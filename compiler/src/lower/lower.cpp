@@ -7,6 +7,7 @@
 #include "reef/compiler/lower/access.hpp"
 #include "reef/compiler/lower/context.hpp"
 #include "reef/compiler/lower/dermasterias.hpp"
+#include "reef/compiler/lower/pattern.hpp"
 #include "reef/compiler/lower/stomphia.hpp"
 
 namespace reef::compiler {
@@ -251,6 +252,7 @@ NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
   const std::size_t features_before = cx.features.size();
   NodeId id = kind == "stomphia_coccinea"        ? lower_stomphia(cx, v, ptr)
               : kind == "dermasterias_imbricata" ? lower_dermasterias(cx, v, ptr)
+              : is_pattern(kind)                 ? lower_pattern(cx, v, ptr, kind)
                                                  : lower_raw(cx, v, ptr, kind);
   if (const Value* colour = v.find("colour")) {
     if (const auto c = colour_from_hex(colour->text)) cx.tree.node(id).colour = *c;

@@ -1,0 +1,343 @@
+#include "reef/compiler/lower/pattern.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "reef/attr/noise.hpp"
+#include "reef/attr/random.hpp"
+#include "reef/compiler/check/schema.hpp"
+#include "reef/compiler/lower/access.hpp"
+#include "reef/compiler/lower/builder.hpp"
+#include "reef/eval/evaluate.hpp"
+#include "reef/search/surface_search.hpp"
+
+namespace reef::compiler {
+
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+// Where one copy goes: the map from the template's space into the pattern's.
+struct Placement {
+  mat4 frame{1.0};
+  vec3 position{0.0};   // where coherent noise is sampled for this copy
+  vec3 direction{0.0};  // outward: the ring's radius, the surface normal
+  double depth = 0.0;   // how far below the surface a scattered copy was pushed
+};
+
+// One `vary` entry: the template field it sets and how.
+struct Variation {
+  std::vector<std::string> path;  // the pointer's segments
+  const Value* entry = nullptr;
+  double base = 0.0;
+  bool noise = false;
+  double lo = 0.0, hi = 0.0;  // the draw's range, or the noise amplitude in lo
+  double frequency = 1.0;
+};
+
+std::vector<std::string> split_pointer(const std::string& pointer) {
+  std::vector<std::string> out;
+  std::size_t at = 1;
+  while (at <= pointer.size()) {
+    const std::size_t slash = pointer.find('/', at);
+    std::string seg = pointer.substr(at, slash == std::string::npos ? std::string::npos : slash - at);
+    for (std::size_t p = seg.find('~'); p != std::string::npos && p + 1 < seg.size(); p = seg.find('~', p + 1))
+      seg.replace(p, 2, seg[p + 1] == '1' ? "/" : "~");
+    out.push_back(seg);
+    if (slash == std::string::npos) break;
+    at = slash + 1;
+  }
+  return out;
+}
+
+Value* at_path(Value& v, const std::vector<std::string>& path) {
+  Value* cur = &v;
+  for (const std::string& seg : path) {
+    if (cur->type == Value::Type::mapping) {
+      cur = cur->find(seg);
+    } else if (cur->type == Value::Type::sequence) {
+      if (seg.empty() || seg.find_first_not_of("0123456789") != std::string::npos) return nullptr;
+      const std::size_t i = std::stoul(seg.size() > 6 ? "999999" : seg);
+      cur = i < cur->items.size() ? &cur->items[i] : nullptr;
+    } else {
+      return nullptr;
+    }
+    if (!cur) return nullptr;
+  }
+  return cur;
+}
+
+void set_number(Value& v, double x) {
+  v.type = Value::Type::number;
+  v.number = x;
+  v.text = format_number(x);
+  v.is_default = false;
+}
+
+// Copies the template's numeric fields may take, checked against the schema at both ends
+// of each variation (the schema's ranges are intervals, so the ends decide).
+bool check_variation_ends(LowerContext& cx, const Value& child, const Variation& var, const std::string& vary_ptr) {
+  for (double end : {var.noise ? var.base - var.lo : var.lo, var.noise ? var.base + var.lo : var.hi}) {
+    Value doc;
+    doc.type = Value::Type::mapping;
+    Value version;
+    set_number(version, 1);
+    version.type = Value::Type::integer;
+    version.integer = 1;
+    Value scene;
+    scene.type = Value::Type::sequence;
+    scene.items.push_back(child);
+    set_number(*at_path(scene.items[0], var.path), end);
+    doc.members.push_back({"version", {}, version});
+    doc.members.push_back({"scene", {}, scene});
+    Diagnostics local;
+    if (validate_against_schema(doc, local)) continue;
+    const Diagnostic& d = local.list().front();
+    cx.diagnostics.error(DiagnosticCode::out_of_range, var.entry->position, vary_ptr,
+                         "a copy's " + text(*var.entry, "field") + " would be " + format_number(end) + ": " + d.message);
+    return false;
+  }
+  return true;
+}
+
+std::vector<Variation> read_variations(LowerContext& cx, const Value& v, const std::string& ptr) {
+  std::vector<Variation> out;
+  const Value& child = member(v, "child");
+  const Value& list = member(v, "vary");
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    const Value& e = list.items[i];
+    const std::string ep = pointer_append(pointer_append(ptr, "vary"), i);
+    Variation var;
+    var.entry = &e;
+    var.path = split_pointer(text(e, "field"));
+    Value probe = child;
+    const Value* target = at_path(probe, var.path);
+    auto error = [&](const std::string& key, const std::string& message) {
+      cx.diagnostics.error(DiagnosticCode::semantic, member(e, key).position, pointer_append(ep, key), message);
+    };
+    if (!target || !target->is_number()) {
+      error("field", "'" + text(e, "field") + "' names no number of the template: expected a pointer such as /radius or /b/1");
+      continue;
+    }
+    var.base = target->number;
+    const bool range = has(e, "min") || has(e, "max");
+    var.noise = has(e, "noise");
+    if (range == var.noise) {
+      error("field", "expected either {min, max} or {noise, frequency} for a varied field");
+      continue;
+    }
+    if (range && !(has(e, "min") && has(e, "max"))) {
+      error(has(e, "min") ? "min" : "max", "a range needs both min and max");
+      continue;
+    }
+    var.lo = var.noise ? number(e, "noise") : number(e, "min");
+    var.hi = var.noise ? 0.0 : number(e, "max");
+    var.frequency = number(e, "frequency", 1.0);
+    if (range && var.lo > var.hi) {
+      error("min", "the range's min " + format_number(var.lo) + " exceeds its max " + format_number(var.hi));
+      continue;
+    }
+    if (check_variation_ends(cx, child, var, ep)) out.push_back(var);
+  }
+  return out;
+}
+
+mat3 rotation(vec3 axis, double angle) {
+  return mat3(rotate_about({1, 0, 0}, axis, angle), rotate_about({0, 1, 0}, axis, angle), rotate_about({0, 0, 1}, axis, angle));
+}
+
+// The rotation that carries +y onto the unit vector `to` by the shortest way.
+mat3 y_onto(vec3 to) {
+  const vec3 y{0, 1, 0};
+  const double c = glm::dot(y, to);
+  if (c > 1 - 1e-12) return mat3(1.0);
+  if (c < -1 + 1e-12) return rotation({1, 0, 0}, kPi);
+  return rotation(glm::normalize(glm::cross(y, to)), std::acos(c));
+}
+
+mat4 place(vec3 origin, const mat3& turn) {
+  mat4 m(turn);
+  m[3] = glm::dvec4(origin, 1.0);
+  return m;
+}
+
+std::vector<Placement> ring_placements(const Value& v) {
+  const int count = static_cast<int>(number(v, "count"));
+  const vec3 axis_in = vector3(v, "axis", {0, 1, 0});
+  const vec3 axis = glm::length(axis_in) > 0 ? glm::normalize(axis_in) : vec3(0, 1, 0);
+  const mat3 base = y_onto(axis);
+  const vec3 centre = vector3(v, "centre");
+  const double radius = number(v, "radius"), start = number(v, "start_angle") * kDeg;
+  const bool orient = member(v, "orient").boolean;
+  std::vector<Placement> out;
+  for (int k = 0; k < count; ++k) {
+    const double a = start + 2 * kPi * k / count;
+    const mat3 turn = rotation(axis, a) * base;
+    const vec3 at = centre + radius * (turn * vec3(1, 0, 0));
+    out.push_back({place(at, orient ? turn : mat3(1.0)), at, turn * vec3(1, 0, 0)});
+  }
+  return out;
+}
+
+std::vector<Placement> grid_placements(const Value& v) {
+  const std::vector<double> n = numbers(v, "counts");
+  const vec3 spacing = vector3(v, "spacing", {1, 1, 1}), centre = vector3(v, "centre");
+  std::vector<Placement> out;
+  for (int i = 0; i < static_cast<int>(n[0]); ++i)
+    for (int j = 0; j < static_cast<int>(n[1]); ++j)
+      for (int k = 0; k < static_cast<int>(n[2]); ++k) {
+        const vec3 at = centre + spacing * (vec3(i, j, k) - 0.5 * (vec3(n[0], n[1], n[2]) - 1.0));
+        out.push_back({place(at, mat3(1.0)), at});
+      }
+  return out;
+}
+
+// Dart throwing over the target's surface: uniform candidates in its box, each moved
+// onto the surface by the paper's search, kept when no copy lies nearer than `spacing`.
+struct Scatter {
+  std::vector<Placement> placements;
+  std::vector<vec3> surface;  // each copy's surface point before its inset
+};
+
+Scatter scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg32& rng) {
+  const double spacing = number(v, "spacing");
+  const std::size_t wanted = static_cast<std::size_t>(number(v, "count"));
+  const std::vector<double> inset = numbers(v, "inset");
+  const bool orient = member(v, "orient").boolean;
+  const Box box = tree.node(target).bounds;
+  const FieldFunction field = [&tree, target](vec3 p) { return evaluate(tree, target, p); };
+  SurfaceSearchSettings ss;
+  ss.step = std::max(1e-4, 0.25 * spacing);
+  ss.max_steps = 400;
+  std::map<std::array<long, 3>, std::vector<std::size_t>> cells;  // a hash grid of spacing-sized cells
+  auto cell_of = [&](vec3 p) {
+    return std::array<long, 3>{std::lround(std::floor(p.x / spacing)), std::lround(std::floor(p.y / spacing)),
+                               std::lround(std::floor(p.z / spacing))};
+  };
+  Scatter out;
+  const std::size_t limit = wanted ? wanted : 10000;
+  int misses = 0;
+  for (int attempt = 0; attempt < 200000 && misses < 400 && out.placements.size() < limit; ++attempt) {
+    const vec3 start{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y), rng.uniform(box.lo.z, box.hi.z)};
+    const double depth = rng.uniform(inset[0], inset[1]);
+    if (field(start).value <= 0.0) continue;  // outside the support the search has no normal to follow
+    const auto hit = find_surface(field, start, ss);
+    if (!hit) continue;
+    const auto c = cell_of(hit->point);
+    bool clear = true;
+    for (long dx = -1; dx <= 1 && clear; ++dx)
+      for (long dy = -1; dy <= 1 && clear; ++dy)
+        for (long dz = -1; dz <= 1 && clear; ++dz) {
+          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second) clear = clear && glm::length(out.surface[j] - hit->point) >= spacing;
+        }
+    if (!clear) {
+      ++misses;
+      continue;
+    }
+    misses = 0;
+    cells[c].push_back(out.surface.size());
+    out.surface.push_back(hit->point);
+    const vec3 at = hit->point - depth * hit->normal;
+    const mat3 turn(hit->tangent, hit->normal, glm::cross(hit->tangent, hit->normal));
+    out.placements.push_back({place(at, orient ? turn : mat3(1.0)), hit->point, hit->normal, depth});
+  }
+  return out;
+}
+
+std::uint64_t pointer_salt(const std::string& ptr) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : ptr) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+// Names what a copy's lowering added after the copy, so every copy has its own ids.
+void relabel(LowerContext& cx, std::size_t first_node, const std::string& from, const std::string& to) {
+  for (std::size_t i = first_node; i < cx.tree.size(); ++i) {
+    std::string& o = cx.tree.node(static_cast<NodeId>(i)).origin;
+    if (o.compare(0, from.size(), from) == 0) o = to + o.substr(from.size());
+  }
+}
+
+}  // namespace
+
+bool is_pattern(std::string_view kind) { return kind == "ring" || kind == "grid" || kind == "scatter"; }
+
+NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, const std::string& kind) {
+  const std::size_t errors_before = cx.diagnostics.list().size();
+  Pcg32 rng(mix_seed(cx.seed, static_cast<std::uint64_t>(number(v, "seed", 0)) ^ pointer_salt(ptr)), 41);
+  const std::vector<Variation> vary = read_variations(cx, v, ptr);
+  std::optional<NodeId> base;
+  std::vector<Placement> placements;
+  if (kind == "ring") placements = ring_placements(v);
+  else if (kind == "grid") placements = grid_placements(v);
+  else {
+    base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
+    if (cx.tree.node(*base).bounds.empty() || cx.diagnostics.list().size() > errors_before) {
+      if (cx.diagnostics.list().size() == errors_before)
+        cx.diagnostics.error(DiagnosticCode::semantic, member(v, "on").position, pointer_append(ptr, "on"),
+                             "the scatter's target has no surface to place copies on");
+    } else if (const vec3 size = cx.tree.node(*base).bounds.size(); number(v, "spacing") > glm::length(size)) {
+      cx.diagnostics.error(DiagnosticCode::semantic, member(v, "spacing").position, pointer_append(ptr, "spacing"),
+                           "found spacing " + format_number(number(v, "spacing")) + ", larger than the whole target (" +
+                               format_number(glm::length(size)) + " across its box): expected a spacing that leaves room for copies");
+    } else {
+      placements = scatter_placements(v, cx.tree, *base, rng).placements;
+      const std::size_t wanted = static_cast<std::size_t>(number(v, "count"));
+      if (placements.empty())
+        cx.diagnostics.error(DiagnosticCode::semantic, member(v, "on").position, pointer_append(ptr, "on"),
+                             "no copy could be placed on the target's surface: expected a target with a surface and a "
+                             "spacing below its size (found spacing " + format_number(number(v, "spacing")) + ")");
+      else if (wanted && placements.size() < wanted)
+        cx.diagnostics.error(DiagnosticCode::semantic, member(v, "count").position, pointer_append(ptr, "count"),
+                             "only " + std::to_string(placements.size()) + " copies fit on the target at spacing " +
+                                 format_number(number(v, "spacing")) + ", expected " + std::to_string(wanted) +
+                                 ": lower the count or the spacing");
+    }
+  }
+  if (cx.diagnostics.list().size() > errors_before) return add_node(cx.tree, Union{}, {}, ptr);
+
+  const Value& child = member(v, "child");
+  const std::string child_ptr = pointer_append(ptr, "child");
+  GradientNoise noise(mix_seed(cx.seed, pointer_salt(ptr) + 7));
+  std::vector<NodeId> copies;
+  for (std::size_t k = 0; k < placements.size(); ++k) {
+    Value copy = child;
+    for (const Variation& var : vary) {
+      const double x = var.noise ? var.base + var.lo * std::clamp(noise.at(var.frequency * placements[k].position), -1.0, 1.0)
+                                 : rng.uniform(var.lo, var.hi);
+      set_number(*at_path(copy, var.path), x);
+    }
+    const std::size_t nodes = cx.tree.size(), features = cx.features.size(), primitives = cx.primitives;
+    NodeId id = lower_node(cx, copy, child_ptr);
+    const std::string copy_ptr = pointer_append(pointer_append(ptr, "copies"), k);
+    relabel(cx, nodes, child_ptr, pointer_append(copy_ptr, "child"));
+    const Affine frame = Affine::from_matrix(placements[k].frame);
+    for (std::size_t f = features; f < cx.features.size(); ++f) {
+      cx.features[f].position = deform(frame, cx.features[f].position);
+      cx.features[f].direction = glm::normalize(mat3(frame.forward) * cx.features[f].direction);
+    }
+    copies.push_back(add_node(cx.tree, frame, {id}, copy_ptr));
+    Feature placed{cx.item_name, "pattern_copy", static_cast<int>(k), vec3(placements[k].frame[3]), placements[k].direction};
+    placed.depth = placements[k].depth;
+    cx.features.push_back(placed);
+    // One copy's errors are every copy's: say them once. Past the limit, stop at once.
+    if (cx.diagnostics.list().size() > errors_before) break;
+    if (k == 0 && (cx.primitives - primitives) * placements.size() > cx.limits.max_primitives) {
+      cx.diagnostics.error(DiagnosticCode::limit, v.position, ptr,
+                           "the pattern makes " + std::to_string(placements.size()) + " copies of " +
+                               std::to_string(cx.primitives - primitives) + " primitives, more than the limit of " +
+                               std::to_string(cx.limits.max_primitives) + " primitives: expected fewer copies");
+      cx.limit_reported = true;
+      break;
+    }
+  }
+  const std::string join = text(v, "join", "union");
+  if (join == "controlled") return add_node(cx.tree, Sum{}, {*base, add_node(cx.tree, Union{}, copies, ptr + "/copies")}, ptr);
+  if (base) copies.insert(copies.begin(), *base);
+  if (join == "sum") return add_node(cx.tree, Sum{}, copies, ptr);
+  return add_node(cx.tree, Union{}, copies, ptr);
+}
+
+}  // namespace reef::compiler

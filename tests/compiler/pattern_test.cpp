@@ -1,0 +1,227 @@
+// Pattern nodes: the copies they expand into, where those copies go, how they vary and
+// join, and the errors past their limits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "reef/compiler/compile.hpp"
+#include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/eval/evaluate.hpp"
+#include "support/helpers.hpp"
+
+namespace reef::compiler {
+namespace {
+
+CompiledSpec compile_text(const std::string& text) {
+  LoadedSpec s = load_spec_text(text, "p.yaml");
+  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
+  EXPECT_TRUE(s.spec);
+  return s.spec ? std::move(*s.spec) : CompiledSpec{};
+}
+
+std::vector<Diagnostic> errors_of(const std::string& text) {
+  const LoadedSpec s = load_spec_text(text, "p.yaml");
+  EXPECT_FALSE(s.spec);
+  return s.diagnostics.list();
+}
+
+std::vector<Feature> copies(const CompiledSpec& c) {
+  std::vector<Feature> out;
+  for (const Feature& f : c.features)
+    if (f.kind == "pattern_copy") out.push_back(f);
+  return out;
+}
+
+std::vector<NodeId> of_kind(const CompiledSpec& c, NodeKind kind) {
+  std::vector<NodeId> out;
+  for (NodeId i = 0; i < c.tree.size(); ++i)
+    if (kind_of(c.tree.node(i).data) == kind) out.push_back(i);
+  return out;
+}
+
+const std::string kHead = "version: 1\nseed: 5\nscene:\n";
+
+TEST(Pattern, RingPlacesItsCountAroundTheAxisFacingOut) {
+  const CompiledSpec c = compile_text(kHead +
+      "  - kind: ring\n    count: 7\n    radius: 3\n    axis: [0, 0, 1]\n    centre: [1, 2, 3]\n"
+      "    child: {kind: segment, a: [0, 0, 0], b: [1, 0, 0], radius: 0.2}\n");
+  const auto placed = copies(c);
+  ASSERT_EQ(placed.size(), 7u);
+  ASSERT_EQ(of_kind(c, NodeKind::k_segment).size(), 7u);
+  std::set<long> angles;
+  for (const Feature& f : placed) {
+    const vec3 r = f.position - vec3(1, 2, 3);
+    EXPECT_NEAR(r.z, 0.0, 1e-12);              // in the plane across the axis
+    EXPECT_NEAR(glm::length(r), 3.0, 1e-12);   // at the radius
+    EXPECT_NEAR(glm::dot(glm::normalize(r), f.direction), 1.0, 1e-12);
+    angles.insert(std::lround(std::atan2(r.y, r.x) * 180 / kPi * 7 / 360.0 * 100));
+  }
+  EXPECT_EQ(angles.size(), 7u);
+  // The template's +x end of each copy lies farther out: the copy turned with the ring.
+  for (const Feature& f : placed) {
+    const vec3 outer = f.position + f.direction;
+    EXPECT_GT(evaluate(c.tree, outer).value, 0.5);
+  }
+}
+
+TEST(Pattern, GridCopiesAreSpacedAsAsked) {
+  const CompiledSpec c = compile_text(kHead +
+      "  - kind: grid\n    counts: [4, 1, 3]\n    spacing: [2, 1, 1.5]\n    join: sum\n"
+      "    child: {kind: point, radius: 0.4}\n");
+  const auto placed = copies(c);
+  ASSERT_EQ(placed.size(), 12u);
+  double nearest = 1e9;
+  vec3 mean(0.0);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    mean += placed[i].position / 12.0;
+    for (std::size_t j = i + 1; j < placed.size(); ++j)
+      nearest = std::min(nearest, glm::length(placed[i].position - placed[j].position));
+  }
+  EXPECT_NEAR(nearest, 1.5, 1e-12);
+  EXPECT_NEAR(glm::length(mean), 0.0, 1e-12);  // centred
+  EXPECT_EQ(kind_of(c.tree.node(c.items[0].root).data), NodeKind::k_sum);
+}
+
+const std::string kScatter =
+    "  - kind: scatter\n    spacing: 0.5\n    inset: [0.05, 0.15]\n    join: controlled\n"
+    "    on: {kind: point, radius: RADIUS}\n"
+    "    child: {kind: cone, a: [0, 0, 0], b: [0, 1, 0], radius_a: 0.08, radius_b: 0.02}\n";
+
+std::string scatter_on(double radius) {
+  std::string s = kScatter;
+  s.replace(s.find("RADIUS"), 6, format_number(radius));
+  return kHead + s;
+}
+
+TEST(Pattern, ScatteredCopiesSitOnTheSurfaceNeverCloserThanTheSpacing) {
+  const CompiledSpec c = compile_text(scatter_on(2));
+  const auto placed = copies(c);
+  ASSERT_GT(placed.size(), 40u);
+  const NodeId on = c.tree.node(c.items[0].root).children[0];
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const vec3 surface = placed[i].position + placed[i].depth * placed[i].direction;
+    EXPECT_NEAR(evaluate(c.tree, on, surface).value, kIso, 1e-5) << i;
+    EXPECT_NEAR(glm::length(surface), 2.0, 1e-3);
+    EXPECT_GE(placed[i].depth, 0.05);
+    EXPECT_LE(placed[i].depth, 0.15);
+    for (std::size_t j = i + 1; j < placed.size(); ++j) {
+      const vec3 other = placed[j].position + placed[j].depth * placed[j].direction;
+      EXPECT_GE(glm::length(surface - other), 0.5);
+    }
+  }
+}
+
+TEST(Pattern, ScatterFillsUntilThereIsNoMoreRoom) {
+  // As many as fit: a sphere with four times the area holds about four times the copies.
+  const double small = double(copies(compile_text(scatter_on(1.5))).size());
+  const double large = double(copies(compile_text(scatter_on(3))).size());
+  EXPECT_GT(large, 3.0 * small);
+  EXPECT_LT(large, 5.0 * small);
+}
+
+TEST(Pattern, ControlledJoinBlendsCopiesWithTheBaseNeverWithEachOther) {
+  // Thick copies closer than their supports reach, so that neighbours overlap.
+  const CompiledSpec c = compile_text(kHead +
+      "  - kind: scatter\n    spacing: 0.3\n    join: controlled\n    on: {kind: point, radius: 1.5}\n"
+      "    child: {kind: cone, a: [0, 0, 0], b: [0, 1, 0], radius_a: 0.15, radius_b: 0.05}\n");
+  const Node& top = c.tree.node(c.items[0].root);
+  ASSERT_EQ(kind_of(top.data), NodeKind::k_sum);
+  const NodeId base = top.children[0];
+  const Node& spines = c.tree.node(top.children[1]);
+  ASSERT_EQ(kind_of(spines.data), NodeKind::k_union);
+  Pcg32 rng(7);
+  int two = 0;
+  const auto placed = copies(c);
+  for (int i = 0; i < 20000; ++i) {
+    const Feature& near = placed[rng.below(static_cast<std::uint32_t>(placed.size()))];
+    const vec3 p = near.position + vec3(rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4));
+    double sum = 0, best = 0;
+    int reached = 0;
+    for (NodeId s : spines.children) {
+      const double f = evaluate(c.tree, s, p).value;
+      sum += f;
+      best = std::max(best, f);
+      reached += f > 0.01;
+    }
+    const double v = evaluate(c.tree, c.items[0].root, p).value;
+    EXPECT_NEAR(v, evaluate(c.tree, base, p).value + best, 1e-12);
+    if (reached >= 2) {
+      ++two;
+      EXPECT_LT(v, evaluate(c.tree, base, p).value + sum - 0.005);
+    }
+  }
+  EXPECT_GT(two, 10);
+}
+
+TEST(Pattern, RangesDrawPerCopyWithinTheirBounds) {
+  const std::string spec = kHead +
+      "  - kind: ring\n    count: 12\n    radius: 4\n"
+      "    child: {kind: point, radius: 0.5}\n    vary:\n      - {field: /radius, min: 0.3, max: 0.9}\n";
+  const CompiledSpec c = compile_text(spec);
+  std::set<double> radii;
+  for (NodeId id : of_kind(c, NodeKind::k_point)) {
+    const double r = std::get<Point>(c.tree.node(id).data).shape.radius;
+    EXPECT_GE(r, 0.3);
+    EXPECT_LE(r, 0.9);
+    radii.insert(r);
+  }
+  EXPECT_EQ(radii.size(), 12u);
+  EXPECT_EQ(dump_tree(c), dump_tree(compile_text(spec)));
+  std::string other = spec;
+  other.replace(other.find("seed: 5"), 7, "seed: 6");
+  EXPECT_NE(dump_tree(c), dump_tree(compile_text(other)));
+}
+
+TEST(Pattern, NoiseVariesSmoothlyOverTheCopies) {
+  // Coherent noise: neighbouring copies differ less than copies far apart.
+  const CompiledSpec c = compile_text(kHead +
+      "  - kind: grid\n    counts: [40, 1, 1]\n    spacing: [0.1, 1, 1]\n"
+      "    child: {kind: point, radius: 0.5}\n    vary:\n      - {field: /radius, noise: 0.3, frequency: 0.4}\n");
+  std::vector<double> r;
+  for (NodeId id : of_kind(c, NodeKind::k_point)) r.push_back(std::get<Point>(c.tree.node(id).data).shape.radius);
+  ASSERT_EQ(r.size(), 40u);
+  double near = 0, spread = 0;
+  for (std::size_t i = 1; i < r.size(); ++i) near = std::max(near, std::abs(r[i] - r[i - 1]));
+  spread = *std::max_element(r.begin(), r.end()) - *std::min_element(r.begin(), r.end());
+  EXPECT_GT(spread, 0.05);
+  EXPECT_LT(near, spread / 4);
+}
+
+TEST(Pattern, CopiesHaveTheirOwnIds) {
+  const CompiledSpec c = compile_text(kHead +
+      "  - kind: ring\n    name: spokes\n    count: 3\n    radius: 2\n    child: {kind: point, radius: 0.5}\n");
+  const std::string dump = dump_tree(c);
+  for (const char* id : {"\"spokes/copies/0\"", "\"spokes/copies/2/child\""}) EXPECT_NE(dump.find(id), std::string::npos) << id;
+}
+
+TEST(Pattern, ErrorsNameWhereAndWhat) {
+  auto first = [](const std::string& text) {
+    const auto list = errors_of(text);
+    return list.empty() ? Diagnostic{} : list.front();
+  };
+  // Zero copies: out of the schema's range.
+  EXPECT_EQ(first(kHead + "  - {kind: ring, count: 0, radius: 1, child: {kind: point, radius: 0.5}}\n").pointer, "/scene/0/count");
+  // Past the primitive limit.
+  const Diagnostic many = first(kHead + "  - {kind: grid, counts: [100, 100, 10], child: {kind: point, radius: 0.5}}\n");
+  EXPECT_EQ(many.code, DiagnosticCode::limit);
+  EXPECT_NE(many.message.find("100000 copies"), std::string::npos) << many.message;
+  // A varied field that is no number, and a range outside the field's own.
+  EXPECT_EQ(first(kHead + "  - {kind: ring, count: 3, radius: 1, child: {kind: point, radius: 0.5}, vary: [{field: /kernel, min: 1, max: 2}]}\n").pointer,
+            "/scene/0/vary/0/field");
+  const Diagnostic negative =
+      first(kHead + "  - {kind: ring, count: 3, radius: 1, child: {kind: point, radius: 0.5}, vary: [{field: /radius, min: -1, max: 2}]}\n");
+  EXPECT_EQ(negative.pointer, "/scene/0/vary/0");
+  EXPECT_EQ(negative.position.line, 4);
+  // A target with no surface, and a spacing larger than the target.
+  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 0.2, on: {kind: difference, children: [{kind: point, radius: 1}, {kind: point, radius: 2}]}, "
+                          "child: {kind: point, radius: 0.1}}\n").pointer,
+            "/scene/0/on");
+  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 50, on: {kind: point, radius: 1}, child: {kind: point, radius: 0.1}}\n").pointer,
+            "/scene/0/spacing");
+  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 1, count: 500, on: {kind: point, radius: 1}, child: {kind: point, radius: 0.1}}\n").pointer,
+            "/scene/0/count");
+}
+
+}  // namespace
+}  // namespace reef::compiler
