@@ -136,6 +136,22 @@ patterns["grid"] = node("grid", "Copies of child on a rectangular grid, or along
     ("spacing", vec3("Distance between neighbouring copies along x, y and z.", [1, 1, 1])),
     ("centre", vec3("Centre of the grid.", [0, 0, 0])),
     ("join", join(False)), ("seed", SEED), ("vary", VARY), ("child", TEMPLATE)]), ["counts", "child"])
+patterns["phyllotaxis"] = node("phyllotaxis", "Copies of child placed by the paper's modified collision-based phyllotaxis (sections 2.3 and 5.1) on a surface of revolution about the y axis: each new copy sits at the next multiple of the divergence angle on the current ring; when it collides, the rest of the ring is searched, and a full ring moves placement along the generating curve by a copy's diameter (then by epsilon). The surface is a generating curve (profile) or the surface of another node (on), found by surface search.", O([
+    ("profile", O([("type", "array"), ("minItems", 2), ("maxItems", 256),
+                   ("items", O([("type", "array"), ("items", O([("type", "number"), ("minimum", -100000), ("maximum", 100000)])), ("minItems", 2), ("maxItems", 2)])),
+                   ("description", "The generating curve as [radius, height] points, in the order placement goes (the first ring is at the first point). Its normal, along which copies turn, is the curve's direction turned a quarter-turn clockwise in the (radius, height) plane: a profile from the rim inward over a top faces up.")])),
+    ("on", O([("$ref", "#/definitions/node"), ("description", "Instead of a profile: the node whose surface the copies sit on, read as a surface of revolution about the vertical line through its box's centre, from its bottom up; each copy is moved onto the real surface by surface search. It is part of the pattern's result.")])),
+    ("span", O([("$ref", "#/definitions/range"), ("default", [0, 1]), ("description", "[start, end] of the curve where copies go, as fractions of its length.")])),
+    ("divergence_angle", O([("oneOf", [O([("type", "number"), ("exclusiveMinimum", 0), ("exclusiveMaximum", 360)]), O([("const", "golden")])]), ("default", 137.5), ("description", "Angle between successive copies, degrees; 'golden' is the exact 137.50776...")])),
+    ("cycles", O([("oneOf", [O([("type", "array"), ("items", O([("type", "integer"), ("minimum", 1), ("maximum", 10000)])), ("minItems", 1), ("maxItems", 64)]), O([("const", "fill")])]), ("default", "fill"),
+                  ("description", "Copies per cycle, in the order placed; or fill: rings are added until there is no more room on the curve, and the counts emerge.")])),
+    ("size", num("Collision radius of a copy: two copies' centres stay at least the sum of their sizes apart.", exmin=0, maximum=100000)),
+    ("cycle_scale", O([("type", "array"), ("items", O([("type", "number"), ("exclusiveMinimum", 0), ("maximum", 100)])), ("maxItems", 64), ("default", []),
+                       ("description", "Scale of each cycle's copies and of their size, in the order placed; the last value holds for later cycles (none: 1).")])),
+    ("epsilon", num("Step along the curve when a ring is still full after a diameter's step, as a fraction of size.", 0.1, exmin=0, maximum=10)),
+    ("irregularity", num("Relative jitter of each copy's place along the curve, growing towards the later cycles.", 0, minimum=0, maximum=1)),
+    ("orient", O([("type", "boolean"), ("default", True), ("description", "Turn each copy so that its +y is the surface normal and its +x points back along the curve; otherwise only move it.")])),
+    ("join", join(True)), ("seed", SEED), ("vary", VARY), ("child", TEMPLATE)]), ["size", "child"])
 patterns["scatter"] = node("scatter", "Seeded copies of child over the surface of another node with a minimum spacing (dart throwing, a Poisson-disk set), each moved onto the surface by surface search and pushed in by a seeded offset (the star's bumps, section 5.2).", O([
     ("on", ON),
     ("spacing", num("Smallest distance between two copies.", exmin=0, maximum=100000)),

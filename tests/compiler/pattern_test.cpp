@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "reef/compiler/compile.hpp"
@@ -221,6 +222,86 @@ TEST(Pattern, ErrorsNameWhereAndWhat) {
             "/scene/0/spacing");
   EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 1, count: 500, on: {kind: point, radius: 1}, child: {kind: point, radius: 0.1}}\n").pointer,
             "/scene/0/count");
+}
+
+}  // namespace
+}  // namespace reef::compiler
+
+namespace reef::compiler {
+namespace {
+
+std::string disk_crown(double rim, const std::string& cycles, const std::string& extra = "") {
+  return "version: 1\nseed: 5\nscene:\n  - kind: phyllotaxis\n    profile: [[" + format_number(rim) +
+         ", 1], [0.3, 1]]\n    cycles: " + cycles + "\n    size: 0.15\n" + extra +
+         "    child: {kind: cone, a: [0, 0, 0], b: [0, 1, 0], radius_a: 0.1, radius_b: 0.03}\n";
+}
+
+std::map<int, int> per_cycle(const CompiledSpec& c) {
+  std::map<int, int> out;
+  for (const Feature& f : copies(c)) ++out[f.group];
+  return out;
+}
+
+TEST(PhyllotaxisPattern, FixedCyclesHoldWhatWasAskedNeverColliding) {
+  const CompiledSpec c = compile_text(disk_crown(2, "[30, 20, 12, 6]"));
+  EXPECT_EQ(per_cycle(c), (std::map<int, int>{{0, 30}, {1, 20}, {2, 12}, {3, 6}}));
+  const auto placed = copies(c);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    EXPECT_NEAR(placed[i].position.y, 1.0, 1e-12);
+    EXPECT_NEAR(placed[i].direction.y, 1.0, 1e-12);  // turned along the top's normal
+    for (std::size_t j = i + 1; j < placed.size(); ++j)
+      EXPECT_GE(glm::length(placed[i].position - placed[j].position), 0.3 - 1e-9) << i << " " << j;
+  }
+  // The first copies follow the divergence angle exactly: 0, 137.5, 275 degrees.
+  for (int k = 0; k < 3; ++k) {
+    const double a = std::fmod(std::atan2(placed[k].position.z, placed[k].position.x) * 180 / kPi + 360, 360);
+    EXPECT_NEAR(a, std::fmod(137.5 * k, 360.0), 1e-9);
+  }
+}
+
+TEST(PhyllotaxisPattern, FillAddsRingsUntilThereIsNoMoreRoom) {
+  const auto small = per_cycle(compile_text(disk_crown(1.5, "fill")));
+  const auto large = per_cycle(compile_text(disk_crown(2.5, "fill")));
+  EXPECT_GT(small.size(), 2u);           // the counts emerge, ring after ring
+  EXPECT_GT(large.size(), small.size());
+  int n_small = 0, n_large = 0;
+  for (auto [cycle, n] : small) n_small += n;
+  for (auto [cycle, n] : large) n_large += n;
+  EXPECT_GT(n_large, 2 * n_small);
+  // Outer rings hold more than inner ones, as on a disk they must.
+  EXPECT_GT(large.begin()->second, large.rbegin()->second);
+}
+
+TEST(PhyllotaxisPattern, SizesVaryByCycle) {
+  const CompiledSpec c = compile_text(disk_crown(2, "[20, 10]", "    cycle_scale: [1.5, 0.5]\n"));
+  std::set<long> scales;
+  for (NodeId i = 0; i < c.tree.size(); ++i) {
+    const Node& n = c.tree.node(i);
+    if (n.origin.find("/copies/") == std::string::npos || n.origin.find("child") != std::string::npos) continue;
+    if (const auto* a = std::get_if<Affine>(&n.data)) scales.insert(std::lround(100 * glm::length(vec3(a->forward[0]))));
+  }
+  EXPECT_EQ(scales, (std::set<long>{50, 150}));
+}
+
+TEST(PhyllotaxisPattern, OnANodeCopiesSitOnItsSurfaceAlongTheNormal) {
+  const CompiledSpec c = compile_text(
+      "version: 1\nscene:\n  - kind: phyllotaxis\n    join: controlled\n    on: {kind: point, radius: 2}\n"
+      "    span: [0.1, 0.9]\n    size: 0.3\n    child: {kind: point, radius: 0.2}\n");
+  const auto placed = copies(c);
+  ASSERT_GT(placed.size(), 20u);
+  for (const Feature& f : placed) {
+    EXPECT_NEAR(glm::length(f.position), 2.0, 1e-3);
+    EXPECT_NEAR(glm::dot(f.direction, glm::normalize(f.position)), 1.0, 1e-3);
+  }
+}
+
+TEST(PhyllotaxisPattern, ACycleThatCannotFitIsAnError) {
+  const auto list = errors_of(disk_crown(1, "[200]"));
+  ASSERT_FALSE(list.empty());
+  EXPECT_EQ(list.front().pointer, "/scene/0/cycles");
+  EXPECT_NE(list.front().message.find("cycle 1 still needs"), std::string::npos) << list.front().message;
+  EXPECT_EQ(errors_of("version: 1\nscene:\n  - {kind: phyllotaxis, size: 1, child: {kind: point, radius: 0.2}}\n").front().pointer,
+            "/scene/0");
 }
 
 }  // namespace

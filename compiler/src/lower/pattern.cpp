@@ -8,6 +8,7 @@
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/lower/access.hpp"
 #include "reef/compiler/lower/builder.hpp"
+#include "reef/compiler/lower/phyllotaxis.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "reef/search/surface_search.hpp"
 
@@ -18,11 +19,12 @@ namespace {
 constexpr double kDeg = kPi / 180.0;
 
 // Where one copy goes: the map from the template's space into the pattern's.
-struct Placement {
+struct Spot {
   mat4 frame{1.0};
   vec3 position{0.0};   // where coherent noise is sampled for this copy
   vec3 direction{0.0};  // outward: the ring's radius, the surface normal
   double depth = 0.0;   // how far below the surface a scattered copy was pushed
+  int cycle = 0;        // a phyllotaxis copy's cycle, in the order placed
 };
 
 // One `vary` entry: the template field it sets and how.
@@ -161,7 +163,7 @@ mat4 place(vec3 origin, const mat3& turn) {
   return m;
 }
 
-std::vector<Placement> ring_placements(const Value& v) {
+std::vector<Spot> ring_placements(const Value& v) {
   const int count = static_cast<int>(number(v, "count"));
   const vec3 axis_in = vector3(v, "axis", {0, 1, 0});
   const vec3 axis = glm::length(axis_in) > 0 ? glm::normalize(axis_in) : vec3(0, 1, 0);
@@ -169,7 +171,7 @@ std::vector<Placement> ring_placements(const Value& v) {
   const vec3 centre = vector3(v, "centre");
   const double radius = number(v, "radius"), start = number(v, "start_angle") * kDeg;
   const bool orient = member(v, "orient").boolean;
-  std::vector<Placement> out;
+  std::vector<Spot> out;
   for (int k = 0; k < count; ++k) {
     const double a = start + 2 * kPi * k / count;
     const mat3 turn = rotation(axis, a) * base;
@@ -179,10 +181,10 @@ std::vector<Placement> ring_placements(const Value& v) {
   return out;
 }
 
-std::vector<Placement> grid_placements(const Value& v) {
+std::vector<Spot> grid_placements(const Value& v) {
   const std::vector<double> n = numbers(v, "counts");
   const vec3 spacing = vector3(v, "spacing", {1, 1, 1}), centre = vector3(v, "centre");
-  std::vector<Placement> out;
+  std::vector<Spot> out;
   for (int i = 0; i < static_cast<int>(n[0]); ++i)
     for (int j = 0; j < static_cast<int>(n[1]); ++j)
       for (int k = 0; k < static_cast<int>(n[2]); ++k) {
@@ -195,7 +197,7 @@ std::vector<Placement> grid_placements(const Value& v) {
 // Dart throwing over the target's surface: uniform candidates in its box, each moved
 // onto the surface by the paper's search, kept when no copy lies nearer than `spacing`.
 struct Scatter {
-  std::vector<Placement> placements;
+  std::vector<Spot> placements;
   std::vector<vec3> surface;  // each copy's surface point before its inset
 };
 
@@ -246,6 +248,173 @@ Scatter scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg3
   return out;
 }
 
+// A generating curve in the (radius, height) plane, walked by arc length.
+struct Profile {
+  std::vector<glm::dvec2> points;
+  std::vector<double> at;  // arc length at each point
+  double length() const { return at.empty() ? 0.0 : at.back(); }
+  std::size_t piece(double s) const {
+    std::size_t i = 1;
+    while (i + 1 < points.size() && at[i] < s) ++i;
+    return i;
+  }
+  glm::dvec2 point(double s) const {
+    const std::size_t i = piece(s);
+    const double len = at[i] - at[i - 1];
+    const double t = len > 0 ? std::clamp((s - at[i - 1]) / len, 0.0, 1.0) : 0.0;
+    return points[i - 1] + t * (points[i] - points[i - 1]);
+  }
+  glm::dvec2 tangent(double s) const {
+    const std::size_t i = piece(s);
+    const glm::dvec2 d = points[i] - points[i - 1];
+    return glm::length(d) > 0 ? d / glm::length(d) : glm::dvec2(1, 0);
+  }
+};
+
+Profile profile_of(std::vector<glm::dvec2> points) {
+  Profile p;
+  for (const glm::dvec2& q : points) {
+    if (!p.points.empty() && glm::length(q - p.points.back()) == 0.0) continue;
+    p.at.push_back(p.points.empty() ? 0.0 : p.at.back() + glm::length(q - p.points.back()));
+    p.points.push_back(q);
+  }
+  return p;
+}
+
+// The meridian of a node's surface about the vertical line through its box's centre, from
+// the bottom up: the outermost crossing along rays fanned from that centre.
+std::optional<Profile> meridian_of(const Tree& tree, NodeId id, vec3& centre) {
+  const Box box = tree.node(id).bounds;
+  centre = 0.5 * (box.lo + box.hi);
+  const double reach = glm::length(box.size());
+  auto f = [&](vec3 p) { return evaluate(tree, id, p).value - kIso; };
+  if (f(centre) <= 0) return std::nullopt;
+  std::vector<glm::dvec2> points;
+  const int rays = 96, steps = 512;
+  for (int k = 0; k <= rays; ++k) {
+    const double phi = kPi * (1.0 - double(k) / rays);  // from straight down to straight up
+    const vec3 d{std::sin(phi), std::cos(phi), 0};
+    double inside = 0, outside = -1;
+    for (int i = 1; i <= steps; ++i) {
+      const double t = reach * i / steps;
+      if (f(centre + t * d) > 0) inside = t, outside = -1;
+      else if (outside < 0) outside = t;
+    }
+    if (outside < 0) return std::nullopt;
+    for (int b = 0; b < 60; ++b) {
+      const double mid = 0.5 * (inside + outside);
+      (f(centre + mid * d) > 0 ? inside : outside) = mid;
+    }
+    const vec3 q = centre + inside * d;
+    points.push_back({q.x - centre.x, q.y - centre.y});
+  }
+  return profile_of(points);
+}
+
+struct PhylloCopy {
+  vec3 position, normal, back;
+  int cycle = 0;
+  double scale = 1.0;
+};
+
+struct PhylloResult {
+  std::vector<PhylloCopy> copies;
+  std::vector<int> counts;  // how many each cycle holds
+  std::string error;
+};
+
+struct PhylloSettings {
+  std::vector<int> cycles;  // empty: fill
+  std::vector<double> cycle_scale;
+  double size = 1, divergence = 137.5, epsilon = 0.1, irregularity = 0, start = 0, end = 1;
+  std::size_t limit = 10000;
+};
+
+// Section 5.1's placement, on a surface of revolution: theta_n = n x divergence on the
+// current ring; a collision searches the rest of the ring, and a full ring moves on along
+// the curve by a diameter, then by epsilon.
+PhylloResult place_on_revolution(const Profile& curve, const PhylloSettings& ps, Pcg32& rng) {
+  PhylloResult out;
+  const bool fill = ps.cycles.empty();
+  double largest = 1.0;
+  for (double x : ps.cycle_scale) largest = std::max(largest, x);
+  const double cell = 2 * ps.size * largest;
+  std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
+  auto key = [&](vec3 p) {
+    return std::array<long, 3>{std::lround(std::floor(p.x / cell)), std::lround(std::floor(p.y / cell)), std::lround(std::floor(p.z / cell))};
+  };
+  std::vector<double> radii;
+  auto collides = [&](vec3 p, double r) {
+    const auto k = key(p);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (std::size_t j : it->second)
+            if (glm::length(out.copies[j].position - p) < radii[j] + r - 1e-12) return true;
+        }
+    return false;
+  };
+  const double s_end = ps.end * curve.length();
+  double s = ps.start * curve.length();
+  int n = 0;
+  const int cycles = fill ? 64 : static_cast<int>(ps.cycles.size());
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    const double scale = ps.cycle_scale.empty() ? 1.0 : ps.cycle_scale[std::min<std::size_t>(cycle, ps.cycle_scale.size() - 1)];
+    const double r = ps.size * scale;
+    const double weight = cycles > 1 && !fill ? double(cycle) / (cycles - 1) : std::min(1.0, cycle / 4.0);
+    int placed = 0;
+    bool stepped = fill && cycle > 0;  // a filled cycle already moved on by a diameter
+    for (;;) {
+      if (!fill && placed == ps.cycles[cycle]) break;
+      if (s > s_end + 1e-12 || out.copies.size() >= ps.limit) {
+        if (!fill)
+          out.error = "cycle " + std::to_string(cycle + 1) + " still needs " + std::to_string(ps.cycles[cycle] - placed) +
+                      " more copies, and the curve has no more room";
+        if (placed > 0 || !fill) out.counts.push_back(placed);
+        return out;
+      }
+      const double spiral = std::fmod(n * ps.divergence, 360.0);
+      const double along = std::clamp(s + ps.irregularity * (0.35 + 0.65 * weight) * r * (rng.uniform() - 0.5), 0.0, curve.length());
+      const glm::dvec2 q = curve.point(along), t = curve.tangent(along);
+      auto at = [&](double deg) {
+        const double a = deg * kPi / 180.0;
+        return vec3(q.x * std::cos(a), q.y, q.x * std::sin(a));
+      };
+      double angle = spiral;
+      vec3 p = at(angle);
+      if (collides(p, r)) {
+        bool found = false;
+        for (double step = 0.5; step < 360.0 && !found; step += 0.5) {
+          const double a = std::fmod(spiral + step, 360.0);
+          if (!collides(at(a), r)) angle = a, p = at(a), found = true;
+        }
+        if (!found) {
+          if (fill && placed > 0 && !stepped) break;  // a full ring ends a cycle: the counts emerge
+          s += stepped ? ps.epsilon * r : 2 * r;
+          stepped = true;
+          continue;
+        }
+      }
+      const double a = angle * kPi / 180.0;
+      const vec3 tangent{t.x * std::cos(a), t.y, t.x * std::sin(a)};
+      const vec3 normal{t.y * std::cos(a), -t.x, t.y * std::sin(a)};
+      grid[key(p)].push_back(out.copies.size());
+      radii.push_back(r);
+      out.copies.push_back({p, glm::normalize(normal), -glm::normalize(tangent), cycle, scale});
+      stepped = false;
+      ++placed;
+      ++n;
+    }
+    out.counts.push_back(placed);
+    // The next cycle starts a diameter further on.
+    if (fill) s += 2 * r;
+    else if (cycle + 1 < cycles) s += r + ps.size * (ps.cycle_scale.empty() ? 1.0 : ps.cycle_scale[std::min<std::size_t>(cycle + 1, ps.cycle_scale.size() - 1)]);
+  }
+  return out;
+}
+
 std::uint64_t pointer_salt(const std::string& ptr) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : ptr) h = (h ^ c) * 1099511628211ULL;
@@ -260,19 +429,95 @@ void relabel(LowerContext& cx, std::size_t first_node, const std::string& from, 
   }
 }
 
+std::vector<Spot> phyllotaxis_placements(LowerContext& cx, const Value& v, const std::string& ptr,
+                                              std::optional<NodeId>& base, Pcg32& rng) {
+  PhylloSettings ps;
+  const Value& cycles = member(v, "cycles");
+  for (const Value& c : cycles.items) ps.cycles.push_back(static_cast<int>(c.number));
+  ps.cycle_scale = numbers(v, "cycle_scale");
+  ps.size = number(v, "size");
+  const Value& divergence = member(v, "divergence_angle");
+  ps.divergence = divergence.is_number() ? divergence.number : kGoldenAngleDegrees;
+  ps.epsilon = number(v, "epsilon", 0.1);
+  ps.irregularity = number(v, "irregularity");
+  const std::vector<double> span = numbers(v, "span");
+  ps.start = span[0];
+  ps.end = span[1];
+  ps.limit = cx.limits.max_primitives;
+  auto error = [&](const std::string& key, const std::string& message) {
+    cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
+  };
+  if (!(ps.start < ps.end) || ps.start < 0 || ps.end > 1) {
+    error("span", "expected 0 <= start < end <= 1");
+    return {};
+  }
+  Profile curve;
+  vec3 centre(0.0);
+  if (has(v, "profile")) {
+    std::vector<glm::dvec2> points;
+    for (const Value& q : member(v, "profile").items) points.push_back({q.items[0].number, q.items[1].number});
+    for (const glm::dvec2& q : points)
+      if (q.x < 0) {
+        error("profile", "a generating curve's radius must not be negative, found " + format_number(q.x));
+        return {};
+      }
+    curve = profile_of(points);
+  } else {
+    base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
+    const auto meridian = meridian_of(cx.tree, *base, centre);
+    if (!meridian) {
+      error("on", "the node has no surface around the vertical line through its centre: expected a closed shape "
+                  "that holds its box's centre");
+      return {};
+    }
+    curve = *meridian;
+  }
+  if (curve.length() <= 0) {
+    error(has(v, "profile") ? "profile" : "on", "the generating curve has no length");
+    return {};
+  }
+  const PhylloResult placed = place_on_revolution(curve, ps, rng);
+  if (!placed.error.empty()) {
+    error("cycles", placed.error + " (found size " + format_number(ps.size) + " on a curve " + format_number(curve.length()) +
+                        " long): expected fewer or smaller copies");
+    return {};
+  }
+  const FieldFunction field = [&cx, &base](vec3 p) { return evaluate(cx.tree, *base, p); };
+  SurfaceSearchSettings ss;
+  ss.step = 0.25 * ps.size;
+  std::vector<Spot> out;
+  for (const PhylloCopy& c : placed.copies) {
+    vec3 at = centre + c.position, normal = c.normal;
+    if (base)
+      if (const auto hit = find_surface(field, at, ss)) at = hit->point, normal = hit->normal;
+    const vec3 x = glm::normalize(c.back - glm::dot(c.back, normal) * normal);
+    const mat3 turn(x, normal, glm::cross(x, normal));
+    const bool orient = member(v, "orient").boolean;
+    out.push_back({place(at, (orient ? turn : mat3(1.0)) * c.scale), at, normal, 0.0, c.cycle});
+  }
+  return out;
+}
+
 }  // namespace
 
-bool is_pattern(std::string_view kind) { return kind == "ring" || kind == "grid" || kind == "scatter"; }
+bool is_pattern(std::string_view kind) {
+  return kind == "ring" || kind == "grid" || kind == "scatter" || kind == "phyllotaxis";
+}
 
 NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, const std::string& kind) {
   const std::size_t errors_before = cx.diagnostics.list().size();
   Pcg32 rng(mix_seed(cx.seed, static_cast<std::uint64_t>(number(v, "seed", 0)) ^ pointer_salt(ptr)), 41);
   const std::vector<Variation> vary = read_variations(cx, v, ptr);
   std::optional<NodeId> base;
-  std::vector<Placement> placements;
+  std::vector<Spot> placements;
   if (kind == "ring") placements = ring_placements(v);
   else if (kind == "grid") placements = grid_placements(v);
-  else {
+  else if (kind == "phyllotaxis") {
+    if (has(v, "profile") == has(v, "on"))
+      cx.diagnostics.error(DiagnosticCode::semantic, v.position, ptr,
+                           "a phyllotaxis needs its surface: expected either a profile or an on node, not both");
+    else placements = phyllotaxis_placements(cx, v, ptr, base, rng);
+  } else {
     base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
     if (cx.tree.node(*base).bounds.empty() || cx.diagnostics.list().size() > errors_before) {
       if (cx.diagnostics.list().size() == errors_before)
@@ -296,6 +541,10 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
                                  ": lower the count or the spacing");
     }
   }
+  if (text(v, "join") == "controlled" && !base && cx.diagnostics.list().size() == errors_before)
+    cx.diagnostics.error(DiagnosticCode::semantic, member(v, "join").position, pointer_append(ptr, "join"),
+                         "join: controlled blends each copy with the node it sits on, and this pattern has none: "
+                         "expected an on node, or join sum or union");
   if (cx.diagnostics.list().size() > errors_before) return add_node(cx.tree, Union{}, {}, ptr);
 
   const Value& child = member(v, "child");
@@ -319,7 +568,7 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
       cx.features[f].direction = glm::normalize(mat3(frame.forward) * cx.features[f].direction);
     }
     copies.push_back(add_node(cx.tree, frame, {id}, copy_ptr));
-    Feature placed{cx.item_name, "pattern_copy", static_cast<int>(k), vec3(placements[k].frame[3]), placements[k].direction};
+    Feature placed{cx.item_name, "pattern_copy", placements[k].cycle, vec3(placements[k].frame[3]), placements[k].direction};
     placed.depth = placements[k].depth;
     cx.features.push_back(placed);
     // One copy's errors are every copy's: say them once. Past the limit, stop at once.
