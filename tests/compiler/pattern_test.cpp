@@ -206,7 +206,7 @@ TEST(Pattern, ErrorsNameWhereAndWhat) {
   // Past the primitive limit.
   const Diagnostic many = first(kHead + "  - {kind: grid, counts: [100, 100, 10], child: {kind: point, radius: 0.5}}\n");
   EXPECT_EQ(many.code, DiagnosticCode::limit);
-  EXPECT_NE(many.message.find("100000 copies"), std::string::npos) << many.message;
+  EXPECT_NE(many.message.find("more than 20000 copies"), std::string::npos) << many.message;
   // A varied field that is no number, and a range outside the field's own.
   EXPECT_EQ(first(kHead + "  - {kind: ring, count: 3, radius: 1, child: {kind: point, radius: 0.5}, vary: [{field: /kernel, min: 1, max: 2}]}\n").pointer,
             "/scene/0/vary/0/field");

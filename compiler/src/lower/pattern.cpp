@@ -1,6 +1,7 @@
 #include "reef/compiler/lower/pattern.hpp"
 
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "reef/attr/noise.hpp"
@@ -181,8 +182,9 @@ std::vector<Spot> ring_placements(const Value& v) {
   return out;
 }
 
-std::vector<Spot> grid_placements(const Value& v) {
+std::vector<Spot> grid_placements(const Value& v, std::size_t limit) {
   const std::vector<double> n = numbers(v, "counts");
+  if (n[0] * n[1] * n[2] > double(limit)) return std::vector<Spot>(limit + 1);  // refused by the caller, unbuilt
   const vec3 spacing = vector3(v, "spacing", {1, 1, 1}), centre = vector3(v, "centre");
   std::vector<Spot> out;
   for (int i = 0; i < static_cast<int>(n[0]); ++i)
@@ -208,8 +210,10 @@ Scatter scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg3
   const bool orient = member(v, "orient").boolean;
   const Box box = tree.node(target).bounds;
   const FieldFunction field = [&tree, target](vec3 p) { return evaluate(tree, target, p); };
+  // Steps a 200th of the target's size: below any part a mesh would show, and two sizes
+  // reached within the steps allowed, whatever the spacing.
   SurfaceSearchSettings ss;
-  ss.step = std::max(1e-4, 0.25 * spacing);
+  ss.step = glm::length(box.size()) / 200;
   ss.max_steps = 400;
   std::map<std::array<long, 3>, std::vector<std::size_t>> cells;  // a hash grid of spacing-sized cells
   auto cell_of = [&](vec3 p) {
@@ -219,7 +223,7 @@ Scatter scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg3
   Scatter out;
   const std::size_t limit = wanted ? wanted : 10000;
   int misses = 0;
-  for (int attempt = 0; attempt < 200000 && misses < 400 && out.placements.size() < limit; ++attempt) {
+  for (int attempt = 0; attempt < 50000 && misses < 400 && out.placements.size() < limit; ++attempt) {
     const vec3 start{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y), rng.uniform(box.lo.z, box.hi.z)};
     const double depth = rng.uniform(inset[0], inset[1]);
     if (field(start).value <= 0.0) continue;  // outside the support the search has no normal to follow
@@ -359,17 +363,24 @@ PhylloResult place_on_revolution(const Profile& curve, const PhylloSettings& ps,
   const double s_end = ps.end * curve.length();
   double s = ps.start * curve.length();
   int n = 0;
-  const int cycles = fill ? 64 : static_cast<int>(ps.cycles.size());
+  std::size_t steps = 0;  // moves along the curve: tiny copies on a long curve must not run for ever
+  const int cycles = fill ? std::numeric_limits<int>::max() : static_cast<int>(ps.cycles.size());
   for (int cycle = 0; cycle < cycles; ++cycle) {
     const double scale = ps.cycle_scale.empty() ? 1.0 : ps.cycle_scale[std::min<std::size_t>(cycle, ps.cycle_scale.size() - 1)];
     const double r = ps.size * scale;
     const double weight = cycles > 1 && !fill ? double(cycle) / (cycles - 1) : std::min(1.0, cycle / 4.0);
+    if (++steps > 1000000) {
+      out.error = "the copies are too small for the curve: a million rings did not end the placement";
+      return out;
+    }
     int placed = 0;
     bool stepped = fill && cycle > 0;  // a filled cycle already moved on by a diameter
     for (;;) {
       if (!fill && placed == ps.cycles[cycle]) break;
       if (s > s_end + 1e-12 || out.copies.size() >= ps.limit) {
-        if (!fill)
+        if (out.copies.size() >= ps.limit)
+          out.error = "the pattern places more than " + std::to_string(ps.limit) + " copies, the primitive limit";
+        else if (!fill)
           out.error = "cycle " + std::to_string(cycle + 1) + " still needs " + std::to_string(ps.cycles[cycle] - placed) +
                       " more copies, and the curve has no more room";
         if (placed > 0 || !fill) out.counts.push_back(placed);
@@ -386,7 +397,8 @@ PhylloResult place_on_revolution(const Profile& curve, const PhylloSettings& ps,
       vec3 p = at(angle);
       if (collides(p, r)) {
         bool found = false;
-        for (double step = 0.5; step < 360.0 && !found; step += 0.5) {
+        // A ring narrower than a copy lies inside the copy already there: nothing to search.
+        for (double step = 0.5; step < 360.0 && !found && q.x >= r; step += 0.5) {
           const double a = std::fmod(spiral + step, 360.0);
           if (!collides(at(a), r)) angle = a, p = at(a), found = true;
         }
@@ -394,6 +406,10 @@ PhylloResult place_on_revolution(const Profile& curve, const PhylloSettings& ps,
           if (fill && placed > 0 && !stepped) break;  // a full ring ends a cycle: the counts emerge
           s += stepped ? ps.epsilon * r : 2 * r;
           stepped = true;
+          if (++steps > 1000000) {
+            out.error = "the copies are too small for the curve: a million steps along it did not end the placement";
+            return out;
+          }
           continue;
         }
       }
@@ -511,7 +527,7 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
   std::optional<NodeId> base;
   std::vector<Spot> placements;
   if (kind == "ring") placements = ring_placements(v);
-  else if (kind == "grid") placements = grid_placements(v);
+  else if (kind == "grid") placements = grid_placements(v, cx.limits.max_primitives);
   else if (kind == "phyllotaxis") {
     if (has(v, "profile") == has(v, "on"))
       cx.diagnostics.error(DiagnosticCode::semantic, v.position, ptr,
@@ -540,6 +556,14 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
                                  format_number(number(v, "spacing")) + ", expected " + std::to_string(wanted) +
                                  ": lower the count or the spacing");
     }
+  }
+  if (placements.size() > cx.limits.max_primitives) {
+    cx.diagnostics.error(DiagnosticCode::limit, v.position, ptr,
+                         "the pattern makes more than " + std::to_string(cx.limits.max_primitives) +
+                             " copies, each at least one primitive, past the limit of " +
+                             std::to_string(cx.limits.max_primitives) + " primitives: expected fewer copies");
+    cx.limit_reported = true;
+    return add_node(cx.tree, Union{}, {}, ptr);
   }
   if (text(v, "join") == "controlled" && !base && cx.diagnostics.list().size() == errors_before)
     cx.diagnostics.error(DiagnosticCode::semantic, member(v, "join").position, pointer_append(ptr, "join"),
