@@ -14,6 +14,7 @@
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/dump/reference.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/compiler/population.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/mesh/heap.hpp"
@@ -306,6 +307,10 @@ int main(int argc, char** argv) {
   compile->add_flag("--json", ca.json, "Print a machine-readable summary to stdout");
   compile->add_flag("--report", ca.report, "Print the mesh report to stderr");
   compile->add_flag("-q,--quiet", ca.quiet, "No progress output");
+  PopulationRequest pop;
+  compile->add_option("--seeds", pop.seeds, "Compile once per seed (1-100, 1,5,9, 3-7,20); -o is then a template with {name} and {seed}");
+  compile->add_option("--shard", pop.shard, "With --seeds: only the K-th of N shards, K/N (round-robin over the sorted seeds)");
+  compile->add_option("--manifest", pop.manifest, "With --seeds: the JSON Lines manifest (default: manifest.jsonl beside the outputs)");
 
   std::vector<std::string> vfiles;
   std::string vformat = "text";
@@ -346,7 +351,12 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kUsage;
   }
   try {
-    if (*compile) return cmd_compile(ca);
+    if (*compile && pop.seeds.empty() && pop.shard.empty() && pop.manifest.empty()) return cmd_compile(ca);
+    if (*compile) {
+      pop.spec = ca.spec, pop.output = ca.out, pop.quality = ca.quality, pop.time_limit = ca.time_limit;
+      pop.threads = ca.threads, pop.quiet = ca.quiet, pop.json = ca.json, pop.parallel_mesher = ca.parallel_mesher;
+      return run_population(pop);
+    }
     if (*validate) return cmd_validate(vfiles, vformat, werror);
     if (*tree) return cmd_tree(tspec, tout);
     if (*rend) return cmd_render(ra, from, view, size, sheet);

@@ -1,0 +1,499 @@
+#include "reef/compiler/population.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "reef/compiler/compile.hpp"
+#include "reef/compiler/source/reader.hpp"
+#include "reef/export/gltf.hpp"
+#include "reef/io/atomic_file.hpp"
+
+namespace reef::compiler {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+namespace {
+
+constexpr int kOk = 0, kFailed = 1, kUsage = 2;
+constexpr std::size_t kMaxSeeds = 1'000'000;  // a typo like 1-4000000000 should not allocate 16 GB
+
+std::optional<std::uint32_t> parse_seed(std::string_view s) {
+  std::uint64_t v = 0;
+  if (s.empty() || s.size() > 10) return std::nullopt;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc{} || end != s.data() + s.size() || v > 0xffffffffULL) return std::nullopt;
+  return static_cast<std::uint32_t>(v);
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+// 1-based line and column (as the reader reports them) to a byte offset.
+std::optional<std::size_t> offset_of(const std::string& text, int line, int column) {
+  if (line < 1 || column < 1) return std::nullopt;
+  std::size_t at = 0;
+  for (int l = 1; l < line; ++l) {
+    at = text.find('\n', at);
+    if (at == std::string::npos) return std::nullopt;
+    ++at;
+  }
+  at += static_cast<std::size_t>(column - 1);
+  return at <= text.size() ? std::optional(at) : std::nullopt;
+}
+
+std::string file_sha256(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return sha256_hex(bytes);
+}
+
+struct Clock {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+};
+
+}  // namespace
+
+std::optional<std::vector<std::uint32_t>> parse_seed_list(std::string_view text, std::string& error) {
+  std::vector<std::uint32_t> seeds;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string_view part = trim(text.substr(from, comma - from));
+    from = comma + 1;
+    const std::size_t dash = part.find('-');
+    const auto lo = parse_seed(trim(part.substr(0, dash)));
+    const auto hi = dash == std::string_view::npos ? lo : parse_seed(trim(part.substr(dash + 1)));
+    if (!lo || !hi) {
+      error = "'" + std::string(part) + "' is not a seed (0 to 4294967295) or a range of seeds like 3-7";
+      return std::nullopt;
+    }
+    if (*hi < *lo) {
+      error = "the range '" + std::string(part) + "' runs backwards";
+      return std::nullopt;
+    }
+    if (*hi - *lo >= kMaxSeeds || seeds.size() + (*hi - *lo) >= kMaxSeeds) {
+      error = "more than " + std::to_string(kMaxSeeds) + " seeds";
+      return std::nullopt;
+    }
+    for (std::uint64_t s = *lo; s <= *hi; ++s) seeds.push_back(static_cast<std::uint32_t>(s));
+  }
+  std::sort(seeds.begin(), seeds.end());
+  seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+  return seeds;
+}
+
+std::optional<Shard> parse_shard(std::string_view text, std::string& error) {
+  const std::size_t slash = text.find('/');
+  const auto k = parse_seed(trim(text.substr(0, slash)));
+  const auto n = slash == std::string_view::npos ? std::nullopt : parse_seed(trim(text.substr(slash + 1)));
+  if (!k || !n || *k < 1 || *k > *n || *n > 1'000'000) {
+    error = "--shard must be K/N with 1 <= K <= N, found '" + std::string(text) + "'";
+    return std::nullopt;
+  }
+  return Shard{*k, *n};
+}
+
+std::vector<std::uint32_t> shard_seeds(const std::vector<std::uint32_t>& seeds, Shard shard) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = shard.index - 1; i < seeds.size(); i += shard.count) out.push_back(seeds[i]);
+  return out;
+}
+
+std::string check_output_template(const std::string& tmpl, std::size_t seed_count) {
+  if (tmpl.empty()) return "the output template is empty";
+  bool has_seed = false;
+  for (std::size_t i = 0; i < tmpl.size(); ++i) {
+    if (tmpl[i] == '}') return "a '}' without its '{' in the output template '" + tmpl + "'";
+    if (tmpl[i] != '{') continue;
+    const std::size_t close = tmpl.find('}', i);
+    if (close == std::string::npos) return "a '{' without its '}' in the output template '" + tmpl + "'";
+    const std::string key = tmpl.substr(i + 1, close - i - 1);
+    if (key == "seed") has_seed = true;
+    else if (key != "name")
+      return "unknown placeholder '{" + key + "}' in the output template (expected {name} or {seed})";
+    i = close;
+  }
+  if (seed_count > 1 && !has_seed)
+    return "the output template '" + tmpl + "' must contain {seed}: there are " + std::to_string(seed_count) +
+           " seeds and each needs its own file";
+  return {};
+}
+
+std::string expand_output_template(const std::string& tmpl, const std::string& name, std::uint32_t seed) {
+  std::string out;
+  for (std::size_t i = 0; i < tmpl.size(); ++i) {
+    if (tmpl.compare(i, 6, "{name}") == 0) {
+      out += name;
+      i += 5;
+    } else if (tmpl.compare(i, 6, "{seed}") == 0) {
+      out += std::to_string(seed);
+      i += 5;
+    } else {
+      out += tmpl[i];
+    }
+  }
+  return out;
+}
+
+std::string text_with_seed(const std::string& text, const SeedSlot& slot, std::uint32_t seed) {
+  std::string out = text.substr(0, slot.offset);
+  out += slot.prefix;
+  out += std::to_string(seed);
+  out += slot.suffix;
+  out += text.substr(slot.offset + slot.length);
+  return out;
+}
+
+std::optional<SeedSlot> locate_seed(const std::string& text, const std::string& file, std::string& error) {
+  Diagnostics d;
+  const std::optional<Value> doc = read_document(text, file, d);
+  if (!doc || doc->type != Value::Type::mapping) {
+    error = "the spec is not a mapping";
+    return std::nullopt;
+  }
+  SeedSlot slot;
+  if (const Value* s = doc->find("seed")) {
+    const auto at = offset_of(text, s->position.line, s->position.column);
+    if (!at || s->text.empty() || text.compare(*at, s->text.size(), s->text) != 0) {
+      error = "cannot find where the spec's seed is written";
+      return std::nullopt;
+    }
+    slot.offset = *at;
+    slot.length = s->text.size();
+  } else {
+    const std::size_t first = text.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && text[first] == '{') {
+      slot.offset = first + 1;
+      slot.prefix = "\"seed\": ";
+      slot.suffix = ", ";
+    } else {
+      slot.offset = text.size();
+      slot.prefix = text.empty() || text.back() == '\n' ? "seed: " : "\nseed: ";
+      slot.suffix = "\n";
+    }
+  }
+  // The text is edited, not re-printed, so check that the edit says what it should.
+  Diagnostics check;
+  const std::optional<Value> edited = read_document(text_with_seed(text, slot, 4294967295u), file, check);
+  const Value* seed = edited ? edited->find("seed") : nullptr;
+  if (!seed || !seed->is_number() || seed->integer != 4294967295LL ||
+      edited->members.size() != doc->members.size() + (doc->find("seed") ? 0 : 1)) {
+    error = "cannot write a seed into the spec: give it a top-level 'seed: 1' line";
+    return std::nullopt;
+  }
+  return slot;
+}
+
+std::string sha256_hex(std::span<const unsigned char> bytes) {
+  static constexpr std::uint32_t k[64] = {
+      0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5, 0xd807aa98, 0x12835b01,
+      0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc,
+      0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da, 0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147,
+      0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+      0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116, 0x1e376c08,
+      0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3, 0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208,
+      0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+  std::uint32_t h[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  const auto rotr = [](std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); };
+  const auto block = [&](const unsigned char* p) {
+    std::uint32_t w[64];
+    for (int i = 0; i < 16; ++i)
+      w[i] = std::uint32_t(p[4 * i]) << 24 | std::uint32_t(p[4 * i + 1]) << 16 | std::uint32_t(p[4 * i + 2]) << 8 |
+             std::uint32_t(p[4 * i + 3]);
+    for (int i = 16; i < 64; ++i) {
+      const std::uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
+      const std::uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
+      w[i] = w[i - 16] + s0 + w[i - 7] + s1;
+    }
+    std::uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7];
+    for (int i = 0; i < 64; ++i) {
+      const std::uint32_t t1 = hh + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k[i] + w[i];
+      const std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+      hh = g;
+      g = f;
+      f = e;
+      e = d + t1;
+      d = c;
+      c = b;
+      b = a;
+      a = t1 + t2;
+    }
+    h[0] += a, h[1] += b, h[2] += c, h[3] += d, h[4] += e, h[5] += f, h[6] += g, h[7] += hh;
+  };
+  const std::size_t n = bytes.size(), full = n / 64 * 64;
+  for (std::size_t i = 0; i < full; i += 64) block(bytes.data() + i);
+  // The tail, a 1 bit, zeros, and the length in bits, to a whole number of blocks.
+  unsigned char tail[128] = {};
+  const std::size_t rest = n - full;
+  std::copy(bytes.begin() + static_cast<std::ptrdiff_t>(full), bytes.end(), tail);
+  tail[rest] = 0x80;
+  const std::size_t tail_size = rest < 56 ? 64 : 128;
+  const std::uint64_t bits = std::uint64_t(n) * 8;
+  for (int i = 0; i < 8; ++i) tail[tail_size - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
+  for (std::size_t i = 0; i < tail_size; i += 64) block(tail + i);
+  char hex[65];
+  for (int i = 0; i < 8; ++i) std::snprintf(hex + 8 * i, 9, "%08x", h[i]);
+  return std::string(hex, 64);
+}
+
+namespace {
+
+struct Outcome {
+  std::uint32_t seed = 0;
+  std::string output;
+  bool ok = false;
+  std::string error;
+  json entry;  // the manifest line
+};
+
+// Every manifest line from `path`; lines that do not parse (a run killed mid-write) are
+// passed over.
+std::vector<json> read_manifest(const fs::path& path) {
+  std::vector<json> out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    json j = json::parse(line, nullptr, false);
+    if (j.is_object() && j.contains("seed") && j.contains("output")) out.push_back(std::move(j));
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_population(const PopulationRequest& r) {
+  const auto usage = [](const std::string& message) {
+    std::cerr << "reefc: error: " << message << "\n";
+    return kUsage;
+  };
+  std::string error;
+  if (r.seeds.empty()) return usage("--shard and --manifest need --seeds");
+  if (r.json) return usage("--json does not go with --seeds: the manifest is the summary");
+  // The manifest's hashes are what re-runs trust, so the mesh must be the same every time.
+  if (r.parallel_mesher) return usage("--unreproducible-parallel-mesh does not go with --seeds");
+  const auto seeds = parse_seed_list(r.seeds, error);
+  if (!seeds) return usage("--seeds: " + error);
+  Shard shard;
+  if (!r.shard.empty()) {
+    const auto s = parse_shard(r.shard, error);
+    if (!s) return usage(error);
+    shard = *s;
+  }
+  if (std::string e = check_output_template(r.output, seeds->size()); !e.empty()) return usage(e);
+  std::optional<QualityPreset> quality;
+  if (!r.quality.empty()) {
+    quality = preset_from_name(r.quality);
+    if (!quality) return usage("unknown quality '" + r.quality + "' (expected draft, preview or final)");
+  }
+
+  std::ifstream in(r.spec, std::ios::binary);
+  if (!in) return usage(r.spec + ": cannot open the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  // The spec as written must be valid; a seed cannot repair it.
+  const LoadedSpec base = load_spec_text(text, r.spec);
+  for (const Diagnostic& x : base.diagnostics.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";
+  if (!base.spec) return kFailed;
+  const auto slot = locate_seed(text, r.spec, error);
+  if (!slot) return usage(r.spec + ": " + error);
+  const std::string name = fs::path(r.spec).stem().string();
+  const std::string preset(preset_name(quality.value_or(base.spec->preset)));
+
+  fs::path manifest = r.manifest;
+  if (manifest.empty()) {
+    // Beside the outputs: in the folder before the template's first placeholder.
+    const fs::path dir = fs::path(r.output.substr(0, r.output.find('{')) + "x").parent_path();
+    const std::string file = shard.count > 1
+                                 ? "manifest-" + std::to_string(shard.index) + "of" + std::to_string(shard.count) + ".jsonl"
+                                 : "manifest.jsonl";
+    manifest = (dir.empty() ? fs::path(".") : dir) / file;
+  }
+  const fs::path manifest_dir = manifest.has_parent_path() ? manifest.parent_path() : fs::path(".");
+
+  // What earlier runs recorded: this manifest and its siblings (other shards' manifests).
+  std::vector<fs::path> sources{manifest};
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(manifest_dir, ec)) {
+    const std::string f = e.path().filename().string();
+    if (f.starts_with("manifest") && f.ends_with(".jsonl") && e.path() != manifest) sources.push_back(e.path());
+  }
+  std::map<std::string, json> own;  // this manifest's entries by output, the last line winning
+  std::vector<json> recorded;
+  for (const fs::path& p : sources)
+    for (json& j : read_manifest(p)) {
+      if (p == manifest) own[j.value("output", "")] = j;
+      recorded.push_back(std::move(j));
+    }
+
+  const std::vector<std::uint32_t> mine = shard_seeds(*seeds, shard);
+  std::vector<Outcome> outcomes(mine.size());
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    Outcome& o = outcomes[i];
+    o.seed = mine[i];
+    o.output = expand_output_template(r.output, name, o.seed);
+    // Skipped only when the file is still what an ok run of this very spec, quality and
+    // reefc wrote (a changed spec or an edited file compiles again).
+    for (const json& j : recorded) {
+      if (j.value("output", "") != o.output || j.value("seed", -1LL) != static_cast<long long>(o.seed) ||
+          j.value("status", "") != "ok" || j.value("spec_hash", "") != base.hash || j.value("quality", "") != preset ||
+          j.value("reefc", "") != kReefVersion || !j.contains("sha256") || !fs::exists(o.output, ec))
+        continue;
+      if (file_sha256(o.output) != j.value("sha256", "")) continue;
+      if (j.contains("bin") && file_sha256(j.value("bin", "")) != j.value("bin_sha256", "")) continue;
+      o.ok = true;
+      o.entry = j;
+      break;
+    }
+    if (!o.ok) todo.push_back(i);
+  }
+  const std::size_t skipped = mine.size() - todo.size();
+  if (!r.quiet && skipped)
+    std::cerr << "reefc: skipping " << skipped << " of " << mine.size()
+              << " seeds: their files are as a manifest records them\n";
+
+  fs::create_directories(manifest_dir, ec);
+  std::ofstream log(manifest, std::ios::app);
+  if (!log) return usage(manifest.string() + ": cannot write the manifest");
+
+  const unsigned hardware = r.threads ? r.threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned workers = static_cast<unsigned>(std::clamp<std::size_t>(todo.size(), 1, hardware));
+  // Spare cores go to a seed's scene items; the bytes are the same at any count.
+  const unsigned item_threads = std::max(1u, hardware / workers);
+  std::atomic<std::size_t> next{0};
+  std::mutex load_mutex, log_mutex;
+  std::size_t finished = 0;
+
+  const auto compile_seed = [&](Outcome& o) {
+    const Clock clock;
+    o.entry = json{{"seed", o.seed}, {"output", o.output}};
+    const std::string seeded = text_with_seed(text, *slot, o.seed);
+    LoadedSpec loaded;
+    {
+      // Loading is not thread-safe (the schema check keeps a regex cache); it is cheap
+      // beside meshing, so one seed loads at a time.
+      const std::lock_guard lock(load_mutex);
+      loaded = load_spec_text(seeded, r.spec);
+    }
+    std::vector<NamedMesh> meshes;
+    if (!loaded.spec) {
+      for (const Diagnostic& d : loaded.diagnostics.list())
+        if (d.severity == Severity::error) o.error += (o.error.empty() ? "" : "; ") + format_diagnostic(d, DiagnosticFormat::text);
+    } else if (loaded.spec->seed != o.seed) {
+      o.error = "internal error: the spec read back seed " + std::to_string(loaded.spec->seed);
+    } else {
+      CompileOptions opt;
+      opt.quality = quality;
+      opt.time_limit_seconds = r.time_limit;
+      opt.threads = item_threads;
+      for (ItemMesh& m : mesh_spec(*loaded.spec, opt)) {
+        if (!m.result.status.ok())
+          o.error += (o.error.empty() ? "" : "; ") + ("scene item '" + m.name + "': " + m.result.status.message);
+        else meshes.push_back({m.name, std::move(m.result.mesh)});
+      }
+    }
+    if (o.error.empty()) {
+      // As write_gltf does for `reefc compile`, with the bytes kept for their hash.
+      const GltfOptions go = gltf_options_for(*loaded.spec, loaded.hash, quality.value_or(loaded.spec->preset));
+      const fs::path out(o.output);
+      if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
+      const bool binary = out.extension() != ".gltf";
+      const fs::path bin = fs::path(out).replace_extension(".bin");
+      const GltfBytes bytes = encode_gltf(meshes, go, binary, binary ? "" : bin.filename().string());
+      Status s;
+      if (!binary) s = write_file_atomically(bin.string(), bytes.bin);
+      if (s.ok()) s = write_file_atomically(o.output, bytes.main);
+      if (!s.ok()) o.error = s.message;
+      else {
+        o.ok = true;
+        o.entry["sha256"] = sha256_hex(bytes.main);
+        if (!binary) {
+          o.entry["bin"] = bin.string();
+          o.entry["bin_sha256"] = sha256_hex(bytes.bin);
+        }
+        std::size_t triangles = 0;
+        for (const NamedMesh& m : meshes) triangles += m.mesh.triangles.size();
+        o.entry["triangles"] = triangles;
+      }
+    }
+    o.entry["seconds"] = std::round(clock.seconds() * 1000) / 1000;
+    o.entry["status"] = o.ok ? "ok" : "failed";
+    if (!o.ok) o.entry["error"] = o.error;
+    o.entry["spec"] = r.spec;
+    o.entry["spec_hash"] = base.hash;
+    o.entry["quality"] = preset;
+    o.entry["reefc"] = kReefVersion;
+  };
+
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < todo.size(); i = next++) {
+      Outcome& o = outcomes[todo[i]];
+      try {
+        compile_seed(o);
+      } catch (const std::exception& e) {
+        // One seed's trouble is not the population's: record it and go on.
+        o.ok = false;
+        o.error = std::string("internal error: ") + e.what();
+        o.entry["status"] = "failed";
+        o.entry["error"] = o.error;
+      }
+      // Appended as each seed finishes, so a killed run still records what it wrote.
+      const std::lock_guard lock(log_mutex);
+      log << o.entry.dump() << "\n" << std::flush;
+      ++finished;
+      if (!r.quiet) {
+        std::fprintf(stderr, "reefc: seed %u: %s, %.2f s [%zu/%zu]\n", o.seed,
+                     o.ok ? (std::to_string(o.entry.value("triangles", 0ULL)) + " triangles").c_str()
+                          : ("failed: " + o.error).c_str(),
+                     o.entry.value("seconds", 0.0), finished, todo.size());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < workers; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  log.close();
+
+  // The final manifest: earlier entries of other seeds kept, sorted by seed, written whole.
+  for (const Outcome& o : outcomes) own[o.output] = o.entry;
+  std::vector<const json*> lines;
+  for (const auto& [output, j] : own) lines.push_back(&j);
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const json* a, const json* b) { return a->value("seed", 0LL) < b->value("seed", 0LL); });
+  std::string all;
+  for (const json* j : lines) all += j->dump() + "\n";
+  if (Status s = write_file_atomically(manifest.string(), std::span(reinterpret_cast<const unsigned char*>(all.data()), all.size()));
+      !s.ok())
+    return usage(s.message);
+
+  std::size_t failed = 0;
+  for (const Outcome& o : outcomes) failed += o.ok ? 0 : 1;
+  if (!r.quiet || failed)
+    std::cerr << "reefc: " << mine.size() << " seeds" << (shard.count > 1 ? " in shard " + r.shard : "") << ": "
+              << mine.size() - skipped - failed << " written, " << skipped << " skipped, " << failed
+              << " failed; manifest " << manifest.string() << "\n";
+  for (const Outcome& o : outcomes)
+    if (!o.ok) std::cerr << "reefc: seed " << o.seed << " failed: " << o.error << "\n";
+  return failed ? kFailed : kOk;
+}
+
+}  // namespace reef::compiler
