@@ -414,7 +414,8 @@ int run_population(const PopulationRequest& r) {
       // As write_gltf does for `reefc compile`, with the bytes kept for their hash.
       const GltfOptions go = gltf_options_for(*loaded.spec, loaded.hash, quality.value_or(loaded.spec->preset));
       const fs::path out(o.output);
-      if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
+      std::error_code dir_ec;  // this thread's own: a failure shows when the write fails
+      if (out.has_parent_path()) fs::create_directories(out.parent_path(), dir_ec);
       const bool binary = out.extension() != ".gltf";
       const fs::path bin = fs::path(out).replace_extension(".bin");
       const GltfBytes bytes = encode_gltf(meshes, go, binary, binary ? "" : bin.filename().string());

@@ -222,12 +222,13 @@ TEST(Population, ReRunSkipsOnlyUntouchedFiles) {
 // only the shorter stars. The others are still written, the failures listed, exit 1.
 TEST(Population, CarriesOnPastFailedSeeds) {
   const Folder f("failures");
-  const std::string spec = write(f, "star.yaml",
-                                 "version: 1\nseed: 1\n"
-                                 "mesh: {quality: draft, bounds: {min: [-9, -9, -9], max: [9, 9, 9]}}\n"
-                                 "scene:\n  - kind: dermasterias_imbricata\n    name: star\n"
-                                 "    arms: {count: 5, length: {min: 5, max: 12}}\n"
-                                 "    bumps: {layout: none}\n");
+  const std::string star =
+      "version: 1\nseed: 1\n"
+      "mesh: {quality: draft, bounds: {min: [-9, -9, -9], max: [9, 9, 9]}}\n"
+      "scene:\n  - kind: dermasterias_imbricata\n    name: star\n"
+      "    arms: {count: 5, length: {min: 5, max: 12}}\n"
+      "    bumps: {layout: none}\n";
+  const std::string spec = write(f, "star.yaml", star);
   const CommandResult r = reefc("compile " + spec + " --seeds 1-6 -o '" + f / "{seed}.glb" + "'");
   EXPECT_EQ(r.code, 1) << r.err;
   const auto lines = manifest_lines(f / "manifest.jsonl");
@@ -237,7 +238,10 @@ TEST(Population, CarriesOnPastFailedSeeds) {
     const std::string out = j["output"];
     if (j["status"] == "ok") {
       ++ok;
-      EXPECT_TRUE(fs::exists(out)) << out;
+      // Here the seed shapes the creature: still the plain compile's bytes.
+      const std::string single = write(f, "single.yaml", with_seed(star, j["seed"].get<std::uint32_t>()));
+      ASSERT_EQ(reefc("compile " + single + " --quiet -o " + f / "single.glb").code, 0);
+      EXPECT_EQ(slurp(out), slurp(f / "single.glb")) << out;
     } else {
       ++failed;
       EXPECT_EQ(j["status"], "failed");
