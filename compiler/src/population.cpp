@@ -264,14 +264,33 @@ struct Outcome {
   json entry;  // the manifest line
 };
 
-// Every manifest line from `path`; lines that do not parse (a run killed mid-write) are
-// passed over.
-std::vector<json> read_manifest(const fs::path& path) {
-  std::vector<json> out;
+// A manifest line as a re-run reads it.
+struct Recorded {
+  json line;
+  std::uint64_t seed = 0;
+  std::string output, status, spec_hash, quality, reefc, sha256, bin, bin_sha256;
+};
+
+// Every manifest line from `path`; lines that do not parse (a run killed mid-write, a
+// hand edit) are passed over.
+std::vector<Recorded> read_manifest(const fs::path& path) {
+  std::vector<Recorded> out;
   std::ifstream in(path);
   for (std::string line; std::getline(in, line);) {
-    json j = json::parse(line, nullptr, false);
-    if (j.is_object() && j.contains("seed") && j.contains("output")) out.push_back(std::move(j));
+    Recorded r;
+    r.line = json::parse(line, nullptr, false);
+    if (!r.line.is_object() || !r.line.contains("seed") || !r.line["seed"].is_number_unsigned() ||
+        !r.line.contains("output") || !r.line["output"].is_string())
+      continue;
+    const auto text = [&](const char* key) {
+      const auto it = r.line.find(key);
+      return it != r.line.end() && it->is_string() ? it->get<std::string>() : std::string();
+    };
+    r.seed = r.line["seed"].get<std::uint64_t>();
+    r.output = text("output"), r.status = text("status"), r.spec_hash = text("spec_hash");
+    r.quality = text("quality"), r.reefc = text("reefc"), r.sha256 = text("sha256");
+    r.bin = text("bin"), r.bin_sha256 = text("bin_sha256");
+    out.push_back(std::move(r));
   }
   return out;
 }
@@ -336,10 +355,10 @@ int run_population(const PopulationRequest& r) {
     if (f.starts_with("manifest") && f.ends_with(".jsonl") && e.path() != manifest) sources.push_back(e.path());
   }
   std::map<std::string, json> own;  // this manifest's entries by output, the last line winning
-  std::vector<json> recorded;
+  std::vector<Recorded> recorded;
   for (const fs::path& p : sources)
-    for (json& j : read_manifest(p)) {
-      if (p == manifest) own[j.value("output", "")] = j;
+    for (Recorded& j : read_manifest(p)) {
+      if (p == manifest) own[j.output] = j.line;
       recorded.push_back(std::move(j));
     }
 
@@ -352,15 +371,14 @@ int run_population(const PopulationRequest& r) {
     o.output = expand_output_template(r.output, name, o.seed);
     // Skipped only when the file is still what an ok run of this very spec, quality and
     // reefc wrote (a changed spec or an edited file compiles again).
-    for (const json& j : recorded) {
-      if (j.value("output", "") != o.output || j.value("seed", -1LL) != static_cast<long long>(o.seed) ||
-          j.value("status", "") != "ok" || j.value("spec_hash", "") != base.hash || j.value("quality", "") != preset ||
-          j.value("reefc", "") != kReefVersion || !j.contains("sha256") || !fs::exists(o.output, ec))
+    for (const Recorded& j : recorded) {
+      if (j.output != o.output || j.seed != o.seed || j.status != "ok" || j.spec_hash != base.hash ||
+          j.quality != preset || j.reefc != kReefVersion || j.sha256.empty() || !fs::exists(o.output, ec))
         continue;
-      if (file_sha256(o.output) != j.value("sha256", "")) continue;
-      if (j.contains("bin") && file_sha256(j.value("bin", "")) != j.value("bin_sha256", "")) continue;
+      if (file_sha256(o.output) != j.sha256) continue;
+      if (!j.bin.empty() && file_sha256(j.bin) != j.bin_sha256) continue;
       o.ok = true;
-      o.entry = j;
+      o.entry = j.line;
       break;
     }
     if (!o.ok) todo.push_back(i);
@@ -383,8 +401,6 @@ int run_population(const PopulationRequest& r) {
   std::size_t finished = 0;
 
   const auto compile_seed = [&](Outcome& o) {
-    const Clock clock;
-    o.entry = json{{"seed", o.seed}, {"output", o.output}};
     const std::string seeded = text_with_seed(text, *slot, o.seed);
     LoadedSpec loaded;
     {
@@ -435,27 +451,27 @@ int run_population(const PopulationRequest& r) {
         o.entry["triangles"] = triangles;
       }
     }
-    o.entry["seconds"] = std::round(clock.seconds() * 1000) / 1000;
-    o.entry["status"] = o.ok ? "ok" : "failed";
-    if (!o.ok) o.entry["error"] = o.error;
-    o.entry["spec"] = r.spec;
-    o.entry["spec_hash"] = base.hash;
-    o.entry["quality"] = preset;
-    o.entry["reefc"] = kReefVersion;
   };
 
   const auto worker = [&] {
     for (std::size_t i = next++; i < todo.size(); i = next++) {
       Outcome& o = outcomes[todo[i]];
+      const Clock clock;
+      o.entry = json{{"seed", o.seed}, {"output", o.output}};
       try {
         compile_seed(o);
       } catch (const std::exception& e) {
         // One seed's trouble is not the population's: record it and go on.
         o.ok = false;
         o.error = std::string("internal error: ") + e.what();
-        o.entry["status"] = "failed";
-        o.entry["error"] = o.error;
       }
+      o.entry["seconds"] = std::round(clock.seconds() * 1000) / 1000;
+      o.entry["status"] = o.ok ? "ok" : "failed";
+      if (!o.ok) o.entry["error"] = o.error;
+      o.entry["spec"] = r.spec;
+      o.entry["spec_hash"] = base.hash;
+      o.entry["quality"] = preset;
+      o.entry["reefc"] = kReefVersion;
       // Appended as each seed finishes, so a killed run still records what it wrote.
       const std::lock_guard lock(log_mutex);
       log << o.entry.dump() << "\n" << std::flush;

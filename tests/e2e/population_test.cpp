@@ -195,6 +195,8 @@ TEST(Population, ReRunSkipsOnlyUntouchedFiles) {
   const std::string first = slurp(f / "manifest.jsonl");
   const std::string two = slurp(f / "balls-2.glb");
   // Seed 2's file edited, seed 3's removed: those two compile again, seed 1 is skipped.
+  // Lines a killed run or a hand edit left are passed over.
+  std::ofstream(f / "manifest.jsonl", std::ios::app) << "{\"seed\": \"2\", \"output\": 7}\n{\"seed\": 3, \"outp";
   std::ofstream(f / "balls-2.glb", std::ios::binary) << "not a glb";
   fs::remove(f / "balls-3.glb");
   const CommandResult r = reefc(args);
