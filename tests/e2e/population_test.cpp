@@ -163,6 +163,22 @@ TEST(Population, ManifestAndFilesEqualPlainCompiles) {
   EXPECT_EQ(hashes.size(), 3u) << "the seeds gave the same file";
 }
 
+// A JSON spec without a seed gets one after its opening brace: the file is the plain
+// compile of that text.
+TEST(Population, JsonSpecWithoutASeed) {
+  const Folder f("json");
+  const std::string body = "\"version\": 1, \"mesh\": {\"quality\": \"draft\"}, "
+                           "\"scene\": [{\"kind\": \"point\", \"name\": \"ball\", \"radius\": 1}]}";
+  const std::string spec = write(f, "ball.json", "{" + body);
+  const CommandResult r = reefc("compile " + spec + " --seeds 2,3 -q -o '" + f / "{name}-{seed}.glb" + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* seed : {"2", "3"}) {
+    const std::string single = write(f, "single.json", std::string("{\"seed\": ") + seed + ", " + body);
+    ASSERT_EQ(reefc("compile " + single + " --quiet -o " + f / "single.glb").code, 0);
+    EXPECT_EQ(slurp(f / (std::string("ball-") + seed + ".glb")), slurp(f / "single.glb")) << seed;
+  }
+}
+
 TEST(Population, ShardsUnionIsTheWhole) {
   const Folder f("shards");
   const std::string spec = write(f, "balls.yaml", kBalls);
