@@ -28,6 +28,8 @@ reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp e2e/contact_test.c
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
+reef_test(reef_population_tests e2e/population_test.cpp)
+add_dependencies(reef_population_tests reefc)
 
 # Under ThreadSanitizer only what runs threads: scene items meshed side by side at 1 and 2
 # threads, and each mesh's checks and error report beside its shading.
@@ -36,7 +38,10 @@ if(REEF_SANITIZE_THREAD)
   # Not Mesh_3's parallel mode: Debian's TBB is not instrumented, so TSan cannot see its
   # synchronisation and reports races inside CGAL's refinement queues (none in Reef's code).
   add_test(NAME tsan.checks_beside_shading COMMAND reef_runtime_tests --gtest_filter=Mesher.*:Fidelity.*:-Mesher.Parallel*)
-  set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading PROPERTIES
+  # A population's seeds meshed side by side in reefc (which the tests run with this environment).
+  add_test(NAME tsan.population_seeds_in_parallel COMMAND reef_population_tests
+    --gtest_filter=Population.ManifestAndFilesEqualPlainCompiles:Population.ShardsUnionIsTheWhole:Population.CarriesOnPastFailedSeeds)
+  set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.population_seeds_in_parallel PROPERTIES
     TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
   return()
