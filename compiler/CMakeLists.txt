@@ -3,6 +3,7 @@ set(REEF_SCHEMA_FILE ${PROJECT_SOURCE_DIR}/schema/reef.schema.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${REEF_SCHEMA_FILE})
 file(READ ${REEF_SCHEMA_FILE} REEF_SCHEMA_TEXT)
 configure_file(src/check/schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
+configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp @ONLY)
 
 add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp
@@ -12,7 +13,8 @@ add_library(reef_compiler
   src/compile.cpp src/population.cpp
 )
 target_include_directories(reef_compiler PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(reef_compiler PUBLIC reef_runtime nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:reef_flags> yaml-cpp)
 
 add_executable(reefc src/cli/main.cpp)
@@ -25,4 +27,5 @@ install(TARGETS reef_compiler EXPORT ReefTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/reef/compiler DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef/compiler)
 install(TARGETS reefc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

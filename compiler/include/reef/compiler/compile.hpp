@@ -8,12 +8,11 @@
 #include "reef/compiler/lower/lower.hpp"
 #include "reef/compiler/source/diagnostic.hpp"
 #include "reef/compiler/source/reader.hpp"
+#include "reef/compiler/version.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/mesh/mesh_tree.hpp"
 
 namespace reef::compiler {
-
-inline constexpr const char* kReefVersion = "0.1.0";
 
 struct LoadedSpec {
   std::optional<CompiledSpec> spec;  // set when the spec is valid
