@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what Reef needs on a fresh Debian 12 machine: the Debian packages it builds
-# with (only those missing) and the npm test tools (the Khronos glTF validator, ajv).
+# with (only those missing) and the npm test tools (the Khronos glTF validator, ajv, and
+# the SARIF 2.1.0 schema that ships with Microsoft's SARIF multitool).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,7 +24,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-if [ ! -d tests/tools/node_modules/gltf-validator ] || [ ! -d tests/tools/node_modules/ajv ] || [ ! -d tests/tools/node_modules/yaml ]; then
+tools_missing=0
+for m in gltf-validator ajv ajv-formats yaml @microsoft/sarif-multitool-linux; do
+  [ -d "tests/tools/node_modules/$m" ] || tools_missing=1
+done
+if [ "$tools_missing" -eq 1 ]; then
   echo "setup: installing the npm test tools"
   (cd tests/tools && npm ci --silent --no-audit --no-fund)
 fi
