@@ -5,7 +5,7 @@ file(READ ${REEF_SCHEMA_FILE} REEF_SCHEMA_TEXT)
 configure_file(src/check/schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
 
 add_library(reef_compiler
-  src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp
+  src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
   src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
   src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp src/lower/dermasterias.cpp
   src/dump/tree_dump.cpp src/dump/reference.cpp

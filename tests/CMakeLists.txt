@@ -28,6 +28,11 @@ reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
+# Diagnostics with their source line and caret, colour and SARIF: the library, then reefc
+# on pipes and on a pseudo-terminal.
+reef_test(reef_diagnostics_tests compiler/excerpt_test.cpp compiler/sarif_test.cpp)
+reef_test(reef_diagnostics_cli_tests e2e/diagnostics_cli_test.cpp)
+add_dependencies(reef_diagnostics_cli_tests reefc)
 
 # Under ThreadSanitizer only what runs threads: scene items meshed side by side at 1 and 2
 # threads, and each mesh's checks and error report beside its shading.
@@ -77,6 +82,9 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 # example and reject every invalid spec that expected.json marks "schema": true.
 add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_compiler_tests> --gtest_filter=AjvAgreement.*)
+# reefc's SARIF judged by ajv against the SARIF 2.1.0 schema of tests/tools/node_modules.
+add_test(NAME spec.sarif_schema COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
+  $<TARGET_FILE:reef_diagnostics_cli_tests> --gtest_filter=SarifSchema.*)
 
 if(REEF_BUILD_BENCH)
   find_package(benchmark REQUIRED)

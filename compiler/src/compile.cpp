@@ -27,6 +27,7 @@ std::string fnv1a(const std::string& bytes) {
 LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits) {
   LoadedSpec out;
   out.hash = fnv1a(text);
+  out.source = text;
   std::optional<Value> doc = read_document(text, name, out.diagnostics, limits);
   if (!doc || out.diagnostics.has_errors()) return out;
   Diagnostics local;

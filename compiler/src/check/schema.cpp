@@ -190,7 +190,8 @@ class Checker {
 
  private:
   bool fail(DiagnosticCode code, const Value& v, const std::string& ptr, std::string message, std::string hint = {}) {
-    if (out_) out_->error(code, v.position, ptr, std::move(message), std::move(hint));
+    if (out_)
+      out_->error(code, v.position, ptr, std::move(message), std::move(hint)).token = v.is_written_scalar();
     return false;
   }
 

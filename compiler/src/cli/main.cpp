@@ -14,6 +14,8 @@
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/dump/reference.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/compiler/source/excerpt.hpp"
+#include "reef/compiler/source/sarif.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/mesh/heap.hpp"
@@ -60,8 +62,15 @@ struct Progress {
   }
 };
 
-void print_diagnostics(const Diagnostics& d, DiagnosticFormat format, std::ostream& os) {
-  for (const Diagnostic& x : d.list()) os << format_diagnostic(x, format) << "\n";
+ColourMode colour_mode = ColourMode::automatic;  // --color
+
+// Text diagnostics carry their source line and caret, coloured on a terminal (`fd` is the
+// stream's); json and github are one line each.
+void print_diagnostics(const LoadedSpec& loaded, DiagnosticFormat format, std::ostream& os, int fd) {
+  const bool colour = use_colour(colour_mode, isatty(fd) == 1, std::getenv("NO_COLOR"));
+  const SourceLines lines(loaded.source);
+  for (const Diagnostic& x : loaded.diagnostics.list())
+    os << (format == DiagnosticFormat::text ? format_text_diagnostic(x, lines, colour) : format_diagnostic(x, format) + "\n");
 }
 
 std::optional<DiagnosticFormat> format_from(const std::string& s) {
@@ -75,28 +84,40 @@ std::optional<DiagnosticFormat> format_from(const std::string& s) {
 std::optional<int> load_or_report(const std::string& path, LoadedSpec& loaded) {
   loaded = load_spec(path);
   if (loaded.spec) {
-    print_diagnostics(loaded.diagnostics, DiagnosticFormat::text, std::cerr);
+    print_diagnostics(loaded, DiagnosticFormat::text, std::cerr, STDERR_FILENO);
     return std::nullopt;
   }
-  print_diagnostics(loaded.diagnostics, DiagnosticFormat::text, std::cerr);
+  print_diagnostics(loaded, DiagnosticFormat::text, std::cerr, STDERR_FILENO);
   return loaded.io_failed ? kUsage : kInvalid;
 }
 
 int cmd_validate(const std::vector<std::string>& files, const std::string& format_name, bool warnings_as_errors) {
+  const bool sarif = format_name == "sarif";  // one log for all the files, printed at the end
   const auto format = format_from(format_name);
-  if (!format) {
-    std::cerr << "reefc validate: unknown format '" << format_name << "' (expected text, json or github)\n";
+  if (!format && !sarif) {
+    std::cerr << "reefc validate: unknown format '" << format_name << "' (expected text, json, github or sarif)\n";
     return kUsage;
   }
   int code = kOk;
+  std::vector<LoadedSpec> all;
   for (const std::string& f : files) {
     LoadedSpec loaded = load_spec(f);
     loaded.diagnostics.sort();
-    print_diagnostics(loaded.diagnostics, *format, std::cout);
+    if (!sarif) print_diagnostics(loaded, *format, std::cout, STDOUT_FILENO);
     bool invalid = !loaded.spec;
     if (warnings_as_errors && !loaded.diagnostics.empty()) invalid = true;
     if (loaded.io_failed) code = kUsage;
     else if (invalid && code == kOk) code = kInvalid;
+    if (sarif) all.push_back(std::move(loaded));
+  }
+  if (sarif) {
+    std::vector<Diagnostic> diagnostics;
+    SourceTexts sources;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      diagnostics.insert(diagnostics.end(), all[i].diagnostics.list().begin(), all[i].diagnostics.list().end());
+      sources.emplace(files[i], all[i].source);
+    }
+    std::cout << format_sarif(diagnostics, sources, kReefVersion) << "\n";
   }
   return code;
 }
@@ -312,7 +333,9 @@ int main(int argc, char** argv) {
   bool werror = false;
   auto* validate = app.add_subcommand("validate", "Check specs without compiling them (exit 0 valid, 1 invalid, 2 I/O error)");
   validate->add_option("files", vfiles, "Spec files")->required();
-  validate->add_option("--format", vformat, "Diagnostics as text (file:line:col: error: ...), json or github");
+  validate->add_option("--format", vformat,
+                       "Diagnostics as text (file:line:col: error: ..., with the source line), json, github, or sarif "
+                       "(one SARIF 2.1.0 log for all the files)");
   validate->add_flag("--warnings-as-errors", werror, "Fail on warnings too");
 
   std::string tspec, tout;
@@ -335,6 +358,11 @@ int main(int argc, char** argv) {
                  "Mesh on every core with Mesh_3's parallel mode: faster, not reproducible");
   rend->add_flag("-q,--quiet", ra.quiet, "No progress output");
 
+  std::string colour = "auto";
+  for (CLI::App* sub : {compile, validate, tree, rend})
+    sub->add_option("--color", colour, "Colour text diagnostics: auto (on a terminal, unless NO_COLOR is set), always or never")
+        ->check(CLI::IsMember({"auto", "always", "never"}));
+
   bool markdown = false;
   auto* schema = app.add_subcommand("schema", "Print the spec's JSON Schema");
   schema->add_flag("--markdown", markdown, "Print the readable reference instead");
@@ -345,6 +373,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kUsage;
   }
+  colour_mode = colour_mode_from(colour).value_or(ColourMode::automatic);
   try {
     if (*compile) return cmd_compile(ca);
     if (*validate) return cmd_validate(vfiles, vformat, werror);

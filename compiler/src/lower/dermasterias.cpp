@@ -39,7 +39,7 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
   const Value& colours = member(spec, "colours");
   const std::string ap = pointer_append(ptr, "arms"), bp = pointer_append(ptr, "bumps");
   auto semantic = [&](const Value& where, const std::string& pointer, const std::string& message) {
-    cx.diagnostics.error(DiagnosticCode::semantic, where.position, pointer, message);
+    cx.diagnostics.error(DiagnosticCode::semantic, where.position, pointer, message).token = where.is_written_scalar();
   };
 
   const int count = static_cast<int>(number(arms, "count", 5));

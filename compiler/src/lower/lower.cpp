@@ -29,7 +29,8 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
   node.origin = ptr;
   node.name = text(v, "name");
   auto semantic = [&](const std::string& key, const std::string& message) {
-    cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
+    const Value& at = member(v, key);
+    cx.diagnostics.error(DiagnosticCode::semantic, at.position, pointer_append(ptr, key), message).token = at.is_written_scalar();
   };
   if (kind == "point") {
     node.data = Point{vector3(v, "centre"), shape_of(v, number(v, "radius"))};
@@ -224,8 +225,10 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
     si.name = text(item, "name", si.kind + "_" + std::to_string(i));
     si.pointer = ptr;
     if (!names.insert(si.name).second)
-      diagnostics.error(DiagnosticCode::duplicate_name, member(item, "name").position, pointer_append(ptr, "name"),
-                        "two scene items are named '" + si.name + "'", "glTF node names should be unique");
+      diagnostics
+          .error(DiagnosticCode::duplicate_name, member(item, "name").position, pointer_append(ptr, "name"),
+                 "two scene items are named '" + si.name + "'", "glTF node names should be unique")
+          .token = member(item, "name").is_written_scalar();
     cx.item_name = si.name;
     si.root = lower_node(cx, item, ptr);
     roots.push_back(si.root);

@@ -40,7 +40,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   const Palette pal = palette_of(member(spec, "colours"));
   const std::string bp = pointer_append(ptr, "body"), tp = pointer_append(ptr, "tentacles");
   auto semantic = [&](const Value& where, const std::string& pointer, const std::string& message) {
-    cx.diagnostics.error(DiagnosticCode::semantic, where.position, pointer, message);
+    cx.diagnostics.error(DiagnosticCode::semantic, where.position, pointer, message).token = where.is_written_scalar();
   };
 
   const double height = number(body, "height", 3.5);

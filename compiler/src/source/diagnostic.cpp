@@ -1,5 +1,7 @@
 #include "reef/compiler/source/diagnostic.hpp"
 
+#include "reef/compiler/source/excerpt.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -18,12 +20,42 @@ std::string_view code_text(DiagnosticCode code) {
   return "unknown";
 }
 
-void Diagnostics::error(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint) {
-  list_.push_back({code, Severity::error, {}, pos, std::move(pointer), std::move(message), std::move(hint)});
+std::string_view code_description(DiagnosticCode code) {
+  switch (code) {
+    case DiagnosticCode::io_error: return "The file cannot be read.";
+    case DiagnosticCode::file_too_large: return "The file is above the size limit.";
+    case DiagnosticCode::syntax_error: return "The file is not well-formed YAML or JSON.";
+    case DiagnosticCode::too_deep: return "Values are nested beyond the depth limit.";
+    case DiagnosticCode::alias_limit: return "Aliases expand beyond the limit.";
+    case DiagnosticCode::unknown_alias: return "An alias refers to no anchor.";
+    case DiagnosticCode::unsupported_tag: return "A YAML tag Reef does not know.";
+    case DiagnosticCode::duplicate_key: return "The same key twice in one mapping.";
+    case DiagnosticCode::not_finite: return "NaN or an infinity where a finite number is expected.";
+    case DiagnosticCode::type_mismatch: return "A value of the wrong type.";
+    case DiagnosticCode::unknown_key: return "A key the schema does not define.";
+    case DiagnosticCode::missing_key: return "A required key is absent.";
+    case DiagnosticCode::enum_mismatch: return "Not one of the allowed values.";
+    case DiagnosticCode::out_of_range: return "A number outside its range.";
+    case DiagnosticCode::bad_length: return "A list or string of the wrong length.";
+    case DiagnosticCode::bad_format: return "A string not in the expected form.";
+    case DiagnosticCode::semantic: return "Valid by the schema, but not buildable.";
+    case DiagnosticCode::unknown_name: return "A reference to a name that is not defined.";
+    case DiagnosticCode::duplicate_name: return "Two nodes with one name.";
+    case DiagnosticCode::limit: return "A size limit of the compiled model.";
+    case DiagnosticCode::empty_document: return "The file holds no document.";
+    default: break;  // a code added without a description: SARIF then gives none (a test notices)
+  }
+  return "";
 }
 
-void Diagnostics::warning(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint) {
+Diagnostic& Diagnostics::error(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint) {
+  list_.push_back({code, Severity::error, {}, pos, std::move(pointer), std::move(message), std::move(hint)});
+  return list_.back();
+}
+
+Diagnostic& Diagnostics::warning(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint) {
   list_.push_back({code, Severity::warning, {}, pos, std::move(pointer), std::move(message), std::move(hint)});
+  return list_.back();
 }
 
 bool Diagnostics::has_errors() const {
@@ -61,14 +93,7 @@ std::string format_diagnostic(const Diagnostic& d, DiagnosticFormat format) {
   std::string message = d.message;
   if (!d.hint.empty()) message += " (" + d.hint + ")";
   switch (format) {
-    case DiagnosticFormat::text: {
-      std::string out = d.file;
-      if (d.position.line > 0) out += ":" + std::to_string(d.position.line) + ":" + std::to_string(d.position.column);
-      out += ": " + severity + ": ";
-      if (!d.pointer.empty()) out += d.pointer + ": ";
-      out += message + " [" + std::string(code_text(d.code)) + "]";
-      return out;
-    }
+    case DiagnosticFormat::text: return diagnostic_line(d, false);
     case DiagnosticFormat::json: {
       nlohmann::ordered_json j;
       j["file"] = d.file;

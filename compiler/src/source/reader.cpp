@@ -383,7 +383,8 @@ class Builder : public YAML::EventHandler {
       // surface later as keys missing from the mapping.
       diag_.error(DiagnosticCode::unknown_key, v.position, pointer_append(pointer(), "<<"),
                   "YAML merge keys (<<) are not supported; write the keys out",
-                  "Reef reads YAML 1.2, which has no merge keys: copy the keys of the anchored mapping here");
+                  "Reef reads YAML 1.2, which has no merge keys: copy the keys of the anchored mapping here")
+          .token = true;
       stack_.back().skip_value = true;
     }
     if (tag == "!" || tag == "tag:yaml.org,2002:str") {
@@ -395,7 +396,8 @@ class Builder : public YAML::EventHandler {
       resolve_plain(v);
     } else {
       diag_.error(DiagnosticCode::unsupported_tag, v.position, pointer(), "the YAML tag '" + tag + "' is not supported",
-                  "remove the tag; Reef reads plain YAML values");
+                  "remove the tag; Reef reads plain YAML values")
+          .token = true;
       v.type = Value::Type::string;
     }
     finish(std::move(v), anchor);
@@ -495,7 +497,8 @@ class Builder : public YAML::EventHandler {
     } else if (plain_matches(s, kNotFinite)) {
       v.type = Value::Type::number;
       diag_.error(DiagnosticCode::not_finite, v.position, pointer(), "found " + s + " where a finite number is expected",
-                  "NaN and infinities have no meaning in a model");
+                  "NaN and infinities have no meaning in a model")
+          .token = true;
     } else {
       v.type = Value::Type::string;
     }
@@ -503,7 +506,8 @@ class Builder : public YAML::EventHandler {
     if (v.is_number() && !std::isfinite(v.number)) {
       const std::string shown = s.size() > 40 ? s.substr(0, 37) + "..." : s;
       diag_.error(DiagnosticCode::not_finite, v.position, pointer(), "the number " + shown + " is too large to represent",
-                  "use a finite number");
+                  "use a finite number")
+          .token = true;
       v.number = 0.0;
     }
   }
@@ -560,7 +564,8 @@ class Builder : public YAML::EventHandler {
     }
     if (top.value.find(top.key) != nullptr) {
       diag_.error(DiagnosticCode::duplicate_key, top.key_position, pointer_append(pointer(), top.key),
-                  "the key '" + top.key + "' appears twice in this mapping", "keep one of them");
+                  "the key '" + top.key + "' appears twice in this mapping", "keep one of them")
+          .token = true;
       return;
     }
     top.value.members.push_back({top.key, top.key_position, std::move(v)});

@@ -19,6 +19,7 @@ struct LoadedSpec {
   std::optional<CompiledSpec> spec;  // set when the spec is valid
   Diagnostics diagnostics;
   std::string hash;                  // FNV-1a of the file's bytes, hex
+  std::string source;                // the file's text, for the lines under text diagnostics
   bool io_failed = false;            // the file could not be read at all
 };
 

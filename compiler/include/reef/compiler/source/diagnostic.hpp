@@ -40,6 +40,8 @@ enum class DiagnosticCode : std::uint8_t {
 #undef REEF_X
 };
 std::string_view code_text(DiagnosticCode code);
+// What a code means, in a few words (SARIF's rule descriptions).
+std::string_view code_description(DiagnosticCode code);
 
 struct Diagnostic {
   DiagnosticCode code = DiagnosticCode::semantic;
@@ -49,13 +51,15 @@ struct Diagnostic {
   std::string pointer;  // JSON pointer to the value, "" for the document
   std::string message;  // what was found and what was expected
   std::string hint;     // "did you mean ...", or empty
+  bool token = false;   // the position starts the offending key or scalar: the caret underlines it whole
 };
 
 class Diagnostics {
  public:
   void add(Diagnostic d) { list_.push_back(std::move(d)); }
-  void error(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint = {});
-  void warning(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint = {});
+  // The diagnostic added, to mark it further (.token); valid until the next add.
+  Diagnostic& error(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint = {});
+  Diagnostic& warning(DiagnosticCode code, Position pos, std::string pointer, std::string message, std::string hint = {});
   bool has_errors() const;
   bool empty() const { return list_.empty(); }
   const std::vector<Diagnostic>& list() const { return list_; }

@@ -27,6 +27,8 @@ struct Value {
   bool is_default = false;  // filled in from the schema's default, not written by the user
 
   bool is_number() const { return type == Type::integer || type == Type::number; }
+  // A key's or item's own scalar in the file: its position starts a token a caret can underline.
+  bool is_written_scalar() const { return type != Type::sequence && type != Type::mapping && !is_default; }
   const Value* find(std::string_view key) const;
   Value* find(std::string_view key);
 };
