@@ -1,5 +1,6 @@
 // reefc's diagnostics as a spec writer's terminal and CI see them: the source line and
-// caret, colour only on a terminal (a real pseudo-terminal here) without NO_COLOR, and `validate --format sarif` checked by ajv against the
+// caret, colour only on a terminal (a real pseudo-terminal here) without NO_COLOR, compile
+// failures at their scene item, and `validate --format sarif` checked by ajv against the
 // SARIF 2.1.0 schema (ctest spec.sarif_schema, which sets REEF_NODE).
 #include <gtest/gtest.h>
 #include <pty.h>
@@ -133,6 +134,16 @@ TEST(DiagnosticsCli, CompileTreeAndRenderPrintTheCaretToStderr) {
     EXPECT_NE(o.err.find("  5 |     radus: 2\n    |     ^~~~~\n"), std::string::npos) << cmd << o.err;
     EXPECT_EQ(o.err.find('\033'), std::string::npos) << cmd;
   }
+}
+
+TEST(DiagnosticsCli, AMeshFailureIsReportedAtItsSceneItem) {
+  const std::string spec =
+      write_spec("budget.yaml", "version: 1\nmesh: {max_triangles: 100}\nscene:\n  - kind: point\n    name: ball\n    radius: 1\n");
+  const Outcome o = reefc("compile " + spec + " --quiet -o " + scratch("budget.glb").string());
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find(spec + ":4:5: error: /scene/0: scene item 'ball': "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("over the budget of 100"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("[limit]\n  4 |   - kind: point\n    |     ^\n"), std::string::npos) << o.err;
 }
 
 fs::path invalid_dir() { return fs::path(test::source_dir()) / "tests" / "specs" / "invalid"; }

@@ -205,15 +205,24 @@ std::optional<int> compile_meshes(const CompileArgs& a, LoadedSpec& loaded, std:
   progress.stage("mesh", mesh_clock.seconds());
   summary["stages"].push_back({{"stage", "mesh"}, {"seconds", mesh_clock.seconds()}});
   int failed = 0;
-  for (const ItemMesh& m : results) {
+  LoadedSpec failures;  // the items that did not mesh, as diagnostics at the items in the spec
+  failures.source = loaded.source;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const ItemMesh& m = results[i];
     if (!m.result.status.ok()) {
       ++failed;
-      std::cerr << a.spec << ": error: scene item '" << m.name << "': " << m.result.status.message << "\n";
+      const StatusCode s = m.result.status.code;
+      const bool limit = s == StatusCode::triangle_budget || s == StatusCode::time_limit || s == StatusCode::mesh_components;
+      const SceneItem& item = loaded.spec->items[i];
+      failures.diagnostics.error(limit ? DiagnosticCode::limit : DiagnosticCode::semantic, item.position, item.pointer,
+                                 "scene item '" + m.name + "': " + m.result.status.message);
       continue;
     }
     summary["items"].push_back(report_json(m, *loaded.spec));
     meshes.push_back({m.name, m.result.mesh});
   }
+  failures.diagnostics.set_file(a.spec);
+  print_diagnostics(failures, DiagnosticFormat::text, std::cerr, STDERR_FILENO);
   if (failed) return kInvalid;
   return std::nullopt;
 }

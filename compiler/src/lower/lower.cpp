@@ -224,6 +224,7 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
     si.kind = text(item, "kind");
     si.name = text(item, "name", si.kind + "_" + std::to_string(i));
     si.pointer = ptr;
+    si.position = item.position;
     if (!names.insert(si.name).second)
       diagnostics
           .error(DiagnosticCode::duplicate_name, member(item, "name").position, pointer_append(ptr, "name"),

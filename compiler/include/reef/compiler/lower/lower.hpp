@@ -17,6 +17,7 @@ struct SceneItem {
   std::string kind;      // "stomphia_coccinea", or the raw node's kind
   NodeId root = 0;
   std::string pointer;   // where in the spec it was written
+  Position position;     // and at which line and column
 };
 
 // What a creature generator placed, for tests and the fidelity report.
