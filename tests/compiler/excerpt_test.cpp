@@ -11,6 +11,7 @@
 
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/source/excerpt.hpp"
+#include "reef/compiler/source/sarif.hpp"
 #include "support/helpers.hpp"
 
 namespace reef::compiler {
@@ -226,6 +227,35 @@ TEST(Excerpt, TokensEndWhereYamlEndsThem) {
   EXPECT_EQ(token_end_column("- x", 1), 1);            // a list item's '-'
   EXPECT_EQ(token_end_column("a:", 3), 3);             // past the end
   EXPECT_EQ(token_end_column("url: http://x", 6), 14);  // ':' inside a scalar
+}
+
+// The fuzzer's inputs (binary bytes, huge lines, deep nesting): every diagnostic renders,
+// keeps its one line, and its excerpt sends no control character to the terminal; the
+// SARIF log of them all is JSON.
+TEST(Excerpt, FuzzRegressionsRenderSafely) {
+  const fs::path dir = fs::path(test::source_dir()) / "tests" / "fuzz" / "regressions";
+  std::vector<Diagnostic> all;
+  std::vector<LoadedSpec> kept;
+  SourceTexts sources;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    kept.push_back(load_spec(e.path().string()));
+    const LoadedSpec& loaded = kept.back();
+    const SourceLines lines(loaded.source);
+    for (const Diagnostic& d : loaded.diagnostics.list()) {
+      const std::string text = format_text_diagnostic(d, lines, false);
+      const std::size_t nl = text.find('\n');
+      EXPECT_EQ(text.substr(0, nl), format_diagnostic(d, DiagnosticFormat::text)) << e.path();
+      for (std::size_t i = nl; i < text.size(); ++i)
+        EXPECT_FALSE((static_cast<unsigned char>(text[i]) < 0x20 && text[i] != '\n') || text[i] == 0x7f) << e.path();
+      all.push_back(d);
+    }
+  }
+  for (const LoadedSpec& l : kept)
+    if (!l.diagnostics.empty()) sources.emplace(l.diagnostics.list().front().file, l.source);
+  EXPECT_FALSE(all.empty());
+  const nlohmann::json log = nlohmann::json::parse(format_sarif(all, sources, kReefVersion), nullptr, false);
+  ASSERT_FALSE(log.is_discarded());
+  EXPECT_EQ(log["runs"][0]["results"].size(), all.size());
 }
 
 TEST(Colour, OnlyOnATerminalAndNotWhenNoColorIsSet) {
