@@ -15,6 +15,8 @@
 #include "reef/compiler/dump/reference.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/compiler/population.hpp"
+#include "reef/compiler/source/excerpt.hpp"
+#include "reef/compiler/source/sarif.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/mesh/heap.hpp"
@@ -61,8 +63,15 @@ struct Progress {
   }
 };
 
-void print_diagnostics(const Diagnostics& d, DiagnosticFormat format, std::ostream& os) {
-  for (const Diagnostic& x : d.list()) os << format_diagnostic(x, format) << "\n";
+ColourMode colour_mode = ColourMode::automatic;  // --color
+
+// Text diagnostics carry their source line and caret, coloured on a terminal (`fd` is the
+// stream's); json and github are one line each.
+void print_diagnostics(const LoadedSpec& loaded, DiagnosticFormat format, std::ostream& os, int fd) {
+  const bool colour = use_colour(colour_mode, isatty(fd) == 1, std::getenv("NO_COLOR"));
+  const SourceLines lines(loaded.source);
+  for (const Diagnostic& x : loaded.diagnostics.list())
+    os << (format == DiagnosticFormat::text ? format_text_diagnostic(x, lines, colour) : format_diagnostic(x, format) + "\n");
 }
 
 std::optional<DiagnosticFormat> format_from(const std::string& s) {
@@ -76,28 +85,40 @@ std::optional<DiagnosticFormat> format_from(const std::string& s) {
 std::optional<int> load_or_report(const std::string& path, LoadedSpec& loaded) {
   loaded = load_spec(path);
   if (loaded.spec) {
-    print_diagnostics(loaded.diagnostics, DiagnosticFormat::text, std::cerr);
+    print_diagnostics(loaded, DiagnosticFormat::text, std::cerr, STDERR_FILENO);
     return std::nullopt;
   }
-  print_diagnostics(loaded.diagnostics, DiagnosticFormat::text, std::cerr);
+  print_diagnostics(loaded, DiagnosticFormat::text, std::cerr, STDERR_FILENO);
   return loaded.io_failed ? kUsage : kInvalid;
 }
 
 int cmd_validate(const std::vector<std::string>& files, const std::string& format_name, bool warnings_as_errors) {
+  const bool sarif = format_name == "sarif";  // one log for all the files, printed at the end
   const auto format = format_from(format_name);
-  if (!format) {
-    std::cerr << "reefc validate: unknown format '" << format_name << "' (expected text, json or github)\n";
+  if (!format && !sarif) {
+    std::cerr << "reefc validate: unknown format '" << format_name << "' (expected text, json, github or sarif)\n";
     return kUsage;
   }
   int code = kOk;
+  std::vector<LoadedSpec> all;
   for (const std::string& f : files) {
     LoadedSpec loaded = load_spec(f);
     loaded.diagnostics.sort();
-    print_diagnostics(loaded.diagnostics, *format, std::cout);
+    if (!sarif) print_diagnostics(loaded, *format, std::cout, STDOUT_FILENO);
     bool invalid = !loaded.spec;
     if (warnings_as_errors && !loaded.diagnostics.empty()) invalid = true;
     if (loaded.io_failed) code = kUsage;
     else if (invalid && code == kOk) code = kInvalid;
+    if (sarif) all.push_back(std::move(loaded));
+  }
+  if (sarif) {
+    std::vector<Diagnostic> diagnostics;
+    SourceTexts sources;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      diagnostics.insert(diagnostics.end(), all[i].diagnostics.list().begin(), all[i].diagnostics.list().end());
+      sources.emplace(files[i], all[i].source);
+    }
+    std::cout << format_sarif(diagnostics, sources, kReefVersion) << "\n";
   }
   return code;
 }
@@ -185,15 +206,24 @@ std::optional<int> compile_meshes(const CompileArgs& a, LoadedSpec& loaded, std:
   progress.stage("mesh", mesh_clock.seconds());
   summary["stages"].push_back({{"stage", "mesh"}, {"seconds", mesh_clock.seconds()}});
   int failed = 0;
-  for (const ItemMesh& m : results) {
+  LoadedSpec failures;  // the items that did not mesh, as diagnostics at the items in the spec
+  failures.source = loaded.source;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const ItemMesh& m = results[i];
     if (!m.result.status.ok()) {
       ++failed;
-      std::cerr << a.spec << ": error: scene item '" << m.name << "': " << m.result.status.message << "\n";
+      const StatusCode s = m.result.status.code;
+      const bool limit = s == StatusCode::triangle_budget || s == StatusCode::time_limit || s == StatusCode::mesh_components;
+      const SceneItem& item = loaded.spec->items[i];
+      failures.diagnostics.error(limit ? DiagnosticCode::limit : DiagnosticCode::semantic, item.position, item.pointer,
+                                 "scene item '" + m.name + "': " + m.result.status.message);
       continue;
     }
     summary["items"].push_back(report_json(m, *loaded.spec));
     meshes.push_back({m.name, m.result.mesh});
   }
+  failures.diagnostics.set_file(a.spec);
+  print_diagnostics(failures, DiagnosticFormat::text, std::cerr, STDERR_FILENO);
   if (failed) return kInvalid;
   return std::nullopt;
 }
@@ -317,7 +347,9 @@ int main(int argc, char** argv) {
   bool werror = false;
   auto* validate = app.add_subcommand("validate", "Check specs without compiling them (exit 0 valid, 1 invalid, 2 I/O error)");
   validate->add_option("files", vfiles, "Spec files")->required();
-  validate->add_option("--format", vformat, "Diagnostics as text (file:line:col: error: ...), json or github");
+  validate->add_option("--format", vformat,
+                       "Diagnostics as text (file:line:col: error: ..., with the source line), json, github, or sarif "
+                       "(one SARIF 2.1.0 log for all the files)");
   validate->add_flag("--warnings-as-errors", werror, "Fail on warnings too");
 
   std::string tspec, tout;
@@ -340,6 +372,11 @@ int main(int argc, char** argv) {
                  "Mesh on every core with Mesh_3's parallel mode: faster, not reproducible");
   rend->add_flag("-q,--quiet", ra.quiet, "No progress output");
 
+  std::string colour = "auto";
+  for (CLI::App* sub : {compile, validate, tree, rend})
+    sub->add_option("--color", colour, "Colour text diagnostics: auto (on a terminal, unless NO_COLOR is set), always or never")
+        ->check(CLI::IsMember({"auto", "always", "never"}));
+
   bool markdown = false;
   auto* schema = app.add_subcommand("schema", "Print the spec's JSON Schema");
   schema->add_flag("--markdown", markdown, "Print the readable reference instead");
@@ -350,6 +387,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kUsage;
   }
+  colour_mode = colour_mode_from(colour).value_or(ColourMode::automatic);
   try {
     if (*compile && pop.seeds.empty() && pop.shard.empty() && pop.manifest.empty()) return cmd_compile(ca);
     if (*compile) {
