@@ -162,19 +162,23 @@ dermasterias = node("dermasterias_imbricata", "The leather star Dermasterias imb
     ("seed", num("Seed of this creature's randomness, mixed with the spec's seed: one spec and a list of seeds give a family of stars.", 0, minimum=0, maximum=4294967295, integer=True)),
     ("arms", obj("The arms: cone primitives in the X-Z plane on a circle.", O([
         ("count", num("Number of arms (usually 5).", 5, minimum=3, maximum=12, integer=True)),
-        ("length", varnum("Length of an arm from the centre to its tip, cm (up to 12).", 10, 2, 30)),
+        ("length", varnum("Length of an arm from the centre to its tip, cm (up to 12). A range draws once per arm, as do base_radius, tip_radius, tip_lift and bend.", 10, 2, 30)),
         ("lengths", O([("type", "array"), ("items", O([("type", "number"), ("minimum", 2), ("maximum", 30)])), ("maxItems", 12), ("default", []), ("description", "Per-arm lengths, cm; when given, one per arm, overriding length.")])),
         ("angles", O([("type", "array"), ("items", O([("type", "number"), ("minimum", -360), ("maximum", 360)])), ("maxItems", 12), ("default", []), ("description", "Per-arm angles in degrees, as measured from a picture; when given, one per arm. Regular by default.")])),
         ("base_radius", varnum("Surface radius of an arm where it leaves the disk, cm.", 2.3, 0.3, 8)),
-        ("tip_radius", varnum("Surface radius at an arm's tip, cm.", 0.7, 0.1, 4)),
-        ("flatten", varnum("Height of an arm's cross-section over its width.", 0.6, 0.3, 1)),
+        ("tip_radius", varnum("Surface radius at an arm's tip, cm.", 0.8, 0.1, 4)),
+        ("flatten", varnum("Height of an arm's cross-section above the substrate over its width: the arm is a dome on a flat oral side.", 0.4, 0.15, 1)),
         ("tip_lift", varnum("How far the tips turn upward, degrees.", 25, 0, 80)),
         ("bend", varnum("Sideways bend of each leg, degrees (figure 13: slightly bent).", 0, -60, 60)),
         ("webbing", varnum("Webbing between the arms, 0 (none) to 1.", 0.35, 0, 1)),
     ]))),
     ("disk", obj("The large, high central disk.", O([
         ("radius", varnum("Radius of the disk, cm.", 4.0, 1, 15)),
-        ("height", varnum("Thickness of the disk, cm (about a third of its diameter).", 2.6, 0.5, 10)),
+        ("height", varnum("Height of the disk's dome above the substrate, cm (the disk is about a third as high as it is wide).", 3.0, 0.5, 10)),
+        ("madreporite", obj("The madreporite: a small light button on the disk's upper side, off centre between the first two arms.", O([
+            ("radius", num("Surface radius of the button, cm; 0 leaves it out.", 0.4, minimum=0, maximum=3)),
+            ("offset", num("Its distance from the centre, as a fraction of the disk radius.", 0.45, minimum=0, maximum=0.9)),
+        ]))),
     ]))),
     ("bumps", obj("Point primitives over the skin (figure 12), or a few at the centre (figure 13).", O([
         ("layout", enum("grid: a grid over every arm; centre: a few at random angles and radii near the centre; none.", ["grid", "centre", "none"], "grid")),
@@ -187,6 +191,8 @@ dermasterias = node("dermasterias_imbricata", "The leather star Dermasterias imb
         ("skin", colour("Base colour of the skin: orange.", "#c96a34")),
         ("blotch", colour("Reddish-brown blotches.", "#8a3b22")),
         ("outline", colour("The grey rim of each blotch.", "#8e9399")),
+        ("oral", colour("The oral side, flat on the substrate.", "#d99a62")),
+        ("madreporite", colour("The madreporite's light button.", "#eadcb8")),
         ("palette", O([("type", "array"), ("items", O([("$ref", "#/definitions/colour")])), ("minItems", 1), ("maxItems", 32), ("default", BROWNS), ("description", "Colours a bump is drawn from (the paper: six browns found on the star).")])),
     ]))),
 ]), [])
