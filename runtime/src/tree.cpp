@@ -54,14 +54,15 @@ struct BoundsOf {
   Box operator()(const Disk& p) const { return bounds(p); }
   Box operator()(const Cylinder& p) const { return bounds(p); }
   Box operator()(const Sum&) const { return children_union(); }
-  Box operator()(const RicciBlend&) const { return children_union(); }
+  Box operator()(const RicciBlend& r) const { return r.exponent < 0 ? children_common() : children_union(); }
   Box operator()(const Union&) const { return children_union(); }
-  Box operator()(const Intersection&) const {
+  Box children_common() const {
     if (node.children.empty()) return {};
     Box b = tree.node(node.children[0]).bounds;
     for (NodeId c : node.children) b = b.intersected(tree.node(c).bounds);
     return b;
   }
+  Box operator()(const Intersection&) const { return children_common(); }
   Box operator()(const Difference&) const { return first_child(); }
   Box operator()(const ControlledBlend&) const { return children_union(); }
   // Contact only moves surfaces by less than the band: the union of supports holds them.

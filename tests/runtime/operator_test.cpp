@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "reef/eval/evaluate.hpp"
+#include "reef/eval/flat_field.hpp"
 #include "support/helpers.hpp"
 
 namespace reef {
@@ -20,6 +21,46 @@ TEST(Ricci, GradientFollowsTheChainRule) {
   // grad F = F^(1-n) sum f_i^(n-1) grad f_i
   const vec3 expect = std::pow(F, -2.0) * (0.09 * vec3(1, 0, 0) + 0.36 * vec3(0, 2, 0));
   EXPECT_NEAR(glm::length(r.gradient - expect), 0.0, 1e-12);
+}
+
+TEST(Ricci, ANegativeExponentIsASmoothIntersection) {
+  // (0.3^-8 + 0.6^-8)^(-1/8) = 0.3 (1 + 2^-8)^(-1/8): just under the smaller field, and
+  // the min as n -> -inf; zero wherever a child is zero.
+  const std::vector<FieldSample> f{{0.3, vec3(0)}, {0.6, vec3(0)}};
+  EXPECT_NEAR(combine(RicciBlend{-8.0}, f).value, 0.3 * std::pow(1.0 + std::pow(2.0, -8.0), -1.0 / 8.0), 1e-12);
+  EXPECT_NEAR(combine(RicciBlend{-200.0}, f).value, 0.3, 1e-4);
+  const std::vector<FieldSample> outside{{0.0, vec3(0)}, {0.9, vec3(1, 0, 0)}};
+  EXPECT_EQ(combine(RicciBlend{-8.0}, outside).value, 0.0);
+  EXPECT_EQ(combine(RicciBlend{2.0}, outside).value, 0.9);
+  // In a tree: the children's common box, and the flat field (the mesher's) agrees.
+  Tree tree;
+  Node a, b, r;
+  a.data = Point{{0, 0, 0}, {Kernel::wyvill, 1.0}};
+  b.data = Point{{1.5, 0, 0}, {Kernel::wyvill, 1.0}};
+  const NodeId ia = tree.add(a), ib = tree.add(b);
+  r.data = RicciBlend{-8.0};
+  r.children = {ia, ib};
+  tree.set_root(tree.add(r));
+  tree.finalise();
+  const Box common = tree.node(ia).bounds.intersected(tree.node(ib).bounds);
+  EXPECT_EQ(tree.bounds().lo, common.lo);
+  EXPECT_EQ(tree.bounds().hi, common.hi);
+  const FlatField flat(tree, tree.root());
+  Box both = tree.node(ia).bounds;
+  both.expand(tree.node(ib).bounds);
+  Pcg32 rng(5);
+  int inside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const vec3 p = test::random_point(rng, both);
+    const FieldSample t = evaluate(tree, p);
+    EXPECT_LE(t.value, std::min(evaluate(tree, ia, p).value, evaluate(tree, ib, p).value) + 1e-15);
+    ASSERT_EQ(flat.value(p), t.value) << i;
+    ASSERT_EQ(flat.sample(p).value, t.value) << i;
+    ASSERT_NEAR(glm::length(flat.sample(p).gradient - t.gradient), 0.0, 1e-12);
+    inside += t.value > kIso ? 1 : 0;
+  }
+  EXPECT_GT(inside, 10);
+  EXPECT_EQ(evaluate(tree, {-0.8, 0, 0}).value, 0.0);  // inside a, outside b's support
 }
 
 TEST(Csg, UnionIntersectionAndDifferenceSelectTheRightChild) {

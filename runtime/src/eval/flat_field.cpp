@@ -19,7 +19,9 @@ FlatField::FlatField(const Tree& tree, NodeId root, const FlatFieldSettings& set
   if (settings_.grids)
     for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
       const NodeKind k = nodes_[i].kind;
-      if ((k == NodeKind::k_sum || k == NodeKind::k_ricci_blend || k == NodeKind::k_union) &&
+      // A grid leaves out the children that are zero in a cell: not for a smooth intersection.
+      const bool intersects = k == NodeKind::k_ricci_blend && riccis_[nodes_[i].param].exponent < 0;
+      if ((k == NodeKind::k_sum || k == NodeKind::k_ricci_blend || k == NodeKind::k_union) && !intersects &&
           nodes_[i].child_count >= settings_.grid_min_children)
         build_grid(i);
     }
@@ -189,14 +191,18 @@ FieldSample FlatField::eval(std::uint32_t index, vec3 p) const {
       const double e = riccis_[n.param].exponent;
       double total = 0.0;
       vec3 grad(0.0);
+      bool empty = false;
       for_slots(n, p, [&](std::uint32_t i) {
         const FieldSample s = eval(kids[i], p);
-        if (s.value <= 0.0) return;
+        if (s.value <= 0.0) {
+          empty = empty || e < 0.0;
+          return;
+        }
         const double pw = std::pow(s.value, e - 1.0);
         total += pw * s.value;
         grad += pw * s.gradient;
       });
-      if (total <= 0.0) return {};
+      if (empty || total <= 0.0) return {};
       const double f = std::pow(total, 1.0 / e);
       return {f, (f / total) * grad};
     }
@@ -279,11 +285,13 @@ double FlatField::eval_value(std::uint32_t index, vec3 p) const {
     case NodeKind::k_ricci_blend: {
       const double e = riccis_[n.param].exponent;
       double total = 0.0;
+      bool empty = false;
       for_slots(n, p, [&](std::uint32_t i) {
         const double v = child(i, p);
         if (v > 0.0) total += std::pow(v, e - 1.0) * v;
+        else empty = empty || e < 0.0;
       });
-      return total <= 0.0 ? 0.0 : std::pow(total, 1.0 / e);
+      return empty || total <= 0.0 ? 0.0 : std::pow(total, 1.0 / e);
     }
     case NodeKind::k_intersection: {
       if (n.child_count == 0) return 0.0;

@@ -9,7 +9,10 @@ FieldSample combine(const RicciBlend& op, std::span<const FieldSample> children)
   double total = 0.0;
   vec3 grad_total(0.0);
   for (const FieldSample& c : children) {
-    if (c.value <= 0.0) continue;
+    if (c.value <= 0.0) {
+      if (n < 0.0) return {};  // a smooth intersection is empty outside any child
+      continue;
+    }
     const double pow_nm1 = std::pow(c.value, n - 1.0);
     total += pow_nm1 * c.value;
     grad_total += pow_nm1 * c.gradient;
