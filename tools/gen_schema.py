@@ -168,7 +168,7 @@ dermasterias = node("dermasterias_imbricata", "The leather star Dermasterias imb
         ("base_radius", varnum("Surface radius of an arm where it leaves the disk, cm.", 2.3, 0.3, 8)),
         ("tip_radius", varnum("Surface radius at an arm's tip, cm.", 0.8, 0.1, 4)),
         ("flatten", varnum("Height of an arm's cross-section above the substrate over its width: the arm is a dome on a flat oral side.", 0.4, 0.15, 1)),
-        ("tip_lift", varnum("How far the tips turn upward, degrees.", 25, 0, 80)),
+        ("tip_lift", varnum("How far the tips turn upward off the substrate, degrees, over the outer 45% of the arm.", 35, 0, 80)),
         ("bend", varnum("Sideways bend of each leg, degrees (figure 13: slightly bent).", 0, -60, 60)),
         ("webbing", varnum("Webbing between the arms, 0 (none) to 1.", 0.35, 0, 1)),
     ]))),

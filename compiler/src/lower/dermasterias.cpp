@@ -125,7 +125,7 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
   // instead: the same disk and arm surfaces with a short support, so that a bump's field
   // is most of the field at its top (its colour shows) and its skirt hardly lifts the
   // skin around it (it stands out instead of merging into even cobbles).
-  const double skin_depth = 0.8 * bump_r;  // how far the thin skin's field reaches out, cm
+  const double skin_depth = 0.7 * bump_r;  // how far the thin skin's field reaches out, cm
   const double iso = kernel_iso_fraction(Kernel::wyvill);
   const double arm_height = 2.0 * flatten;  // vertical scale of a round cone: half of it stands above the substrate
 
@@ -156,7 +156,7 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
     // The cross-section is a dome: a flattened round cone whose lower half the substrate cuts.
     f.flatten = Affine::compose({0, 0, 0}, {0, 0, 0}, {1, 1, arm_height});
     // The tip turns upward over the last part of the arm.
-    f.lift_start = 0.5 * f.length;
+    f.lift_start = 0.55 * f.length;
     f.tip = Bend{f.tip_lift * kDeg / (f.length - f.lift_start), f.lift_start, f.lift_start, f.length};
     // A sideways bend of the leg (figure 13): a bend turned a quarter about the arm.
     f.side_in = Affine::compose({0, 0, 0}, {0, -90, 0}, {1, 1, 1});
@@ -215,22 +215,22 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
   // Bumps: point primitives moved onto the surface, then pushed in by a seeded offset.
   const std::string layout = text(bumps, "layout");
   Pcg32 bump_rng(seed, 33);
-  // A bump too close to one already placed is left out: two bumps run into one lump whose
-  // top shows neither colour.
+  // Two bumps closer than `spacing` times their radii run into one lump whose top shows
+  // neither colour: a bump too close to one already placed is made smaller, or left out
+  // when it would be under 0.7 of the bump radius.
   std::vector<std::pair<vec3, double>> placed;
-  auto crowded = [&](vec3 p, double radius, double spacing) {
-    for (const auto& [q, r] : placed)
-      if (glm::length(p - q) < spacing * (radius + r)) return true;
-    return false;
+  auto room = [&](vec3 p, double radius, double spacing) {
+    for (const auto& [q, r] : placed) radius = std::min(radius, glm::length(p - q) / spacing - r);
+    return radius;
   };
   auto place_bump = [&](vec3 start, int group, std::vector<NodeId>& out, const std::string& origin, double spacing) {
     const auto hit = find_surface(body_field, start, ss);
     if (!hit) return false;
     const double depth = bump_rng.uniform(0.0, inset_max) * bump_r;
-    const double radius = bump_r * bump_rng.uniform(0.8, 1.2);
+    const double radius = room(hit->point, bump_r * bump_rng.uniform(0.8, 1.2), spacing);
     const Colour c = palette[bump_rng.below(static_cast<std::uint32_t>(palette.size()))];
     const vec3 centre = hit->point - depth * hit->normal;
-    if (crowded(hit->point, radius, spacing)) return false;
+    if (radius < 0.7 * bump_r) return false;
     placed.emplace_back(hit->point, radius);
     out.push_back(add_primitive(tree, Point{centre, {Kernel::wyvill, radius}}, origin, std::nullopt, c));
     ++cx.primitives;
@@ -267,7 +267,7 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
           const double phi = -phi_max + 2 * phi_max * std::clamp(u, 0.0, 1.0);
           const vec3 local{r * std::sin(phi), y, r * std::cos(phi)};
           place_bump(f.to_world(local), i, groups[static_cast<std::size_t>(i)],
-                     pointer_append(bp, "grid") + "/" + std::to_string(i) + "/" + std::to_string(groups[static_cast<std::size_t>(i)].size()), 0.75);
+                     pointer_append(bp, "grid") + "/" + std::to_string(i) + "/" + std::to_string(groups[static_cast<std::size_t>(i)].size()), 0.85);
         }
       }
       if (cx.features.size() > first) cx.features[first].area = area;
@@ -337,30 +337,18 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
   graph.prepare(children.size());
   const NodeId blended = add_node(tree, graph, children, ptr + "/blend");
 
-  // The oral side lies flat on the substrate (y = 0): a smooth intersection of the star
-  // with the half-space above it, written with the operators at hand by De Morgan: the
-  // complement of the smooth union (Ricci) of the complements, each complement a
-  // difference from a solid that holds the whole star. The rim rounds over a few
-  // millimetres instead of creasing; above the substrate's band the field is the star's.
-  double reach = 0.0, top = top_start(0, 0).y;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const ArmFrame& f = frames[i];
-    reach = std::max(reach, f.length + circle_r + f.tip_radius);
-    top = std::max(top, cx.features[i].position.y + f.base_radius);
-  }
-  top += 2.0 * std::max(bump_r * 1.2, mad_r) + 0.5;
-  const double solid_r = 0.4, floor_r = 0.5;
-  auto solid = [&](double grow, const std::string& origin) {
-    return add_primitive(tree, Cylinder{{0, -1.0 - grow, 0}, {0, 1, 0}, reach + 1.0 + grow, top + 1.0 + 2 * grow, {Kernel::wyvill, solid_r}},
-                         origin);
-  };
-  const double margin = 3.0 * solid_r / iso;  // the inner solid is 1 wherever the outer one is above 0
-  const NodeId outside = add_node(tree, Difference{}, {solid(margin, ptr + "/underside/solid_in"), blended}, ptr + "/underside/outside");
-  const NodeId below = add_primitive(tree, Cylinder{{0, -floor_r - 4.0, 0}, {0, 1, 0}, reach + 1.0 + 2 * margin, 4.0, {Kernel::wyvill, floor_r}},
-                                     ptr + "/underside/substrate", std::nullopt, oral);
-  const NodeId either = add_node(tree, RicciBlend{4.0}, {outside, below}, ptr + "/underside/either");
-  cx.primitives += 3;
-  return add_node(tree, Difference{}, {solid(0.0, ptr + "/underside/solid"), either}, ptr);
+  // The oral side lies flat on the substrate (y = 0): a smooth intersection (Ricci with a
+  // negative exponent) of the star with the half-space above y = 0, which is the inside of
+  // a sphere of radius 1 km resting on the substrate (under 1e-3 mm from the plane across
+  // the star). Its field is the offset form of a cone primitive with a short support, so
+  // it is steep at the substrate and the rim rounds over a few millimetres instead of
+  // creasing; and the mesher's sizing, which reads each primitive's radius, asks for no
+  // finer triangles because of it.
+  const double ground_r = 1e5, ground_support = 1.0;
+  const NodeId above = add_primitive(tree, Cone{{0, ground_r, 0}, {0, ground_r, 0}, ground_r, ground_r, Kernel::wyvill, ground_support},
+                                     ptr + "/substrate", std::nullopt, oral);
+  cx.primitives += 1;
+  return add_node(tree, RicciBlend{-8.0}, {blended, above}, ptr);
 }
 
 }  // namespace reef::compiler
