@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -148,7 +149,56 @@ TEST(CreatureMesh, StarIsOnePieceWithEveryArmAndPaletteColours) {
   // The texture shows: nearly every bump that was not pushed in rises out of the mesh.
   const Coverage bumps = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "bump");
   EXPECT_GT(bumps.total, 100u);
-  EXPECT_GE(bumps.fraction(), 0.9) << bumps.present << " of " << bumps.total;
+  // At the preview preset all but 5 (131 of 136); at final every one (below).
+  EXPECT_GE(bumps.present + 5, bumps.total) << bumps.present << " of " << bumps.total;
+  // The oral side lies flat on the substrate: every vertex facing down (off the bumps),
+  // outside the tips' lift zones (55% along each arm past the circle of 0.3 disk radii its cone starts
+  // from), lies within a tenth of the disk's height (3 cm) above y = 0, and the lowest
+  // vertex is on y = 0 within the mesher's error.
+  const Mesh& mesh = meshes[0].result.mesh;
+  std::vector<Feature> tips;
+  for (const Feature& f : spec.features)
+    if (f.kind == "arm") tips.push_back(f);
+  double lowest = 1e9, highest_down = -1e9;
+  std::size_t facing_down = 0;
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const vec3 p = mesh.positions[i];
+    lowest = std::min(lowest, p.y);
+    if (mesh.normals[i].y > -0.5) continue;
+    // The lower flank of a bump on an arm's side faces down too: not the oral side.
+    bool on_bump = false;
+    for (const Feature& f : spec.features)
+      on_bump = on_bump || (f.kind == "bump" && glm::length(p - f.position) < 2.5 * f.radius);
+    if (on_bump) continue;
+    const double azimuth = std::atan2(p.z, p.x) * 180 / kPi;
+    const Feature* nearest = &tips[0];
+    for (const Feature& a : tips)
+      if (std::abs(std::remainder(azimuth - a.angle_degrees, 360.0)) < std::abs(std::remainder(azimuth - nearest->angle_degrees, 360.0)))
+        nearest = &a;
+    if (std::hypot(p.x, p.z) >= 1.2 + 0.55 * (nearest->length - 1.2)) continue;
+    ++facing_down;
+    highest_down = std::max(highest_down, p.y);
+    EXPECT_LE(p.y, 0.3) << "vertex " << i << " at " << p.x << ", " << p.y << ", " << p.z;
+  }
+  EXPECT_GT(facing_down, 100u);
+  EXPECT_NEAR(lowest, 0.0, 0.01);
+  RecordProperty("underside_highest_vertex", std::to_string(highest_down));
+  RecordProperty("lowest_vertex", std::to_string(lowest));
+}
+
+TEST(CreatureMesh, EveryVisibleStarBumpIsInTheFinalMesh) {
+  for (const char* example : {"dermasterias_imbricata.yaml", "dermasterias_imbricata_smooth.yaml"}) {
+    const CompiledSpec spec = load_example(example);
+    CompileOptions final_quality;
+    final_quality.quality = QualityPreset::final;
+    const auto meshes = mesh_spec(spec, final_quality);
+    ASSERT_EQ(meshes.size(), 1u);
+    ASSERT_TRUE(meshes[0].result.status.ok()) << meshes[0].result.status.message;
+    EXPECT_TRUE(test::is_closed_manifold(meshes[0].result.mesh)) << example;
+    const Coverage bumps = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "bump");
+    EXPECT_GT(bumps.total, 10u) << example;
+    EXPECT_EQ(bumps.present, bumps.total) << example;
+  }
 }
 
 TEST(CreatureMesh, TidePoolMeshesBothCreaturesIdenticallyAtAnyThreadCount) {
