@@ -297,8 +297,12 @@ TEST(Dermasterias, OralSideLiesFlatOnTheSubstrate) {
   // Columns 3 mm apart over the whole star: outside the tips' lift zones every column's
   // lowest surface point lies within a band of a tenth of the disk's height above y = 0
   // (the rounded rim included), most columns touch y = 0 itself, and nothing is below it.
-  for (const char* example : {"dermasterias_imbricata.yaml", "dermasterias_imbricata_smooth.yaml"}) {
-    const CompiledSpec c = load_example(example);
+  for (const char* example : {"dermasterias_imbricata.yaml", "dermasterias_imbricata_smooth.yaml", "bare"}) {
+    // bare: no bumps and no madreporite, the smooth body alone
+    const CompiledSpec c = std::string(example) == "bare"
+                               ? compile_text("version: 1\nscene:\n  - kind: dermasterias_imbricata\n    bumps: {layout: none}\n"
+                                              "    disk: {madreporite: {radius: 0}}\n")
+                               : load_example(example);
     const auto arms = of_kind(c, "arm");
     const double disk_h = 3.0, disk_r = 4.0, band = 0.1 * disk_h;
     const Box box = c.tree.bounds();

@@ -96,7 +96,6 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
   const auto [base_lo, base_hi] = extent(arms, "base_radius");
   const auto [len_lo, len_hi] = extent(arms, "length");
   const double disk_r_hi = extent(disk, "radius").second;
-  (void)tip_lo;
   (void)base_hi;
   if (tip_hi >= base_lo)
     semantic(member(arms, "tip_radius"), pointer_append(ap, "tip_radius"), "an arm's tip must be narrower than its base");
@@ -307,35 +306,37 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
   std::vector<NodeId> children = body_children;
   const bool any_bumps = !centre_bumps.empty() || !mad_ids.empty() ||
                          std::any_of(groups.begin(), groups.end(), [](const auto& g) { return !g.empty(); });
-  if (!any_bumps) return smooth;
-  const auto skin_disk = static_cast<std::uint32_t>(children.size());
-  // The disk's skin is as high as the body's top, which the arms' fields raise above the disk's own.
-  const double skin_h = top_start(0, 0).y;
-  children.push_back(make_disk(skin_depth / (1.0 - iso) * disk_r / skin_h, skin_h, pointer_append(ptr, "disk") + "/skin"));
-  for (int i = 0; i < count; ++i) {
-    const auto& group = groups[static_cast<std::size_t>(i)];
-    if (group.empty()) continue;
-    const std::string armp = pointer_append(ap, "arm") + "/" + std::to_string(i);
-    const auto skin_arm = static_cast<std::uint32_t>(children.size());
-    children.push_back(make_arm(frames[static_cast<std::size_t>(i)], skin_depth / (1.0 - iso) / arm_height, armp + "/skin"));
-    const auto g = static_cast<std::uint32_t>(children.size());
-    children.push_back(add_node(tree, Sum{}, group, pointer_append(bp, "grid") + "/" + std::to_string(i)));
-    graph.edges.emplace_back(skin_arm, skin_disk);
-    graph.edges.emplace_back(g, skin_arm);
-    graph.edges.emplace_back(g, skin_disk);
+  NodeId blended = smooth;
+  if (any_bumps) {
+    const auto skin_disk = static_cast<std::uint32_t>(children.size());
+    // The disk's skin is as high as the body's top, which the arms' fields raise above the disk's own.
+    const double skin_h = top_start(0, 0).y;
+    children.push_back(make_disk(skin_depth / (1.0 - iso) * disk_r / skin_h, skin_h, pointer_append(ptr, "disk") + "/skin"));
+    for (int i = 0; i < count; ++i) {
+      const auto& group = groups[static_cast<std::size_t>(i)];
+      if (group.empty()) continue;
+      const std::string armp = pointer_append(ap, "arm") + "/" + std::to_string(i);
+      const auto skin_arm = static_cast<std::uint32_t>(children.size());
+      children.push_back(make_arm(frames[static_cast<std::size_t>(i)], skin_depth / (1.0 - iso) / arm_height, armp + "/skin"));
+      const auto g = static_cast<std::uint32_t>(children.size());
+      children.push_back(add_node(tree, Sum{}, group, pointer_append(bp, "grid") + "/" + std::to_string(i)));
+      graph.edges.emplace_back(skin_arm, skin_disk);
+      graph.edges.emplace_back(g, skin_arm);
+      graph.edges.emplace_back(g, skin_disk);
+    }
+    if (!centre_bumps.empty()) {
+      const auto g = static_cast<std::uint32_t>(children.size());
+      children.push_back(add_node(tree, Sum{}, centre_bumps, pointer_append(bp, "centre")));
+      graph.edges.emplace_back(g, skin_disk);
+    }
+    if (!mad_ids.empty()) {
+      const auto g = static_cast<std::uint32_t>(children.size());
+      children.push_back(mad_ids[0]);
+      graph.edges.emplace_back(g, skin_disk);
+    }
+    graph.prepare(children.size());
+    blended = add_node(tree, graph, children, ptr + "/blend");
   }
-  if (!centre_bumps.empty()) {
-    const auto g = static_cast<std::uint32_t>(children.size());
-    children.push_back(add_node(tree, Sum{}, centre_bumps, pointer_append(bp, "centre")));
-    graph.edges.emplace_back(g, skin_disk);
-  }
-  if (!mad_ids.empty()) {
-    const auto g = static_cast<std::uint32_t>(children.size());
-    children.push_back(mad_ids[0]);
-    graph.edges.emplace_back(g, skin_disk);
-  }
-  graph.prepare(children.size());
-  const NodeId blended = add_node(tree, graph, children, ptr + "/blend");
 
   // The oral side lies flat on the substrate (y = 0): a smooth intersection (Ricci with a
   // negative exponent) of the star with the half-space above y = 0, which is the inside of
