@@ -398,7 +398,9 @@ TEST(Dermasterias, BumpsStandOutAndShowTheirColour) {
 }
 
 TEST(Dermasterias, TheMadreporiteIsALightButtonOffCentre) {
-  const CompiledSpec c = compile_text("version: 1\nscene:\n  - kind: dermasterias_imbricata\n");
+  // In the default star and among the smooth star's centre bumps, which keep clear of it.
+  for (const CompiledSpec& c : {compile_text("version: 1\nscene:\n  - kind: dermasterias_imbricata\n"),
+                                load_example("dermasterias_imbricata_smooth.yaml")}) {
   const auto m = of_kind(c, "madreporite");
   ASSERT_EQ(m.size(), 1u);
   EXPECT_GT(std::hypot(m[0].position.x, m[0].position.z), 1.2);
@@ -409,6 +411,7 @@ TEST(Dermasterias, TheMadreporiteIsALightButtonOffCentre) {
   EXPECT_NEAR(at.r, want.r, 0.05);
   EXPECT_NEAR(at.g, want.g, 0.05);
   EXPECT_NEAR(at.b, want.b, 0.05);
+  }
   // radius 0 leaves it out
   EXPECT_TRUE(of_kind(compile_text("version: 1\nscene:\n  - kind: dermasterias_imbricata\n    disk: {madreporite: {radius: 0}}\n"),
                       "madreporite").empty());

@@ -238,6 +238,24 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
     cx.features.push_back(f);
     return true;
   };
+  // The madreporite: a small light button on the disk's upper side, off centre between
+  // the first two arms.
+  std::vector<NodeId> mad_ids;
+  if (mad_r > 0) {
+    const double a = (frames[0].angle + 0.5 * (angles.empty() ? 360.0 / count : frames[1].angle - frames[0].angle)) * kDeg;
+    const double rho = mad_offset * disk_r;
+    if (const auto hit = find_surface(body_field, top_start(rho * std::cos(a), rho * std::sin(a)), ss)) {
+      const vec3 centre = hit->point - 0.3 * mad_r * hit->normal;
+      mad_ids.push_back(add_primitive(tree, Point{centre, {Kernel::wyvill, mad_r}}, pointer_append(pointer_append(ptr, "disk"), "madreporite"),
+                                      std::nullopt, mad_colour));
+      ++cx.primitives;
+      placed.emplace_back(hit->point, mad_r);  // bumps keep clear of it
+      Feature f{cx.item_name, "madreporite", -1, centre, hit->normal, mad_r};
+      f.depth = 0.3 * mad_r;
+      cx.features.push_back(f);
+    }
+  }
+
   std::vector<std::vector<NodeId>> groups(static_cast<std::size_t>(count));
   std::vector<NodeId> centre_bumps;
   if (layout == "grid") {
@@ -281,23 +299,6 @@ NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string
                        pointer_append(bp, "centre") + "/" + std::to_string(centre_bumps.size()), 1.2))
           break;
       }
-  }
-
-  // The madreporite: a small light button on the disk's upper side, off centre between
-  // the first two arms.
-  std::vector<NodeId> mad_ids;
-  if (mad_r > 0) {
-    const double a = (frames[0].angle + 0.5 * (angles.empty() ? 360.0 / count : frames[1].angle - frames[0].angle)) * kDeg;
-    const double rho = mad_offset * disk_r;
-    if (const auto hit = find_surface(body_field, top_start(rho * std::cos(a), rho * std::sin(a)), ss)) {
-      const vec3 centre = hit->point - 0.3 * mad_r * hit->normal;
-      mad_ids.push_back(add_primitive(tree, Point{centre, {Kernel::wyvill, mad_r}}, pointer_append(pointer_append(ptr, "disk"), "madreporite"),
-                                      std::nullopt, mad_colour));
-      ++cx.primitives;
-      Feature f{cx.item_name, "madreporite", -1, centre, hit->normal, mad_r};
-      f.depth = 0.3 * mad_r;
-      cx.features.push_back(f);
-    }
   }
 
   // The top node: the broad body's groups (the disk with an arm and its neighbour: the
