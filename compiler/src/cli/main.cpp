@@ -146,6 +146,14 @@ nlohmann::ordered_json report_json(const ItemMesh& m, const CompiledSpec& spec) 
                            {"mesher_seconds", r.mesher_seconds},
                            {"manifold_pass", r.manifold_pass},
                            {"check_seconds", r.check_seconds}};
+  // The anemone's tentacles per cycle, innermost first: what the emergent mode reached.
+  std::vector<int> per_cycle;
+  for (const Feature& base : spec.features)
+    if (base.item == m.name && base.kind == "tentacle_base" && base.group >= 0) {
+      if (per_cycle.size() <= std::size_t(base.group)) per_cycle.resize(std::size_t(base.group) + 1, 0);
+      ++per_cycle[std::size_t(base.group)];
+    }
+  if (!per_cycle.empty()) j["tentacles_per_cycle"] = per_cycle;
   for (const char* kind : {"tentacle_tip", "arm", "bump"}) {
     const Coverage c = feature_coverage(m.result.mesh, spec.features, m.name, kind);
     if (c.total > 0) j[std::string(kind) + "s_present"] = {{"present", c.present}, {"total", c.total}, {"fraction", c.fraction()}};
