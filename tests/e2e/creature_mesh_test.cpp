@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <iostream>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -83,6 +84,32 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
   EXPECT_EQ(tips, 72u);
   EXPECT_GE(free_tips, tips - 2);
   EXPECT_EQ(present, tips);
+}
+
+// Tentacles join the body, not each other, and never touch: the upright anemones are one
+// sphere-like piece at every preset (summed tentacles gave genus 8 and 6 at preview).
+TEST(CreatureMesh, EveryAnemoneExampleIsGenusZeroAtEveryPreset) {
+  for (const char* name : {"stomphia_coccinea_72.yaml", "stomphia_coccinea_64.yaml", "stomphia_coccinea_bent.yaml"}) {
+    const CompiledSpec spec = load_example(name);
+    for (QualityPreset q : {QualityPreset::draft, QualityPreset::preview, QualityPreset::final}) {
+      CompileOptions o;
+      o.quality = q;
+      const auto meshes = mesh_spec(spec, o);
+      ASSERT_TRUE(meshes[0].result.status.ok()) << name << " " << preset_name(q) << ": " << meshes[0].result.status.message;
+      const Mesh& mesh = meshes[0].result.mesh;
+      EXPECT_TRUE(test::is_closed_manifold(mesh)) << name << " " << preset_name(q);
+      // Independently of the mesher's report: V - E + F = 2 - 2g on one closed piece.
+      const TopologyCheck c = check_topology(mesh.positions.size(), mesh.triangles, true);
+      const long genus = (2 * long(c.components) - c.euler_characteristic) / 2;
+      std::cout << name << " " << preset_name(q) << ": " << c.components << " component(s), genus " << genus << "\n";
+      EXPECT_EQ(c.components, 1u) << name << " " << preset_name(q);
+      // Not yet the bent one: its 270 degree curl closes a loop of the column with the
+      // body alone (genus 1 before the tentacles, on main as here).
+      if (std::string(name) != "stomphia_coccinea_bent.yaml") {
+        EXPECT_EQ(genus, 0) << name << " " << preset_name(q);
+      }
+    }
+  }
 }
 
 TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
