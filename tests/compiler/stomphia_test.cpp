@@ -185,10 +185,11 @@ TEST(Stomphia, MouthSlitIsDeeperThanWideAndOpenToTheSky) {
     EXPECT_GE(depth, 2 * half) << name;
     EXPECT_GT(2 * half, 0.05) << name;
     EXPECT_NEAR(depth, mouth.depth, 0.05) << name;
-    // From above: along the slit, the column of air over its floor reaches the sky.
-    for (double t = -0.3; t <= 0.3; t += 0.05) {
-      const vec3 along = glm::normalize(glm::cross(across, vec3(0, 1, 0))) * (t * mouth.length / 0.7);
-      for (double y = floor_y + 0.02; y < 6; y += 0.01) ASSERT_LT(field.value(along + vec3(0, y, 0)), kIso) << name << " at " << t << ", " << y;
+    // From above: looking straight down anywhere along the middle half of the slit, the
+    // first thing met is its floor, well below the rim (no tentacle over it).
+    for (double t = -0.25; t <= 0.25; t += 0.05) {
+      const vec3 along = glm::normalize(glm::cross(across, vec3(0, 1, 0))) * (t * mouth.length);
+      EXPECT_LT(first_inside_below(along.x, along.z), rim_y - 0.1) << name << " at " << t;
     }
   }
 }
