@@ -368,30 +368,35 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   };
   // In order of addition; one still blocked makes the neighbours in the way of its
   // straight pose bend less, and tries again.
-  for (std::size_t k = 0; k < all.size(); ++k) {
+  auto place_with_room = [&](std::size_t k) {
     std::string why = pose(k);
     for (int round = 0; round < 6 && !why.empty(); ++round) {
       const Tentacle& t = all[k];
       const std::vector<AxisSample> straight = sample_axis(t, frame_for(t, t.azimuth), make_bend(t, 0));
-      for (std::size_t j = 0; j < k; ++j)
-        if (all[j].placed && touch(straight, all[j].axis)) {
+      for (std::size_t j = 0; j < all.size(); ++j)
+        if (j != k && all[j].placed && touch(straight, all[j].axis)) {
           all[j].placed = false;
           all[j].scale *= 0.6;
         }
       why = pose(k);
-      for (std::size_t j = 0; j < k; ++j)
-        if (!all[j].placed) pose(j);
+      for (std::size_t j = 0; j < all.size(); ++j)
+        if (j != k && !all[j].placed && j < k) pose(j);
     }
-  }
+    return why;
+  };
+  for (std::size_t k = 0; k < all.size(); ++k) place_with_room(k);
+  for (int pass = 0; pass < 3; ++pass)
+    for (std::size_t k = 0; k < all.size(); ++k)
+      if (!all[k].placed) place_with_room(k);
   for (Tentacle& t : all)
     if (!t.placed) {
       // Emergent: a primordium with no room to grow is not added.
-      if (emergent && !pose(static_cast<std::size_t>(&t - all.data())).empty()) continue;
+      if (emergent) continue;
       const std::string why = pose(static_cast<std::size_t>(&t - all.data()));
-      if (!why.empty())
-        semantic(member(tent, "cycles"), pointer_append(tp, "cycles"),
-                 "tentacle " + std::to_string(t.pl.sequence) + " (cycle " + std::to_string(t.pl.cycle + 1) +
-                     ") cannot be placed: " + why + "; use a larger spacing or clear_radius, or a smaller clearance");
+      if (why.empty()) continue;
+      semantic(member(tent, "cycles"), pointer_append(tp, "cycles"),
+               "tentacle " + std::to_string(t.pl.sequence) + " (cycle " + std::to_string(t.pl.cycle + 1) +
+                   ") cannot be placed: " + why + "; use a larger spacing or clear_radius, or a smaller clearance");
     }
   if (cx.diagnostics.has_errors()) return with_mouth;
 
