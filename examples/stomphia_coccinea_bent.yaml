@@ -8,7 +8,7 @@
 # would otherwise look straight back at its own column, and press its tentacles into it.
 version: 1
 units: cm
-seed: 8
+seed: 13
 mesh:
   quality: preview
 scene:
