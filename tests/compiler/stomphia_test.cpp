@@ -217,7 +217,7 @@ TEST(Stomphia, EmergentCountsGrowWithTheDisk) {
     const CompiledSpec c = compile_text("version: 1\nscene:\n  - kind: stomphia_coccinea\n    tentacles: {mode: emergent}\n" + body);
     std::map<int, int> per;
     for (const Feature& f : of_kind(c, "tentacle_base")) ++per[f.group];
-    std::cout << "emergent" << (body.empty() ? " (default disk)" : " " + body) << ":";
+    std::cout << "emergent" << (body.empty() ? std::string(" (default disk)") : " " + body.substr(4, body.size() - 5)) << ":";
     int total = 0;
     for (auto [cycle, n] : per) std::cout << " " << n, total += n;
     std::cout << " = " << total << "\n";
