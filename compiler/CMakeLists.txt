@@ -8,7 +8,7 @@ add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp
   src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
   src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp src/lower/dermasterias.cpp
-  src/dump/tree_dump.cpp src/dump/reference.cpp
+  src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp
 )
 target_include_directories(reef_compiler PUBLIC

@@ -23,6 +23,10 @@ reef_test(reef_compiler_tests
   compiler/flat_field_test.cpp compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp compiler/dermasterias_test.cpp
   compiler/invalid_specs_test.cpp compiler/fuzz_regression_test.cpp)
 reef_test(reef_golden_tests e2e/golden_test.cpp)
+# Golden checks for anyone's specs (reefc tree --check): the diff, the check, the CLI.
+reef_test(reef_tree_diff_tests compiler/tree_diff_test.cpp)
+reef_test(reef_golden_cli_tests e2e/golden_check_test.cpp)
+add_dependencies(reef_golden_cli_tests reefc)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)

@@ -12,6 +12,7 @@
 
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/compile.hpp"
+#include "reef/compiler/dump/golden.hpp"
 #include "reef/compiler/dump/reference.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/export/gltf.hpp"
@@ -101,10 +102,11 @@ int cmd_validate(const std::vector<std::string>& files, const std::string& forma
   return code;
 }
 
-int cmd_tree(const std::string& path, const std::string& out) {
+int cmd_tree(const std::string& path, const std::string& out, const std::string& golden, bool update) {
   LoadedSpec loaded;
   if (auto code = load_or_report(path, loaded)) return *code;
   const std::string dump = dump_tree(*loaded.spec);
+  if (!golden.empty()) return check_golden(dump, path, golden, update, std::cout, std::cerr);
   if (out.empty() || out == "-") {
     std::cout << dump;
     return kOk;
@@ -315,10 +317,16 @@ int main(int argc, char** argv) {
   validate->add_option("--format", vformat, "Diagnostics as text (file:line:col: error: ...), json or github");
   validate->add_flag("--warnings-as-errors", werror, "Fail on warnings too");
 
-  std::string tspec, tout;
+  std::string tspec, tout, tgolden;
+  bool tupdate = false;
   auto* tree = app.add_subcommand("tree", "Print the compiled BlobTree as canonical JSON");
   tree->add_option("spec", tspec, "The spec file")->required();
-  tree->add_option("-o,--output", tout, "Write to a file instead of stdout");
+  auto* tree_out = tree->add_option("-o,--output", tout, "Write to a file instead of stdout");
+  auto* tree_check = tree->add_option("--check", tgolden,
+                                      "Compare with this golden dump: exit 0 on a match, 1 with a diff (or no golden), "
+                                      "2 when it cannot be read")
+                         ->excludes(tree_out);
+  tree->add_flag("--update", tupdate, "With --check: rewrite the golden to the current tree")->needs(tree_check);
 
   CompileArgs ra;
   std::string from, view = "three_quarter", size = "1024x1024";
@@ -348,7 +356,7 @@ int main(int argc, char** argv) {
   try {
     if (*compile) return cmd_compile(ca);
     if (*validate) return cmd_validate(vfiles, vformat, werror);
-    if (*tree) return cmd_tree(tspec, tout);
+    if (*tree) return cmd_tree(tspec, tout, tgolden, tupdate);
     if (*rend) return cmd_render(ra, from, view, size, sheet);
     if (*schema) {
       if (markdown) {

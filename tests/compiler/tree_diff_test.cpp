@@ -1,0 +1,214 @@
+// The structural diff behind `reefc tree --check`, and the golden check itself.
+#include "reef/compiler/dump/tree_diff.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "reef/compiler/compile.hpp"
+#include "reef/compiler/dump/golden.hpp"
+#include "reef/compiler/dump/tree_dump.hpp"
+
+namespace reef::compiler {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string dump_of(const std::string& spec) {
+  const LoadedSpec loaded = load_spec_text(spec, "spec.yaml");
+  EXPECT_TRUE(loaded.spec) << (loaded.diagnostics.list().empty() ? "" : loaded.diagnostics.list().front().message);
+  return loaded.spec ? dump_tree(*loaded.spec) : "";
+}
+json tree_of(const std::string& spec) { return json::parse(dump_of(spec)); }
+
+// A union of points named `pair`, one per radius, spaced along x.
+std::string points(const std::vector<double>& radii) {
+  std::string s = "version: 1\nscene:\n  - kind: union\n    name: pair\n    children:\n";
+  for (std::size_t i = 0; i < radii.size(); ++i) {
+    std::ostringstream r;
+    r << radii[i];
+    s += "      - {kind: point, radius: " + r.str() + ", centre: [" + std::to_string(4 * i) + ", 0, 0]}\n";
+  }
+  return s;
+}
+
+std::vector<std::string> lines(const std::vector<TreeChange>& changes) {
+  std::vector<std::string> out;
+  for (const TreeChange& c : changes) out.push_back(c.describe());
+  return out;
+}
+bool has_line(const std::vector<TreeChange>& changes, const std::string& line) {
+  for (const std::string& l : lines(changes))
+    if (l == line) return true;
+  return false;
+}
+std::size_t count_kind(const std::vector<TreeChange>& changes, TreeChange::Kind kind) {
+  return static_cast<std::size_t>(std::count_if(changes.begin(), changes.end(), [kind](const TreeChange& c) { return c.kind == kind; }));
+}
+std::string all(const std::vector<TreeChange>& changes) { return format_tree_diff(changes, 1000); }
+
+TEST(TreeDiff, EqualDumpsHaveNoChanges) {
+  const json t = tree_of(points({1, 1}));
+  EXPECT_TRUE(diff_tree_dumps(t, t).empty());
+  // Key order and layout do not count: the same JSON written another way.
+  EXPECT_TRUE(diff_tree_dumps(t, json::parse(t.dump())).empty());
+}
+
+TEST(TreeDiff, AChangedRadiusNamesItsPointerAndBothValues) {
+  const auto changes = diff_tree_dumps(tree_of(points({1, 1})), tree_of(points({1, 1.5})));
+  EXPECT_TRUE(has_line(changes, "/items/0/root/children/1/params/shape/radius: 1.0 -> 1.5 (node pair/children/1)"))
+      << all(changes);
+  // Only that point (and the bounds that follow from it) changed: nothing about the first.
+  for (const TreeChange& c : changes) {
+    EXPECT_EQ(c.kind, TreeChange::Kind::changed) << c.describe();
+    EXPECT_EQ(c.pointer.find("/items/0/root/children/0"), std::string::npos) << c.describe();
+  }
+}
+
+TEST(TreeDiff, AnAppendedNodeIsOneAddedNodeNotACascade) {
+  const auto changes = diff_tree_dumps(tree_of(points({1, 1})), tree_of(points({1, 1, 1})));
+  EXPECT_TRUE(has_line(changes, "added node pair/children/2 (point) at /items/0/root/children/2")) << all(changes);
+  EXPECT_EQ(count_kind(changes, TreeChange::Kind::added_node), 1u) << all(changes);
+  for (const TreeChange& c : changes)
+    if (c.kind == TreeChange::Kind::changed) {
+      // The union's bounds grow and the primitive count rises; no child is touched.
+      EXPECT_TRUE(c.pointer.rfind("/items/0/root/bounds", 0) == 0 || c.pointer == "/primitives") << c.describe();
+    }
+  // The dump's own fields, then what changed shape, then the values it moved.
+  ASSERT_GE(changes.size(), 2u);
+  EXPECT_EQ(changes[0].describe(), "/primitives: 2 -> 3");
+  EXPECT_EQ(changes[1].kind, TreeChange::Kind::added_node);
+}
+
+TEST(TreeDiff, ARemovedNodeIsNamedByItsId) {
+  const auto changes = diff_tree_dumps(tree_of(points({1, 1, 1})), tree_of(points({1, 1})));
+  EXPECT_TRUE(has_line(changes, "removed node pair/children/2 (point) from /items/0/root/children/2")) << all(changes);
+  EXPECT_EQ(count_kind(changes, TreeChange::Kind::removed_node), 1u);
+  EXPECT_EQ(count_kind(changes, TreeChange::Kind::added_node), 0u);
+}
+
+TEST(TreeDiff, AWrapperIsAddedAndWhatItWrapsMoved) {
+  std::string moved = points({1, 1});
+  moved.insert(moved.find("    children:"), "    transform: {translate: [0, 1, 0]}\n");
+  const auto changes = diff_tree_dumps(tree_of(points({1, 1})), tree_of(moved));
+  EXPECT_TRUE(has_line(changes, "added node pair/transform (affine) at /items/0/root")) << all(changes);
+  EXPECT_TRUE(has_line(changes, "moved node pair from under item pair to under pair/transform, now at /items/0/root/children/0"))
+      << all(changes);
+}
+
+TEST(TreeDiff, ASubtreeCountsWhatIsUnderIt) {
+  const std::string one = "version: 1\nscene:\n  - {kind: point, name: a, radius: 1}\n";
+  const std::string two = one + "  - kind: union\n    name: b\n    children:\n"
+                                "      - {kind: point, radius: 1, centre: [9, 0, 0]}\n"
+                                "      - {kind: point, radius: 1, centre: [12, 0, 0]}\n";
+  const auto added = diff_tree_dumps(tree_of(one), tree_of(two));
+  EXPECT_TRUE(has_line(added, "added item b (union) at /items/1, 3 nodes")) << all(added);
+  EXPECT_EQ(count_kind(added, TreeChange::Kind::added_node), 0u) << all(added);
+  const auto removed = diff_tree_dumps(tree_of(two), tree_of(one));
+  EXPECT_TRUE(has_line(removed, "removed item b (union) from /items/1, 3 nodes")) << all(removed);
+
+  // A subtree below an item: one line for its top, with what lies under it.
+  std::string nested = points({1});
+  nested += "      - kind: sum\n        children:\n          - {kind: point, radius: 1, centre: [8, 0, 0]}\n"
+            "          - {kind: point, radius: 1, centre: [9, 0, 0]}\n";
+  const auto sub = diff_tree_dumps(tree_of(points({1})), tree_of(nested));
+  EXPECT_TRUE(has_line(sub, "added node pair/children/1 (sum) at /items/0/root/children/1, with 2 more under it")) << all(sub);
+  EXPECT_EQ(count_kind(sub, TreeChange::Kind::added_node), 1u) << all(sub);
+}
+
+TEST(TreeDiff, ReorderedChildrenAreOneChange) {
+  // dump_tree's ids follow spec pointers, so only a hand-written dump reorders by id.
+  const json a = {{"items", {{{"name", "x"}, {"root", {{"id", "r"}, {"children", {{{"id", "p"}}, {{"id", "q"}}}}}}}}}};
+  json b = a;
+  std::swap(b["items"][0]["root"]["children"][0], b["items"][0]["root"]["children"][1]);
+  const auto changes = diff_tree_dumps(a, b);
+  ASSERT_EQ(changes.size(), 1u) << all(changes);
+  EXPECT_EQ(changes[0].describe(), "reordered the children of node r at /items/0/root: [\"p\",\"q\"] -> [\"q\",\"p\"]");
+}
+
+TEST(TreeDiff, AnythingElseIsComparedAsPlainJson) {
+  const json a = {{"format", "other"}, {"a/b", {{1, 2}, {3, 4}}}, {"gone", true}};
+  const json b = {{"format", "other"}, {"a/b", {{1, 2}, {3, 5}}}, {"new", nullptr}};
+  const auto changes = diff_tree_dumps(a, b);
+  EXPECT_TRUE(has_line(changes, "/a~1b/1: [3,4] -> [3,5]")) << all(changes);
+  EXPECT_TRUE(has_line(changes, "/gone: true -> (absent)")) << all(changes);
+  EXPECT_TRUE(has_line(changes, "/new: (absent) -> null")) << all(changes);
+  EXPECT_EQ(changes.size(), 3u);
+  // A list of plain values is one change, whatever its length.
+  EXPECT_EQ(lines(diff_tree_dumps(json{{"v", {1, 2}}}, json{{"v", {1, 2, 3}}})),
+            std::vector<std::string>{"/v: [1,2] -> [1,2,3]"});
+  EXPECT_EQ(lines(diff_tree_dumps(json{{"v", {1, 2, 3}}}, json{{"v", {1, 7, 3}}})),
+            std::vector<std::string>{"/v: [1,2,3] -> [1,7,3]"});
+}
+
+TEST(TreeDiff, TheListStopsAtItsLimit) {
+  std::vector<TreeChange> many(5, TreeChange{TreeChange::Kind::changed, "/x", "", "1", "2"});
+  EXPECT_EQ(format_tree_diff(many, 2), "/x: 1 -> 2\n/x: 1 -> 2\n... and 3 more\n");
+}
+
+struct GoldenFile : ::testing::Test {
+  fs::path dir = fs::temp_directory_path() / ("reef_golden_unit_" + std::to_string(::getpid()));
+  std::ostringstream out, err;
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  static std::string read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+};
+
+TEST_F(GoldenFile, MissingThenCreatedThenMatching) {
+  const std::string dump = dump_of(points({1, 1}));
+  const std::string golden = (dir / "pair.tree.json").string();
+  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, false, out, err), 1);
+  EXPECT_NE(err.str().find("no such golden file"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("--update"), std::string::npos) << err.str();
+  EXPECT_FALSE(fs::exists(golden));
+  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, true, out, err), 0);
+  EXPECT_EQ(read(golden), dump);
+  out.str("");
+  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, false, out, err), 0);
+  EXPECT_EQ(out.str(), "");
+}
+
+TEST_F(GoldenFile, AMismatchPrintsTheDiffAndUpdateAcceptsIt) {
+  const std::string golden = (dir / "pair.tree.json").string();
+  const std::string old_dump = dump_of(points({1, 1})), new_dump = dump_of(points({1, 2}));
+  std::ofstream(golden, std::ios::binary) << old_dump;
+  EXPECT_EQ(check_golden(new_dump, "spec.yaml", golden, false, out, err), 1);
+  EXPECT_NE(out.str().find("/items/0/root/children/1/params/shape/radius: 1.0 -> 2.0"), std::string::npos) << out.str();
+  EXPECT_EQ(read(golden), old_dump);  // a check never writes
+  EXPECT_EQ(check_golden(new_dump, "spec.yaml", golden, true, out, err), 0);
+  EXPECT_EQ(read(golden), new_dump);
+  EXPECT_EQ(check_golden(new_dump, "spec.yaml", golden, false, out, err), 0);
+}
+
+TEST_F(GoldenFile, LayoutDoesNotCountButUpdateMakesItCanonical) {
+  const std::string golden = (dir / "pair.tree.json").string();
+  const std::string dump = dump_of(points({1, 1}));
+  std::string crlf;
+  for (char c : json::parse(dump).dump(4)) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  std::ofstream(golden, std::ios::binary) << crlf;
+  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, false, out, err), 0);
+  EXPECT_EQ(read(golden), crlf);
+  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, true, out, err), 0);
+  EXPECT_EQ(read(golden), dump);
+}
+
+TEST_F(GoldenFile, NotJsonFailsAndUnreadableIsAnIoError) {
+  const std::string golden = (dir / "conflict.tree.json").string();
+  std::ofstream(golden) << "<<<<<<< HEAD\n{}\n";
+  const std::string dump = dump_of(points({1}));
+  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, false, out, err), 1);
+  EXPECT_NE(err.str().find("is not JSON"), std::string::npos) << err.str();
+  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, true, out, err), 0);
+  EXPECT_EQ(read(golden), dump);
+  EXPECT_EQ(check_golden(dump, "spec.yaml", dir.string(), false, out, err), 2);  // a folder
+}
+
+}  // namespace
+}  // namespace reef::compiler
