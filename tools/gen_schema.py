@@ -35,9 +35,17 @@ def common(kind, desc):
         ("colour", colour("Colour of the whole subtree, as #rrggbb sRGB.")),
     ])
 
-def node(kind, desc, props, required):
+# A scene item's piece count. No default: one would be filled into nested nodes too, where
+# the compiler refuses the key.
+PIECES = O([("$ref", "#/definitions/pieces"),
+    ("description", "Scene items only: how many separate pieces the item's mesh must have, or any. Without it a raw item "
+                    "may mesh to any number of pieces; with a number, any other count is an error. Refused on a node nested in an item.")])
+CREATURE_PIECES = O([("const", 1), ("description", "A creature is always one piece: only 1 is accepted, and a creature that falls apart is an error without it.")])
+
+def node(kind, desc, props, required, pieces=PIECES):
     p = common(kind, desc)
     for k, v in props.items(): p[k] = v
+    p["pieces"] = pieces
     return O([("type", "object"), ("description", desc), ("additionalProperties", False), ("required", ["kind"] + required), ("properties", p)])
 
 CHILDREN = O([("type", "array"), ("items", O([("$ref", "#/definitions/node")])), ("minItems", 1), ("maxItems", 10000), ("description", "The nodes combined by this operator.")])
@@ -47,6 +55,7 @@ defs = O()
 defs["vec3"] = O([("type", "array"), ("items", O([("type", "number"), ("minimum", -1000000), ("maximum", 1000000)])), ("minItems", 3), ("maxItems", 3), ("description", "A point or vector [x, y, z] in the spec's units; y is up.")])
 defs["range"] = O([("type", "array"), ("items", O([("type", "number")])), ("minItems", 2), ("maxItems", 2), ("description", "A closed interval [low, high].")])
 defs["colour"] = O([("type", "string"), ("pattern", "^#[0-9a-fA-F]{6}$"), ("description", "An sRGB colour written #rrggbb.")])
+defs["pieces"] = O([("oneOf", [O([("type", "integer"), ("minimum", 1), ("maximum", 10000)]), O([("const", "any")])]), ("description", "A number of separate pieces, from 1, or any.")])
 defs["transform"] = O([("type", "object"), ("additionalProperties", False), ("description", "An affine transform: scale, then rotate about x, y, z, then translate."), ("properties", O([
     ("translate", vec3("Translation.", [0, 0, 0])),
     ("rotate", vec3("Rotation in degrees about x, then y, then z.", [0, 0, 0])),
@@ -148,7 +157,7 @@ stomphia = node("stomphia_coccinea", "The sea anemone Stomphia coccinea (paper, 
         ("spot", colour("The small spot at each tentacle's base.", "#ffffff")),
         ("mouth", colour("Inside of the mouth slit.", "#b8482a")),
     ]))),
-]), [])
+]), [], CREATURE_PIECES)
 
 def varnum(desc, default, minimum, maximum):
     fixed = O([("type", "number"), ("minimum", minimum), ("maximum", maximum)])
@@ -189,7 +198,7 @@ dermasterias = node("dermasterias_imbricata", "The leather star Dermasterias imb
         ("outline", colour("The grey rim of each blotch.", "#8e9399")),
         ("palette", O([("type", "array"), ("items", O([("$ref", "#/definitions/colour")])), ("minItems", 1), ("maxItems", 32), ("default", BROWNS), ("description", "Colours a bump is drawn from (the paper: six browns found on the star).")])),
     ]))),
-]), [])
+]), [], CREATURE_PIECES)
 
 kinds = list(prims) + list(ops) + list(warps) + ["stomphia_coccinea", "dermasterias_imbricata"]
 alls = []

@@ -53,6 +53,15 @@ LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits) {
   return load_spec_text(ss.str(), path, limits);
 }
 
+Status check_item_pieces(const SceneItem& item, std::size_t found) {
+  Status s = check_pieces(found, item.pieces);
+  if (s.ok()) return s;
+  if (item.creature) s.message += " (a " + item.kind + " is always one piece)";
+  else
+    s.message += " (" + item.pointer + "/pieces says " + std::to_string(item.pieces) + "; pieces: any accepts any number)";
+  return s;
+}
+
 std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& options) {
   std::vector<ItemMesh> out(spec.items.size());
   MeshOptions base;
@@ -68,12 +77,15 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
     for (std::size_t i = next++; i < spec.items.size(); i = next++) {
       MeshOptions mo = base;
       mo.concurrent_checks = concurrent_checks;
-      if (std::getenv("REEF_DEV_PIECES")) mo.max_components = 0;
+      mo.pieces = spec.items[i].pieces;
+      if (std::getenv("REEF_DEV_PIECES")) mo.pieces = 0;
       const std::string name = spec.items[i].name;
       if (options.progress)
         mo.progress = [&options, name](std::size_t e, std::size_t expected) { options.progress(name, e, expected); };
       out[i].name = name;
       out[i].result = mesh_tree(spec.tree, spec.items[i].root, mo);
+      if (out[i].result.status.code == StatusCode::mesh_components)
+        out[i].result.status = check_item_pieces(spec.items[i], out[i].result.report.final_check.components);
     }
   };
   threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, spec.items.size())));

@@ -129,7 +129,7 @@ TEST(Mesher, SeparatePiecesAreAnErrorForOneCreature) {
   o.quality.facet_size = 0.02;
   const MeshResult r = mesh_tree(t, t.root(), o);
   EXPECT_EQ(r.status.code, StatusCode::mesh_components) << r.status.message;
-  o.max_components = 2;
+  o.pieces = 2;
   const MeshResult two = mesh_tree(t, t.root(), o);
   ASSERT_TRUE(two.status.ok()) << two.status.message;
   EXPECT_TRUE(test::is_closed_manifold(two.mesh, 2));

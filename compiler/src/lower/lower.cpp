@@ -31,6 +31,10 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
   auto semantic = [&](const std::string& key, const std::string& message) {
     cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
   };
+  // The schema lets every raw node say `pieces`; only a scene item's mesh has pieces to count.
+  if (has(v, "pieces") && ptr.find('/', std::string("/scene/").size()) != std::string::npos)
+    semantic("pieces", "'pieces' belongs on a scene item: it counts the separate pieces the whole item meshes to, "
+                       "not those of one node within it");
   if (kind == "point") {
     node.data = Point{vector3(v, "centre"), shape_of(v, number(v, "radius"))};
   } else if (kind == "segment") {
@@ -223,6 +227,10 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
     si.kind = text(item, "kind");
     si.name = text(item, "name", si.kind + "_" + std::to_string(i));
     si.pointer = ptr;
+    si.creature = si.kind == "stomphia_coccinea" || si.kind == "dermasterias_imbricata";
+    // The schema allows a creature only `pieces: 1`; a raw item without it may have any number.
+    if (si.creature) si.pieces = 1;
+    else if (const Value* p = item.find("pieces"); p && p->is_number()) si.pieces = static_cast<std::size_t>(p->number);
     if (!names.insert(si.name).second)
       diagnostics.error(DiagnosticCode::duplicate_name, member(item, "name").position, pointer_append(ptr, "name"),
                         "two scene items are named '" + si.name + "'", "glTF node names should be unique");

@@ -12,7 +12,7 @@ enum class StatusCode : std::uint8_t {
   mesh_not_manifold,   // Mesh_3 produced facets that are not a closed 2-manifold
   mesh_not_oriented,
   mesh_self_intersecting,
-  mesh_components,     // more components than the model allows
+  mesh_components,     // not the number of separate pieces the model expects
   triangle_budget,     // more triangles than allowed
   time_limit,          // the wall-clock budget ran out
   io_error,

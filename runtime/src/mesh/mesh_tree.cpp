@@ -203,6 +203,16 @@ Fidelity measure_fidelity(const Mesh& mesh, const TopologyCheck& topology, const
   return f;
 }
 
+Status check_pieces(std::size_t found, std::size_t expected) {
+  if (expected == 0 || found == expected) return Status::success();
+  const auto pieces = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " piece" : " separate pieces"); };
+  // Too many: parts that were meant to join do not touch; too few: parts meant to stay apart merged.
+  return Status::error(StatusCode::mesh_components,
+                       "the mesh has " + pieces(found) + " where " + std::to_string(expected) +
+                           (expected == 1 ? " was" : " were") + " expected: " +
+                           (found > expected ? "parts of the model do not touch" : "parts of the model meant to stay apart touch"));
+}
+
 MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) {
   MeshResult result;
   const auto start = std::chrono::steady_clock::now();
@@ -358,10 +368,10 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     return fail(StatusCode::mesh_not_manifold, "the mesher's raw facets are not a 2-manifold: " + out.raw.describe());
   if (!fin.oriented() || signed_volume(result.mesh) <= 0)
     return fail(StatusCode::mesh_not_oriented, "the mesh is not consistently outward-oriented: " + fin.describe());
-  if (options.max_components > 0 && fin.components > options.max_components)
-    return fail(StatusCode::mesh_components, "the mesh has " + std::to_string(fin.components) +
-                                                 " separate pieces where " + std::to_string(options.max_components) +
-                                                 " was expected: parts of the model do not touch");
+  if (Status pieces = check_pieces(fin.components, options.pieces); !pieces.ok()) {
+    result.status = std::move(pieces);
+    return result;
+  }
   if (options.must_fit) {
     const Box got = result.mesh.bounds(), want = *options.must_fit;
     static const char* axes = "xyz";

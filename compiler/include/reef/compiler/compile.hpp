@@ -41,6 +41,10 @@ struct ItemMesh {
   MeshResult result;
 };
 
+// Whether a mesh of `found` separate pieces is what the item expects (SceneItem::pieces):
+// check_pieces's error, with what set the expectation (the creature, or the spec's key).
+Status check_item_pieces(const SceneItem& item, std::size_t found);
+
 // Meshes every scene item (in parallel across items); the order follows the spec.
 std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& options);
 

@@ -35,7 +35,7 @@ struct MeshOptions {
   MeshQuality quality;
   std::uint32_t seed = 0x5eef;           // CGAL's random seed; fixed so output is reproducible
   std::size_t max_triangles = 5'000'000;  // a larger mesh is an error, not an out-of-memory
-  std::size_t max_components = 1;         // a creature is one piece
+  std::size_t pieces = 1;                 // exactly this many separate pieces (0: any); a creature is one
   double time_limit_seconds = 0.0;        // 0: no limit
   std::optional<Box> must_fit;            // the surface must lie inside this box, or it is an error
   IntersectionOracle oracle = IntersectionOracle::illinois;  // bisection only to measure against
@@ -91,6 +91,10 @@ struct MeshResult {
   Mesh mesh;
   MeshReport report;
 };
+
+// Whether a mesh of `found` separate pieces is what was expected (`expected` 0: any
+// number): an error naming both counts and what the difference means when not.
+Status check_pieces(std::size_t found, std::size_t expected);
 
 // Meshes the subtree at `node` and checks the result; a mesh that fails a check comes
 // back with a non-ok status, never as a silent bad mesh.

@@ -17,6 +17,10 @@ struct SceneItem {
   std::string kind;      // "stomphia_coccinea", or the raw node's kind
   NodeId root = 0;
   std::string pointer;   // where in the spec it was written
+  // How many separate pieces its mesh must have, 0 for any: a creature is one; a raw item
+  // is what its `pieces` says, any number when it says nothing.
+  std::size_t pieces = 0;
+  bool creature = false;
 };
 
 // What a creature generator placed, for tests and the fidelity report.
