@@ -30,6 +30,10 @@ add_dependencies(reef_golden_cli_tests reefc)
 # Scene items of several pieces (the `pieces` key).
 reef_test(reef_pieces_tests compiler/pieces_test.cpp e2e/pieces_cli_test.cpp)
 add_dependencies(reef_pieces_tests reefc)
+# .pre-commit-hooks.yaml: it parses, and its entry runs reefc validate.
+reef_test(reef_hooks_tests e2e/hooks_test.cpp)
+target_link_libraries(reef_hooks_tests PRIVATE yaml-cpp)
+add_dependencies(reef_hooks_tests reefc)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
