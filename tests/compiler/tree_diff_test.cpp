@@ -120,6 +120,21 @@ TEST(TreeDiff, ASubtreeCountsWhatIsUnderIt) {
   EXPECT_EQ(count_kind(sub, TreeChange::Kind::added_node), 1u) << all(sub);
 }
 
+TEST(TreeDiff, AnItemMovedInTheSceneListIsOneChange) {
+  const std::string a = "  - kind: union\n    name: a\n    children:\n      - {kind: point, radius: 1}\n"
+                        "      - {kind: point, radius: 1, centre: [3, 0, 0]}\n";
+  const std::string z = "  - {kind: point, name: z, radius: 1, centre: [0, 9, 0]}\n";
+  const auto changes = diff_tree_dumps(tree_of("version: 1\nscene:\n" + a), tree_of("version: 1\nscene:\n" + z + a));
+  // Every node of `a` now comes from /scene/1/...: said once, by the item's pointer.
+  EXPECT_EQ(lines(changes), (std::vector<std::string>{"/primitives: 2 -> 3", "added item z (point) at /items/0, 1 nodes",
+                                                      "/items/1/pointer: \"/scene/0\" -> \"/scene/1\""}));
+  // A node whose "from" changed otherwise still says so.
+  json before = tree_of("version: 1\nscene:\n" + a), after = before;
+  after["items"][0]["root"]["children"][1]["from"] = "/scene/0/children/7";
+  EXPECT_EQ(lines(diff_tree_dumps(before, after)),
+            std::vector<std::string>{"/items/0/root/children/1/from: \"/scene/0/children/1\" -> \"/scene/0/children/7\" (node a/children/1)"});
+}
+
 TEST(TreeDiff, ReorderedChildrenAreOneChange) {
   // dump_tree's ids follow spec pointers, so only a hand-written dump reorders by id.
   const json a = {{"items", {{{"name", "x"}, {"root", {{"id", "r"}, {"children", {{{"id", "p"}}, {{"id", "q"}}}}}}}}}};

@@ -69,25 +69,26 @@ struct Flat {
   struct Entry {
     const json* node = nullptr;
     std::string id, pointer, parent, item;  // parent empty for an item's root
+    std::string item_pointer;               // the item's "pointer": where in the spec it was
     std::vector<std::string> children;
   };
   std::vector<Entry> entries;
   std::unordered_map<std::string, std::size_t> index;
 
   void add(const json& node, const std::string& pointer, const std::string& parent, const std::string& item,
-           std::map<std::string, int>& seen) {
+           const std::string& item_pointer, std::map<std::string, int>& seen) {
     std::string id = node.contains("id") && node["id"].is_string() ? node["id"].get<std::string>() : pointer;
     // Ids are unique in dump_tree's output; a hand-edited golden might repeat one.
     if (const int n = ++seen[id]; n > 1) id += "#" + std::to_string(n);
     const std::size_t at = entries.size();
-    entries.push_back({&node, id, pointer, parent, item, {}});
+    entries.push_back({&node, id, pointer, parent, item, item_pointer, {}});
     index.emplace(id, at);
     if (node.contains("children") && node["children"].is_array()) {
       const json& children = node["children"];
       for (std::size_t i = 0; i < children.size(); ++i) {
         if (!children[i].is_object()) continue;
         const std::size_t child = entries.size();
-        add(children[i], child_pointer(child_pointer(pointer, "children"), i), id, item, seen);
+        add(children[i], child_pointer(child_pointer(pointer, "children"), i), id, item, item_pointer, seen);
         entries[at].children.push_back(entries[child].id);
       }
     }
@@ -128,7 +129,11 @@ Flat flatten(const json& dump, const std::map<std::string, std::size_t>& items) 
   std::vector<std::pair<std::size_t, std::string>> order;
   for (const auto& [name, i] : items) order.emplace_back(i, name);
   std::sort(order.begin(), order.end());
-  for (const auto& [i, name] : order) f.add(dump["items"][i]["root"], "/items/" + std::to_string(i) + "/root", "", name, seen);
+  for (const auto& [i, name] : order) {
+    const json& item = dump["items"][i];
+    const std::string where = item.contains("pointer") && item["pointer"].is_string() ? item["pointer"].get<std::string>() : "";
+    f.add(item["root"], "/items/" + std::to_string(i) + "/root", "", name, where, seen);
+  }
   return f;
 }
 
@@ -137,6 +142,14 @@ std::string kind_of(const json& node) {
 }
 
 std::string parent_text(const Flat::Entry& e) { return e.parent.empty() ? "item " + e.item : e.parent; }
+
+bool moved_with_item(const Flat::Entry& was, const Flat::Entry& is, const json& was_from, const json& is_from) {
+  if (!was_from.is_string() || !is_from.is_string() || was.item_pointer == is.item_pointer || was.item_pointer.empty())
+    return false;
+  const std::string a = was_from.get<std::string>(), b = is_from.get<std::string>();
+  if (a.compare(0, was.item_pointer.size(), was.item_pointer) != 0) return false;
+  return b == is.item_pointer + a.substr(was.item_pointer.size());
+}
 
 std::string id_list(const std::vector<std::string>& ids) {
   json j = json::array();
@@ -227,7 +240,15 @@ std::vector<TreeChange> diff_tree_dumps(const json& before, const json& after) {
     }
     if (old->parent != e.parent || (e.parent.empty() && old->item != e.item))
       out.push_back({TreeChange::Kind::moved_node, e.pointer, e.id, parent_text(*old), parent_text(e)});
-    diff_values(*old->node, *e.node, e.pointer, e.id, out, {"children"});
+    diff_values(*old->node, *e.node, e.pointer, e.id, out, {"children", "from"});
+    // A node's "from" is its item's spec pointer and a path within the item: when the item
+    // moved in the scene list, that is one change, said once by the item's own "pointer".
+    const json* was_from = old->node->contains("from") ? &(*old->node)["from"] : nullptr;
+    const json* is_from = e.node->contains("from") ? &(*e.node)["from"] : nullptr;
+    if (was_from && is_from && !moved_with_item(*old, e, *was_from, *is_from))
+      diff_values(*was_from, *is_from, child_pointer(e.pointer, "from"), e.id, out);
+    else if (!was_from && is_from) out.push_back({TreeChange::Kind::changed, child_pointer(e.pointer, "from"), e.id, kAbsent, text(*is_from)});
+    else if (was_from && !is_from) out.push_back({TreeChange::Kind::changed, child_pointer(e.pointer, "from"), e.id, text(*was_from), kAbsent});
     // Children in both, in each order: a difference is a reordering, not a change of each.
     std::vector<std::string> was, is;
     const std::unordered_set<std::string> now(e.children.begin(), e.children.end());
