@@ -160,6 +160,16 @@ TEST(TreeDiff, AnythingElseIsComparedAsPlainJson) {
             std::vector<std::string>{"/v: [1,2,3] -> [1,7,3]"});
 }
 
+TEST(TreeDiff, LongValuesAreCutOnACharacterBoundary) {
+  const std::string long_text(200, 'x');
+  // With the opening quote, the cut at 117 bytes would fall between the first "é"'s two bytes.
+  const std::string accented = std::string(115, 'a') + "\xc3\xa9\xc3\xa9\xc3\xa9";
+  const auto changes = diff_tree_dumps(json{{"v", long_text}}, json{{"v", accented}});
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].before, "\"" + std::string(116, 'x') + "...");
+  EXPECT_EQ(changes[0].after, "\"" + std::string(115, 'a') + "...");
+}
+
 TEST(TreeDiff, TheListStopsAtItsLimit) {
   std::vector<TreeChange> many(5, TreeChange{TreeChange::Kind::changed, "/x", "", "1", "2"});
   EXPECT_EQ(format_tree_diff(many, 2), "/x: 1 -> 2\n/x: 1 -> 2\n... and 3 more\n");

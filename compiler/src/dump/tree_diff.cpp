@@ -29,7 +29,11 @@ std::string child_pointer(const std::string& ptr, std::size_t i) { return ptr + 
 std::string text(const json& v) {
   std::string s = v.dump();
   constexpr std::size_t kMax = 120;
-  if (s.size() > kMax) s = s.substr(0, kMax - 3) + "...";
+  if (s.size() > kMax) {
+    std::size_t cut = kMax - 3;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xc0) == 0x80) --cut;  // not inside a UTF-8 character
+    s = s.substr(0, cut) + "...";
+  }
   return s;
 }
 
