@@ -72,6 +72,31 @@ TEST(Pieces, ACreatureIsOnePiece) {
   EXPECT_TRUE(check_item_pieces(star.spec->items[0], 1).ok());
 }
 
+TEST(Pieces, MeshingACreatureThatFallsApartFails) {
+  // No creature falls apart cheaply: two spheres apart, lowered as a raw item, then marked
+  // as the creature the generator would have made, go through the same meshing path.
+  LoadedSpec s = load("  - kind: union\n    name: anemone\n    children:\n      - {kind: point, radius: 1}\n"
+                      "      - {kind: point, radius: 1, centre: [6, 0, 0]}\n");
+  ASSERT_TRUE(s.spec) << first_error(s);
+  SceneItem& item = s.spec->items[0];
+  item.kind = "stomphia_coccinea";
+  item.creature = true;
+  item.pieces = 1;
+  CompileOptions options;
+  options.quality = QualityPreset::draft;
+  options.threads = 1;
+  const std::vector<ItemMesh> meshes = mesh_spec(*s.spec, options);
+  ASSERT_EQ(meshes.size(), 1u);
+  EXPECT_EQ(meshes[0].result.status.code, StatusCode::mesh_components);
+  EXPECT_EQ(meshes[0].result.status.message,
+            "the mesh has 2 separate pieces where 1 was expected: parts of the model do not touch "
+            "(a stomphia_coccinea is always one piece)");
+  // The same item as what it really is, a raw item that said nothing: any number.
+  item.creature = false;
+  item.pieces = 0;
+  EXPECT_TRUE(mesh_spec(*s.spec, options)[0].result.status.ok());
+}
+
 TEST(Pieces, ARawItemsErrorPointsAtItsKey) {
   const LoadedSpec s = load("  - kind: union\n    pieces: 2\n    children:\n      - {kind: point, radius: 1}\n");
   ASSERT_TRUE(s.spec) << first_error(s);
