@@ -12,7 +12,30 @@ add_library(reef_runtime
   src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp src/mesh/sizing.cpp src/mesh/heap.cpp
   src/io/atomic_file.cpp
   src/render/render.cpp
+  src/export/html_viewer.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
 )
+# The viewer page (reefc compile -o X.html) inlines three.js (r111 in Debian 12) with its
+# GLTFLoader and OrbitControls: the classic, non-module builds from Debian's libjs-three, so
+# plain <script> elements need no import map; read here, so that a page fetches nothing.
+find_path(REEF_THREE_DIR three.min.js PATHS /usr/share/javascript PATH_SUFFIXES three
+  DOC "The folder of three.js and its examples/js (Debian's libjs-three)")
+set(REEF_THREE_FILES three.min.js examples/js/loaders/GLTFLoader.js examples/js/controls/OrbitControls.js)
+foreach(f ${REEF_THREE_FILES})
+  if(NOT REEF_THREE_DIR OR NOT EXISTS ${REEF_THREE_DIR}/${f})
+    message(FATAL_ERROR "three.js not found (${f}): install libjs-three (tools/setup.sh) or set REEF_THREE_DIR")
+  endif()
+  # Inlined into a <script>: its text must not end the element early.
+  file(STRINGS ${REEF_THREE_DIR}/${f} closing REGEX "</[sS][cC][rR][iI][pP][tT]|<!--")
+  if(closing)
+    message(FATAL_ERROR "${REEF_THREE_DIR}/${f} holds '</script' or '<!--' and cannot be inlined")
+  endif()
+endforeach()
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake)
+reef_embed_text(${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp reef::viewer_assets
+  page_template ${CMAKE_CURRENT_SOURCE_DIR}/src/export/viewer.html
+  three_js ${REEF_THREE_DIR}/three.min.js
+  gltf_loader_js ${REEF_THREE_DIR}/examples/js/loaders/GLTFLoader.js
+  orbit_controls_js ${REEF_THREE_DIR}/examples/js/controls/OrbitControls.js)
 target_include_directories(reef_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # The object libraries' objects are inside reef_runtime itself: they and reef_flags are

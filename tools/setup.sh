@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Installs what Reef needs on a fresh Debian 12 machine: the Debian packages it builds
-# with (only those missing) and the npm test tools (the Khronos glTF validator, ajv).
+# with (only those missing; three.js for the viewer page, Chromium to test that page) and
+# the npm test tools (the Khronos glTF validator, ajv).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake make g++ pkg-config ccache
   nlohmann-json3-dev libglm-dev libcgal-dev libtinygltf-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev libgmp-dev libmpfr-dev libboost-dev
-  libstb-dev libcli11-dev)
+  libstb-dev libcli11-dev libjs-three)
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 
