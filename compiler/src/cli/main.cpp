@@ -15,6 +15,7 @@
 #include "reef/compiler/dump/reference.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/export/gltf.hpp"
+#include "reef/export/html.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/mesh/heap.hpp"
 #include "reef/render/render.hpp"
@@ -205,7 +206,17 @@ int cmd_compile(const CompileArgs& a) {
   Clock total;
   if (auto code = compile_meshes(a, loaded, meshes, summary, preset)) return *code;
   Clock write_clock;
-  const Status s = write_gltf(meshes, gltf_options_for(*loaded.spec, loaded.hash, preset, !a.parallel_mesher), a.out);
+  const GltfOptions gltf = gltf_options_for(*loaded.spec, loaded.hash, preset, !a.parallel_mesher);
+  Status s;
+  if (std::filesystem::path(a.out).extension() == ".html") {
+    // A viewer page around the very .glb, captioned with the spec's name.
+    HtmlOptions html;
+    html.title = std::filesystem::path(a.spec).stem().string();
+    html.generator = gltf.generator;
+    s = write_html(meshes, gltf, html, a.out);
+  } else {
+    s = write_gltf(meshes, gltf, a.out);
+  }
   if (!s.ok()) {
     std::cerr << "reefc: error: " << s.message << "\n";
     return kUsage;
@@ -294,9 +305,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   CompileArgs ca;
-  auto* compile = app.add_subcommand("compile", "Compile a spec to a .glb or .gltf");
+  auto* compile = app.add_subcommand("compile", "Compile a spec to a .glb, .gltf or .html");
   compile->add_option("spec", ca.spec, "The spec file (YAML or JSON)")->required();
-  compile->add_option("-o,--output", ca.out, "The output file (.glb, or .gltf with a .bin beside it)")->required();
+  compile->add_option("-o,--output", ca.out, "The output file (.glb, .gltf with a .bin beside it, or .html: a page to look at)")->required();
   compile->add_option("--quality", ca.quality, "Override the spec's mesh preset: draft, preview or final");
   compile->add_option("--time-limit", ca.time_limit, "Give up after this many seconds of meshing")->check(CLI::NonNegativeNumber);
   compile->add_option("--threads", ca.threads, "Scene items meshed at once (default: all cores)");
