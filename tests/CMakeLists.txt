@@ -73,6 +73,29 @@ set_tests_properties(e2e.manifold.gltf_text e2e.validator.gltf_text PROPERTIES F
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/text_form)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 
+# The viewer page: the 72 anemone's page at draft, checked beside the .glb of the same
+# compile above (the very bytes inside, nothing that would fetch), then in headless Chromium
+# (it loads without a console error and draws the model). Without Chromium the browser
+# tests skip; tools/setup.sh installs it.
+set(REEF_VIEWER_HTML ${PROJECT_BINARY_DIR}/e2e/viewer/stomphia_coccinea_72.draft.html)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/viewer)
+add_test(NAME e2e.viewer.compile
+  COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${PROJECT_SOURCE_DIR}/examples/stomphia_coccinea_72.yaml
+    -o ${REEF_VIEWER_HTML} --quiet --quality draft)
+set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_SETUP e2e_viewer TIMEOUT 600)
+find_program(REEF_CHROMIUM NAMES chromium chromium-browser DOC "Headless Chromium for the viewer page's tests")
+if(NOT REEF_CHROMIUM)
+  set(REEF_CHROMIUM "")
+endif()
+add_executable(reef_html_tests e2e/html_viewer_test.cpp)
+target_link_libraries(reef_html_tests PRIVATE reef_runtime reef_test_support PkgConfig::STB)
+target_compile_definitions(reef_html_tests PRIVATE REEF_VIEWER_HTML="${REEF_VIEWER_HTML}"
+  REEF_VIEWER_GLB="${PROJECT_BINARY_DIR}/e2e/stomphia_coccinea_72.draft.glb" REEF_CHROMIUM="${REEF_CHROMIUM}")
+# One fixture each (a list does not survive gtest_discover_tests): the page's compile
+# requires the .glb's, so both come first.
+set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_REQUIRED e2e_stomphia_coccinea_72_draft)
+gtest_discover_tests(reef_html_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED e2e_viewer)
+
 # The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
 # example and reject every invalid spec that expected.json marks "schema": true.
 add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
