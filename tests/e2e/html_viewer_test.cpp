@@ -108,6 +108,32 @@ TEST(HtmlViewer, TitleIsEscapedAndEveryFieldFilled) {
   EXPECT_NE(three_js_revision(), "unknown");
 }
 
+// reefc writes the page as it writes a .glb: whole or not at all, an earlier page kept.
+TEST(HtmlViewer, ReefcWritesThePageAtomically) {
+  const fs::path dir = fs::temp_directory_path() / ("reef_html_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "ball.yaml") << "version: 1\nscene:\n  - kind: point\n    name: ball\n    radius: 1\n";
+  std::ofstream(dir / "bad.yaml") << "version: 1\nscene:\n  - kind: point\n    radus: 1\n";
+  auto reefc = [&](const std::string& spec) {
+    const std::string cmd = std::string("CI=true ") + REEF_REEFC + " compile " + (dir / spec).string() + " -o " +
+                            (dir / "ball.html").string() + " --quiet 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  ASSERT_EQ(reefc("ball.yaml"), 0);
+  const std::string page = read_file(dir / "ball.html");
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(page.find("<title>ball</title>"), std::string::npos);
+  const std::vector<unsigned char> glb = decode_base64(embedded_base64(page));
+  EXPECT_EQ(std::string(glb.begin(), glb.begin() + std::min<std::ptrdiff_t>(4, std::ssize(glb))), "glTF");
+  EXPECT_EQ(reefc("bad.yaml"), 1);
+  EXPECT_EQ(read_file(dir / "ball.html"), page);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 3u) << "a stray file beside the page";
+  fs::remove_all(dir);
+}
+
 class Page : public ::testing::Test {
  protected:
   void SetUp() override {
