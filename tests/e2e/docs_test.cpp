@@ -141,6 +141,9 @@ TEST(Docs, EveryExampleHasAPreviewInTheReadme) {
     EXPECT_EQ(read_text(path).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << image << " is not a PNG";
     EXPECT_NE(readme.find(image), std::string::npos) << "the README does not show " << image;
   }
+  // The viewer page's screenshot, which the README's "A page to look at" shows.
+  known.insert("viewer");
+  EXPECT_NE(readme.find("docs/images/viewer.png"), std::string::npos) << "the README does not show the viewer page";
   // No image outlives its example.
   if (fs::exists(root / "docs" / "images"))
     for (const auto& e : fs::directory_iterator(root / "docs" / "images"))
