@@ -29,8 +29,9 @@ function(reef_embed_text out ns)
       string(APPEND pieces "      R\"reef_embed(${piece})reef_embed\",\n")
       math(EXPR pos "${pos} + 60000")
     endwhile()
+    get_filename_component(file_name ${file} NAME)
     string(APPEND body
-      "// ${file}\n"
+      "// ${file_name}\n"
       "std::string_view ${name}() {\n"
       "  static const std::string whole = join({\n${pieces}  });\n"
       "  return whole;\n"

@@ -90,7 +90,8 @@ endif()
 add_executable(reef_html_tests e2e/html_viewer_test.cpp)
 target_link_libraries(reef_html_tests PRIVATE reef_runtime reef_test_support PkgConfig::STB)
 target_compile_definitions(reef_html_tests PRIVATE REEF_VIEWER_HTML="${REEF_VIEWER_HTML}"
-  REEF_VIEWER_GLB="${PROJECT_BINARY_DIR}/e2e/stomphia_coccinea_72.draft.glb" REEF_CHROMIUM="${REEF_CHROMIUM}")
+  REEF_VIEWER_GLB="${PROJECT_BINARY_DIR}/e2e/stomphia_coccinea_72.draft.glb" REEF_CHROMIUM="${REEF_CHROMIUM}"
+  REEF_THREE_DIR="${REEF_THREE_DIR}")
 # One fixture each (a list does not survive gtest_discover_tests): the page's compile
 # requires the .glb's, so both come first.
 set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_REQUIRED e2e_stomphia_coccinea_72_draft)

@@ -108,6 +108,20 @@ TEST(HtmlViewer, TitleIsEscapedAndEveryFieldFilled) {
   EXPECT_NE(three_js_revision(), "unknown");
 }
 
+// The libraries go in byte for byte, in the order they need one another.
+TEST(HtmlViewer, ThreeJsInlinedWhole) {
+  const std::string page = encode_html({}, HtmlOptions{});
+  std::size_t last = 0;
+  for (const char* file : {"three.min.js", "examples/js/loaders/GLTFLoader.js", "examples/js/controls/OrbitControls.js"}) {
+    const std::string js = read_file(fs::path(REEF_THREE_DIR) / file);
+    ASSERT_GT(js.size(), 10000u) << file;
+    const std::size_t at = page.find("<script>\n" + js + "\n</script>");
+    ASSERT_NE(at, std::string::npos) << file << " is not in the page whole";
+    EXPECT_GT(at, last) << file << " comes too early";
+    last = at;
+  }
+}
+
 // reefc writes the page as it writes a .glb: whole or not at all, an earlier page kept.
 TEST(HtmlViewer, ReefcWritesThePageAtomically) {
   const fs::path dir = fs::temp_directory_path() / ("reef_html_cli_" + std::to_string(::getpid()));
