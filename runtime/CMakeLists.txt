@@ -9,7 +9,7 @@ add_library(reef_runtime
   src/attr/colour.cpp src/attr/noise.cpp src/attr/pattern.cpp
   src/eval/evaluate.cpp src/eval/flat_field.cpp
   src/search/surface_search.cpp
-  src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp src/mesh/sizing.cpp src/mesh/heap.cpp
+  src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp src/mesh/parts.cpp src/mesh/sizing.cpp src/mesh/heap.cpp
   src/io/atomic_file.cpp
   src/render/render.cpp
 )

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "reef/attr/colour.hpp"
+#include "reef/attr/material.hpp"
 #include "reef/attr/pattern.hpp"
 #include "reef/field/circle.hpp"
 #include "reef/field/cone.hpp"
@@ -72,6 +73,7 @@ struct Node {
   std::vector<NodeId> children;
   std::optional<Colour> colour;    // set on a subtree root, it colours the whole subtree
   std::optional<Pattern> pattern;  // procedural colour, on primitives
+  std::optional<Material> material;  // set on a subtree root, the whole subtree's material (a part)
   std::string name;                // the user's name, or empty
   std::string origin;              // where the node came from (a spec pointer), for tracing
   Box bounds;                      // world-space support: outside it F = 0 exactly

@@ -85,6 +85,31 @@ double axis_parameter(const NodeData& data, vec3 p) {
   return 0.0;
 }
 
+// The point in a warp's child that p comes from. Where a bend folds a part onto another,
+// the preimage with the largest field: the part that holds p.
+vec3 unwarped(const Tree& tree, const Node& node, vec3 p) {
+  vec3 q = p;
+  std::visit([&](const auto& w) {
+    using W = std::decay_t<decltype(w)>;
+    if constexpr (std::is_same_v<W, Affine> || std::is_same_v<W, Bend> || std::is_same_v<W, Twist> ||
+                  std::is_same_v<W, Taper>)
+      q = warp(w, p).point;
+  }, node.data);
+  if (const auto* b = std::get_if<Bend>(&node.data)) {
+    std::array<vec3, 4> rest;
+    const int count = bend_preimages(*b, p, rest);
+    double best = -1.0;
+    for (int i = 0; i < count; ++i) {
+      const double v = evaluate(tree, node.children[0], rest[i]).value;
+      if (v > best) {
+        best = v;
+        q = rest[i];
+      }
+    }
+  }
+  return q;
+}
+
 Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   const NodeKind kind = kind_of(node.data);
@@ -94,29 +119,7 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   }
   if (node.colour) return *node.colour;
   if (node.children.empty()) return kDefaultColour;
-  if (is_warp(kind)) {
-    vec3 q = p;
-    std::visit([&](const auto& w) {
-      using W = std::decay_t<decltype(w)>;
-      if constexpr (std::is_same_v<W, Affine> || std::is_same_v<W, Bend> || std::is_same_v<W, Twist> ||
-                    std::is_same_v<W, Taper>)
-        q = warp(w, p).point;
-    }, node.data);
-    if (const auto* b = std::get_if<Bend>(&node.data)) {
-      // Where the bend folds a part onto another, colour from the one that holds p.
-      std::array<vec3, 4> rest;
-      const int count = bend_preimages(*b, p, rest);
-      double best = -1.0;
-      for (int i = 0; i < count; ++i) {
-        const double v = evaluate(tree, node.children[0], rest[i]).value;
-        if (v > best) {
-          best = v;
-          q = rest[i];
-        }
-      }
-    }
-    return colour_of(tree, node.children[0], q);
-  }
+  if (is_warp(kind)) return colour_of(tree, node.children[0], unwarped(tree, node, p));
   std::vector<FieldSample> samples(node.children.size());
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
   auto pick = [&](std::size_t i) { return colour_of(tree, node.children[i], p); };
@@ -160,6 +163,41 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   return {acc.r / total, acc.g / total, acc.b / total};
 }
 
+
+// The material tag that holds at p: the first tagged node on the way down, through the
+// child that colours p (for blends, the one with the largest field). Null: untagged.
+const Material* material_of(const Tree& tree, NodeId id, vec3 p) {
+  const Node& node = tree.node(id);
+  if (node.material) return &*node.material;
+  const NodeKind kind = kind_of(node.data);
+  if (is_primitive(kind) || node.children.empty()) return nullptr;
+  if (is_warp(kind)) return material_of(tree, node.children[0], unwarped(tree, node, p));
+  std::vector<FieldSample> samples(node.children.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
+  auto pick = [&](std::size_t i) { return material_of(tree, node.children[i], p); };
+  switch (kind) {
+    case NodeKind::k_union: return pick(combine(Union{}, samples).child);
+    case NodeKind::k_intersection: return pick(combine(Intersection{}, samples).child);
+    case NodeKind::k_difference: return pick(combine(Difference{}, samples).child);
+    case NodeKind::k_precise_contact: return pick(combine(std::get<PreciseContact>(node.data), samples).child);
+    default: break;
+  }
+  // Blends: the strongest child (of the winning group, for controlled blending).
+  std::size_t strongest = 0;
+  if (kind == NodeKind::k_controlled_blend) {
+    const auto& op = std::get<ControlledBlend>(node.data);
+    if (op.groups.empty()) return nullptr;
+    const auto& members = op.groups[combine(op, samples).group];
+    strongest = members.front();
+    for (std::size_t i : members)
+      if (samples[i].value > samples[strongest].value) strongest = i;
+    return pick(strongest);
+  }
+  for (std::size_t i = 1; i < samples.size(); ++i)
+    if (samples[i].value > samples[strongest].value) strongest = i;
+  return pick(strongest);
+}
+
 }  // namespace
 
 FieldSample evaluate(const Tree& tree, NodeId id, vec3 p) {
@@ -172,5 +210,15 @@ FieldSample evaluate(const Tree& tree, vec3 p) { return evaluate(tree, tree.root
 
 Colour colour_at(const Tree& tree, vec3 p) { return colour_of(tree, tree.root(), p); }
 Colour colour_at(const Tree& tree, NodeId id, vec3 p) { return colour_of(tree, id, p); }
+
+const Material* material_at(const Tree& tree, NodeId id, vec3 p) { return material_of(tree, id, p); }
+
+bool has_materials(const Tree& tree, NodeId id) {
+  const Node& node = tree.node(id);
+  if (node.material) return true;
+  for (NodeId c : node.children)
+    if (has_materials(tree, c)) return true;
+  return false;
+}
 
 }  // namespace reef

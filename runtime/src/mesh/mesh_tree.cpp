@@ -13,6 +13,7 @@
 
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
+#include "reef/mesh/parts.hpp"
 #include "reef/mesh/sizing.hpp"
 #include "reef/mesh/value_cache.hpp"
 
@@ -379,6 +380,8 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     return fail(StatusCode::triangle_budget, "the mesh has " + std::to_string(result.mesh.triangles.size()) +
                                                  " triangles, over the budget of " + std::to_string(options.max_triangles));
   shade(tree, node, field, result.mesh);
+  // Labels only: the parts share the checked mesh's vertices and triangles.
+  assign_parts(tree, node, result.mesh);
   result.report.fidelity = measure_fidelity(
       result.mesh, fin, [&field](vec3 p) { return field.sample(p); }, [&field](vec3 p) { return field.value(p); },
       options.concurrent_checks);
