@@ -2,6 +2,7 @@
 
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -48,11 +49,44 @@ Camera camera_for(View v) {
 }
 
 // Floats are plenty for a preview and halve the memory a 2x supersampled frame touches.
+// Translucent parts draw into a layer of their own (the nearest translucent surface, its
+// colour and its opacity), laid over the opaque one where it is in front; the layer is
+// only allocated when a mesh has a translucent part.
 struct Target {
   int w, h;
   std::vector<float> depth;
   std::vector<glm::vec3> colour;
+  std::vector<float> glass_depth;
+  std::vector<glm::vec4> glass;  // rgb, opacity
 };
+
+// How much light each vertex lets through: the mean over the triangles around it, so that
+// a translucent part fades into an opaque one over a ring of triangles instead of along
+// their jagged edges. Empty when the mesh has no translucent part.
+std::vector<double> vertex_transmission(const Mesh& m) {
+  bool any = false;
+  for (const auto& part : m.parts) any = any || (part && part->translucent());
+  if (!any || m.triangle_parts.size() != m.triangles.size()) return {};
+  std::vector<double> sum(m.positions.size(), 0.0);
+  std::vector<int> count(m.positions.size(), 0);
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+    const auto& part = m.parts[m.triangle_parts[i]];
+    const double t = part && part->translucent() ? std::clamp(part->transmission, 0.0, 1.0) : 0.0;
+    for (std::uint32_t v : m.triangles[i]) {
+      sum[v] += t;
+      ++count[v];
+    }
+  }
+  for (std::size_t v = 0; v < sum.size(); ++v) sum[v] = count[v] ? sum[v] / count[v] : 0.0;
+  return sum;
+}
+
+bool has_translucent_parts(std::span<const Mesh> meshes) {
+  for (const Mesh& m : meshes)
+    for (const auto& part : m.parts)
+      if (part && part->translucent()) return true;
+  return false;
+}
 
 void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, int w, int h) {
   const Camera cam = camera_for(view);
@@ -82,6 +116,19 @@ void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, in
       const double light = 0.22 + 0.18 * sky + 0.62 * key + 0.18 * fill;
       return vec3(c.r, c.g, c.b) * light;
     };
+    // A translucent surface: lit like the rest but paler, lighter still towards its rim
+    // (Fresnel), and opaque there; face on it lets most of what lies behind show through.
+    const std::vector<double> transmission = t.glass.empty() ? std::vector<double>{} : vertex_transmission(m);
+    auto shade_glass = [&](std::uint32_t v) {
+      vec3 n = v < m.normals.size() ? m.normals[v] : vec3(0, 1, 0);
+      if (glm::dot(n, cam.forward) > 0) n = -n;
+      const double facing = std::clamp(-glm::dot(n, cam.forward), 0.0, 1.0);
+      const double rim = std::pow(1.0 - facing, 2.0);
+      const double k = transmission[v];
+      const vec3 lit = glm::mix(shade(v), vec3(1.0), 0.1 * k) + vec3(0.3 * k * rim);
+      const double opacity = 1.0 - k * 0.8 * (1.0 - rim);
+      return glm::dvec4(lit, opacity);
+    };
     for (const auto& tri : m.triangles) {
       const vec3 a = screen[tri[0]], b = screen[tri[1]], c = screen[tri[2]];
       const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -91,31 +138,73 @@ void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, in
       const int miny = std::max(y0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
       const int maxy = std::min(y0 + h - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
       if (minx > maxx || miny > maxy) continue;
+      // Calls put(index, z, w0, w1, w2) for each covered pixel in front of `depth`.
+      const auto raster = [&](std::vector<float>& depth, auto&& put) {
+        for (int y = miny; y <= maxy; ++y)
+          for (int x = minx; x <= maxx; ++x) {
+            const double px = x + 0.5, py = y + 0.5;
+            const double w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area;
+            const double w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area;
+            const double w2 = 1.0 - w0 - w1;
+            if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+            const auto z = static_cast<float>(w0 * a.z + w1 * b.z + w2 * c.z);
+            const std::size_t idx = std::size_t(y) * std::size_t(t.w) + std::size_t(x);
+            if (z >= depth[idx]) continue;
+            depth[idx] = z;
+            put(idx, w0, w1, w2);
+          }
+      };
+      if (!transmission.empty() &&
+          (transmission[tri[0]] > 0 || transmission[tri[1]] > 0 || transmission[tri[2]] > 0)) {
+        const glm::dvec4 ga = shade_glass(tri[0]), gb = shade_glass(tri[1]), gc = shade_glass(tri[2]);
+        raster(t.glass_depth, [&](std::size_t idx, double w0, double w1, double w2) {
+          t.glass[idx] = glm::vec4(w0 * ga + w1 * gb + w2 * gc);
+        });
+        continue;
+      }
       const vec3 ca = shade(tri[0]), cb = shade(tri[1]), cc = shade(tri[2]);
-      for (int y = miny; y <= maxy; ++y)
-        for (int x = minx; x <= maxx; ++x) {
-          const double px = x + 0.5, py = y + 0.5;
-          const double w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area;
-          const double w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area;
-          const double w2 = 1.0 - w0 - w1;
-          if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-          const auto z = static_cast<float>(w0 * a.z + w1 * b.z + w2 * c.z);
-          const std::size_t idx = std::size_t(y) * std::size_t(t.w) + std::size_t(x);
-          if (z >= t.depth[idx]) continue;
-          t.depth[idx] = z;
-          t.colour[idx] = glm::vec3(w0 * ca + w1 * cb + w2 * cc);
-        }
+      raster(t.depth, [&](std::size_t idx, double w0, double w1, double w2) {
+        t.colour[idx] = glm::vec3(w0 * ca + w1 * cb + w2 * cc);
+      });
     }
   }
+}
+
+// A pixel that a translucent surface covers in front of what else is there: each sample
+// is what lies behind (the opaque surface, or the background) seen through the glass.
+// False, and nothing written, when no sample of the pixel has glass in front.
+bool glass_pixel(const Target& t, int ss, int x, int y, const std::array<std::uint8_t, 3>& bg, std::uint8_t* out) {
+  bool any = false;
+  glm::vec3 sum(0.0f);
+  for (int sy = 0; sy < ss; ++sy)
+    for (int sx = 0; sx < ss; ++sx) {
+      const std::size_t idx = std::size_t(y * ss + sy) * std::size_t(t.w) + std::size_t(x * ss + sx);
+      const glm::vec3 c = t.colour[idx];
+      glm::vec3 behind = c.x < 0 ? glm::vec3(bg[0], bg[1], bg[2]) : glm::clamp(c, 0.0f, 1.0f) * 255.0f;
+      if (t.glass_depth[idx] < t.depth[idx]) {
+        const glm::vec4 g = t.glass[idx];
+        const float opacity = std::clamp(g.a, 0.0f, 1.0f);
+        behind = behind * (1.0f - opacity) + glm::clamp(glm::vec3(g), 0.0f, 1.0f) * 255.0f * opacity;
+        any = true;
+      }
+      sum += behind;
+    }
+  if (!any) return false;
+  for (int k = 0; k < 3; ++k) out[k] = static_cast<std::uint8_t>(std::lround(sum[k] / float(ss * ss)));
+  return true;
 }
 
 }  // namespace
 
 Image render(std::span<const Mesh> meshes, const RenderSettings& s) {
   const int ss = std::max(1, s.supersample);
-  Target t{s.width * ss, s.height * ss, {}, {}};
+  Target t{s.width * ss, s.height * ss, {}, {}, {}, {}};
   t.depth.assign(std::size_t(t.w) * std::size_t(t.h), std::numeric_limits<float>::infinity());
   t.colour.assign(t.depth.size(), glm::vec3(-1.0f));
+  if (has_translucent_parts(meshes)) {
+    t.glass_depth.assign(t.depth.size(), std::numeric_limits<float>::infinity());
+    t.glass.assign(t.depth.size(), glm::vec4(0.0f));
+  }
   if (s.sheet) {
     const int hw = t.w / 2, hh = t.h / 2;
     draw(t, meshes, View::front, 0, 0, hw, hh);
@@ -129,6 +218,8 @@ Image render(std::span<const Mesh> meshes, const RenderSettings& s) {
   for (int y = 0; y < s.height; ++y) {
     const auto bg = background_at(y, s.height);
     for (int x = 0; x < s.width; ++x) {
+      const std::size_t i = 3 * (std::size_t(y) * std::size_t(s.width) + std::size_t(x));
+      if (!t.glass.empty() && glass_pixel(t, ss, x, y, bg, &img.rgb[i])) continue;
       glm::vec3 sum(0.0f);
       int covered = 0;
       for (int sy = 0; sy < ss; ++sy)
@@ -139,7 +230,6 @@ Image render(std::span<const Mesh> meshes, const RenderSettings& s) {
           ++covered;
         }
       const double cover = double(covered) / (ss * ss);
-      const std::size_t i = 3 * (std::size_t(y) * std::size_t(s.width) + std::size_t(x));
       for (int k = 0; k < 3; ++k) {
         const double model = covered ? double(sum[k]) / covered : 0.0;
         img.rgb[i + k] = static_cast<std::uint8_t>(std::lround(cover * model + (1 - cover) * bg[k]));
