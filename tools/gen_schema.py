@@ -33,6 +33,7 @@ def common(kind, desc):
         ("name", O([("type", "string"), ("minLength", 1), ("maxLength", 64), ("pattern", "^[A-Za-z_][A-Za-z0-9_.-]*$"), ("description", "Name of the node: the glTF node name for a scene item, and how the tree dump refers to it.")])),
         ("transform", O([("$ref", "#/definitions/transform"), ("description", "Moves the node: scale, then rotate, then translate.")])),
         ("colour", colour("Colour of the whole subtree, as #rrggbb sRGB.")),
+        ("material", O([("$ref", "#/definitions/material"), ("description", "Material of the whole subtree, a part of its own in the glTF (a primitive with this material); untagged parts take the wet skin.")])),
     ])
 
 def node(kind, desc, props, required):
@@ -51,6 +52,18 @@ defs["transform"] = O([("type", "object"), ("additionalProperties", False), ("de
     ("translate", vec3("Translation.", [0, 0, 0])),
     ("rotate", vec3("Rotation in degrees about x, then y, then z.", [0, 0, 0])),
     ("scale", O([("oneOf", [O([("type", "number"), ("exclusiveMinimum", 0), ("maximum", 1000)]), O([("type", "array"), ("items", O([("type", "number"), ("exclusiveMinimum", 0), ("maximum", 1000)])), ("minItems", 3), ("maxItems", 3)])]), ("description", "Uniform scale factor or per-axis [sx, sy, sz], each above 0 (a mirror would turn the surface inside out)."), ("default", 1)])),
+]))])
+
+defs["material"] = O([("type", "object"), ("additionalProperties", False), ("required", ["name"]),
+    ("description", "A part's surface material. Each triangle takes the material of the part that dominates the field at its centre; the parts together stay one closed surface. Translucency is written with KHR_materials_transmission, KHR_materials_volume and KHR_materials_ior, which viewers without them ignore (they draw the base colour, opaque)."),
+    ("properties", O([
+    ("name", O([("type", "string"), ("minLength", 1), ("maxLength", 64), ("pattern", "^[A-Za-z_][A-Za-z0-9_.-]*$"), ("description", "Name of the glTF material.")])),
+    ("transmission", num("Fraction of light that passes through the surface: 0 opaque, 1 clear as glass (KHR_materials_transmission).", 0, minimum=0, maximum=1)),
+    ("thickness", num("Thickness of the part's volume, in the spec's units (KHR_materials_volume): about a tentacle's diameter; 0 a thin wall.", 0, minimum=0, maximum=1000)),
+    ("ior", num("Index of refraction (KHR_materials_ior); soft tissue is about 1.37.", 1.5, minimum=1, maximum=3)),
+    ("roughness", num("PBR roughness of the part; unset: the output's roughness.", minimum=0, maximum=1)),
+    ("attenuation_colour", colour("The colour white light turns to after attenuation_distance inside the volume.")),
+    ("attenuation_distance", num("Distance inside the volume, in the spec's units, after which light has the attenuation colour; unset: no attenuation.", exmin=0, maximum=1000000)),
 ]))])
 
 prims = O()

@@ -29,6 +29,14 @@ json pattern_json(const Pattern& p) {
           {"outline_width", m.outline_width}, {"seed", m.seed}};
 }
 
+json material_json(const Material& m) {
+  json j = {{"name", m.name}, {"transmission", m.transmission}, {"thickness", m.thickness}, {"ior", m.ior}};
+  if (m.roughness) j["roughness"] = *m.roughness;
+  if (m.attenuation_colour) j["attenuation_colour"] = colour_json(*m.attenuation_colour);
+  if (m.attenuation_distance) j["attenuation_distance"] = *m.attenuation_distance;
+  return j;
+}
+
 json matrix(const mat4& m) {
   json rows = json::array();
   for (int r = 0; r < 3; ++r) rows.push_back(json::array({m[0][r], m[1][r], m[2][r], m[3][r]}));
@@ -99,6 +107,7 @@ json node_json(const Tree& tree, NodeId id, const IdScheme& ids) {
   if (!n.name.empty()) j["name"] = n.name;
   if (n.colour) j["colour"] = colour_json(*n.colour);
   if (n.pattern) j["pattern"] = pattern_json(*n.pattern);
+  if (n.material) j["material"] = material_json(*n.material);
   if (!n.bounds.empty()) j["bounds"] = {{"min", vec(n.bounds.lo)}, {"max", vec(n.bounds.hi)}};
   if (!n.children.empty()) {
     json children = json::array();

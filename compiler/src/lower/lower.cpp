@@ -147,6 +147,18 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
   return id;
 }
 
+Material material_of(const Value& m) {
+  Material out;
+  out.name = text(m, "name");
+  out.transmission = number(m, "transmission", 0.0);
+  out.thickness = number(m, "thickness", 0.0);
+  out.ior = number(m, "ior", 1.5);
+  if (has(m, "roughness")) out.roughness = number(m, "roughness");
+  if (has(m, "attenuation_colour")) out.attenuation_colour = colour_from_hex(text(m, "attenuation_colour"));
+  if (has(m, "attenuation_distance")) out.attenuation_distance = number(m, "attenuation_distance");
+  return out;
+}
+
 Affine transform_of(const Value& t) {
   const Value& scale = member(t, "scale");
   vec3 s(1.0);
@@ -167,6 +179,7 @@ NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
   if (const Value* colour = v.find("colour")) {
     if (const auto c = colour_from_hex(colour->text)) cx.tree.node(id).colour = *c;
   }
+  if (const Value* material = v.find("material")) cx.tree.node(id).material = material_of(*material);
   if (const Value* t = v.find("transform")) {
     Node wrap;
     const Affine affine = transform_of(*t);
