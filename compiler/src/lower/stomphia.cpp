@@ -29,6 +29,12 @@ Palette palette_of(const Value& c) {
           colour_or(c, "spot", {1, 1, 1}),              colour_or(c, "mouth", {0.72, 0.28, 0.16})};
 }
 
+// The translucent parts (paper, section 3.1: tentacles "white or transparent", the disk
+// "circular and transparent"); the column and base stay opaque, untagged.
+Material translucent(const std::string& name, double transmission, double thickness, Colour tint) {
+  return {name, transmission, thickness, 1.37, 0.3, tint, 4.0 * thickness};
+}
+
 }  // namespace
 
 NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& ptr) {
@@ -94,6 +100,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   disk.data = Circle{{0, height - disk_tube, 0}, {0, 1, 0}, disk_r - disk_tube, {Kernel::wyvill, disk_tube}};
   disk.pattern = mottle(pal.disk, pal.disk_patch, 1.6, 0.3, mix_seed(seed, 3));
   disk.origin = pointer_append(op, "disk");
+  disk.material = translucent("oral_disk", 0.4, 2 * disk_tube, pal.disk);
   parts.push_back(tree.add(std::move(disk)));
   for (NodeId id : parts) tree.finalise(id);
   cx.primitives += parts.size() + 1;
@@ -229,6 +236,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     t = add_node(tree, bend, {t}, tptr + "/bend");
     const Affine place = Affine::from_matrix(frame_matrix(origin, x_axis, n, bend_dir));
     t = add_node(tree, place, {t}, tptr + "/place");
+    tree.node(t).material = translucent("tentacle", 0.7, 2 * r_base, pal.tentacle);
     layer.push_back(t);
     cx.features.push_back({cx.item_name, "tentacle_base", pl.cycle, hit->point, n, r0, length});
     const vec3 tip_local = deform(bend, vec3{0, total_len, 0});
