@@ -26,6 +26,7 @@ reef_test(reef_golden_tests e2e/golden_test.cpp)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
+reef_test(reef_material_tests e2e/material_test.cpp)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
 
@@ -72,6 +73,11 @@ add_test(NAME e2e.validator.gltf_text COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT
 set_tests_properties(e2e.manifold.gltf_text e2e.validator.gltf_text PROPERTIES FIXTURES_REQUIRED e2e_gltf_text)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/text_form)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
+
+# The anemone's per-part materials (translucent tentacles and disk) through the Khronos validator.
+add_test(NAME materials.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
+  $<TARGET_FILE:reef_material_tests> --gtest_filter=AnemoneMaterials.KhronosValidatorIsClean)
+set_tests_properties(materials.validator PROPERTIES TIMEOUT 600)
 
 # The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
 # example and reject every invalid spec that expected.json marks "schema": true.
