@@ -138,7 +138,7 @@ void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, in
       const int miny = std::max(y0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
       const int maxy = std::min(y0 + h - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
       if (minx > maxx || miny > maxy) continue;
-      // Calls put(index, z, w0, w1, w2) for each covered pixel in front of `depth`.
+      // Calls put(index, w0, w1, w2) for each covered pixel nearer than `depth` holds, and keeps its depth.
       const auto raster = [&](std::vector<float>& depth, auto&& put) {
         for (int y = miny; y <= maxy; ++y)
           for (int x = minx; x <= maxx; ++x) {
