@@ -37,6 +37,7 @@ add_dependencies(reef_hooks_tests reefc)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp e2e/contact_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
+reef_test(reef_material_tests e2e/material_test.cpp)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
 reef_test(reef_population_tests e2e/population_test.cpp)
@@ -117,6 +118,10 @@ target_compile_definitions(reef_html_tests PRIVATE REEF_VIEWER_HTML="${REEF_VIEW
 # requires the .glb's, so both come first.
 set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_REQUIRED e2e_stomphia_coccinea_72_draft)
 gtest_discover_tests(reef_html_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED e2e_viewer)
+# The anemone's per-part materials (translucent tentacles and disk) through the Khronos validator.
+add_test(NAME materials.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
+  $<TARGET_FILE:reef_material_tests> --gtest_filter=AnemoneMaterials.KhronosValidatorIsClean)
+set_tests_properties(materials.validator PROPERTIES TIMEOUT 600)
 
 # The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
 # example and reject every invalid spec that expected.json marks "schema": true.

@@ -29,6 +29,12 @@ Palette palette_of(const Value& c) {
           colour_or(c, "spot", {1, 1, 1}),              colour_or(c, "mouth", {0.72, 0.28, 0.16})};
 }
 
+// The translucent parts (paper, section 3.1: tentacles "white or transparent", the disk
+// "circular and transparent"); the column and base stay opaque, untagged.
+Material translucent(const std::string& name, double transmission, double thickness, Colour tint) {
+  return {name, transmission, thickness, 1.37, 0.3, tint, 4.0 * thickness};
+}
+
 }  // namespace
 
 NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& ptr) {
@@ -99,6 +105,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   disk.data = Circle{{0, height - disk_tube, 0}, {0, 1, 0}, disk_r - disk_tube, {Kernel::wyvill, disk_tube}};
   disk.pattern = mottle(pal.disk, pal.disk_patch, 1.6, 0.3, mix_seed(seed, 3));
   disk.origin = pointer_append(op, "disk");
+  disk.material = translucent("oral_disk", 0.4, 2 * disk_tube, pal.disk);
   parts.push_back(tree.add(std::move(disk)));
   for (NodeId id : parts) tree.finalise(id);
   cx.primitives += parts.size() + 1;
@@ -428,6 +435,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     NodeId id = add_node(tree, Union{}, {main_id, tip_id}, tptr);
     id = add_node(tree, t.bend, {id}, tptr + "/bend");
     id = add_node(tree, t.place, {id}, tptr + "/place");
+    tree.node(id).material = translucent("tentacle", 0.7, 2 * t.r0, pal.tentacle);
     crown.push_back(id);
     Feature base{cx.item_name, "tentacle_base", t.pl.cycle, t.point, t.normal, t.r0, t.length};
     base.angle_degrees = t.bend.angle() / deg;
