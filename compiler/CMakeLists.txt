@@ -10,6 +10,7 @@ add_library(reef_compiler
   src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp src/lower/dermasterias.cpp
   src/dump/tree_dump.cpp src/dump/reference.cpp
   src/compile.cpp
+  src/timeline/timeline.cpp src/timeline/frames.cpp src/timeline/cli.cpp
 )
 target_include_directories(reef_compiler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -11,17 +11,19 @@ add_library(reef_runtime
   src/search/surface_search.cpp
   src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp src/mesh/sizing.cpp src/mesh/heap.cpp
   src/io/atomic_file.cpp
-  src/render/render.cpp
+  src/render/render.cpp src/render/gif.cpp
+  src/export/gltf_anim.cpp
 )
 target_include_directories(reef_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # The object libraries' objects are inside reef_runtime itself: they and reef_flags are
 # build-only. Installed, reef_runtime links what they link (CGAL's GMP and MPFR, tinygltf),
 # link-only, so no CGAL header or flag reaches a consumer.
+find_package(GIF REQUIRED)
 target_link_libraries(reef_runtime PUBLIC glm::glm
-  PRIVATE $<BUILD_INTERFACE:reef_flags> PkgConfig::STB TBB::tbb $<BUILD_INTERFACE:reef_cgal> $<BUILD_INTERFACE:reef_gltf>
+  PRIVATE $<BUILD_INTERFACE:reef_flags> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:GIF::GIF> PkgConfig::STB TBB::tbb $<BUILD_INTERFACE:reef_cgal> $<BUILD_INTERFACE:reef_gltf>
   INTERFACE $<INSTALL_INTERFACE:$<LINK_ONLY:CGAL::CGAL>> $<INSTALL_INTERFACE:$<LINK_ONLY:TinyGLTF::TinyGLTF>>
-            $<INSTALL_INTERFACE:$<LINK_ONLY:TBB::tbb>> $<INSTALL_INTERFACE:$<LINK_ONLY:TBB::tbbmalloc>>)
+            $<INSTALL_INTERFACE:$<LINK_ONLY:TBB::tbb>> $<INSTALL_INTERFACE:$<LINK_ONLY:gif>> $<INSTALL_INTERFACE:$<LINK_ONLY:TBB::tbbmalloc>>)
 
 # CGAL lives in this one translation unit (about two minutes and 3 GB to compile). TBB is
 # for Mesh_3's parallel mode, which only the unreproducible option turns on.

@@ -26,6 +26,7 @@ reef_test(reef_golden_tests e2e/golden_test.cpp)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
+reef_test(reef_timeline_tests e2e/timeline_test.cpp)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
 
@@ -50,7 +51,13 @@ find_program(NODE_EXECUTABLE node REQUIRED)
 file(GLOB REEF_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.yaml ${PROJECT_SOURCE_DIR}/examples/*.json)
 foreach(spec ${REEF_EXAMPLES})
   get_filename_component(name ${spec} NAME_WE)
-  foreach(quality draft preview final)
+  # A timeline meshes every distinct frame: draft and preview keep CI fast.
+  file(STRINGS ${spec} timeline_line REGEX "^timeline:")
+  set(qualities draft preview final)
+  if(timeline_line)
+    set(qualities draft preview)
+  endif()
+  foreach(quality ${qualities})
     set(glb ${PROJECT_BINARY_DIR}/e2e/${name}.${quality}.glb)
     add_test(NAME e2e.compile.${name}.${quality}
       COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${spec} -o ${glb} --quiet --quality ${quality})
@@ -75,6 +82,8 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 
 # The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
 # example and reject every invalid spec that expected.json marks "schema": true.
+add_test(NAME e2e.timeline.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
+  $<TARGET_FILE:reef_timeline_tests> --gtest_filter=Timeline.EveryFrame*)
 add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_compiler_tests> --gtest_filter=AjvAgreement.*)
 

@@ -225,6 +225,27 @@ schema = O([
             ("roughness", num("PBR roughness of the wet skin.", 0.45, minimum=0, maximum=1)),
         ]))),
         ("scene", O([("type", "array"), ("minItems", 1), ("maxItems", 64), ("items", O([("$ref", "#/definitions/node")])), ("description", "The scene items; each is meshed on its own into one glTF node.")])),
+        ("timeline", O([("type", "object"), ("additionalProperties", False), ("required", ["phases"]),
+            ("description", "An animation: named phases one after another, and tracks of keyframes that drive numeric spec parameters. Each frame is the spec with its keyed values applied, meshed like any spec; the glTF plays the frames as a flipbook, one animation per phase and one for the whole."),
+            ("properties", O([
+                ("name", O([("type", "string"), ("minLength", 1), ("maxLength", 64), ("pattern", "^[A-Za-z_][A-Za-z0-9_.-]*$"), ("default", "whole"), ("description", "Name of the glTF animation that plays every phase.")])),
+                ("fps", num("Frames per second: a frame is meshed at every 1/fps seconds, from 0 to the end.", 4, exmin=0, maximum=60)),
+                ("phases", O([("type", "array"), ("minItems", 1), ("maxItems", 64), ("description", "The phases in order; each is one glTF animation named after it."),
+                    ("items", O([("type", "object"), ("additionalProperties", False), ("required", ["name", "duration"]), ("description", "A named stretch of the timeline."), ("properties", O([
+                        ("name", O([("type", "string"), ("minLength", 1), ("maxLength", 64), ("pattern", "^[A-Za-z_][A-Za-z0-9_.-]*$"), ("description", "Name of the phase and of its glTF animation.")])),
+                        ("duration", num("Length of the phase, seconds: a whole number of frames.", exmin=0, maximum=3600)),
+                    ]))]))])),
+                ("tracks", O([("type", "array"), ("maxItems", 1000), ("default", []), ("description", "Keyframed parameters; at most one track per parameter."),
+                    ("items", O([("type", "object"), ("additionalProperties", False), ("required", ["pointer", "keys"]), ("description", "The keyframes of one numeric parameter."), ("properties", O([
+                        ("pointer", O([("type", "string"), ("pattern", "^(/[^/]*)+$"), ("description", "JSON pointer to the numeric parameter this track drives, e.g. /scene/0/body/height or /scene/1/transform/translate/0. Keyed values must lie in that parameter's range at every frame.")])),
+                        ("interpolation", enum("Between keys: linear, step (hold until the next key) or smooth (ease in and out).", ["linear", "step", "smooth"], "linear")),
+                        ("keys", O([("type", "array"), ("minItems", 1), ("maxItems", 10000), ("description", "Keys in rising time; before the first and after the last the value holds."),
+                            ("items", O([("type", "object"), ("additionalProperties", False), ("required", ["time", "value"]), ("description", "One keyframe."), ("properties", O([
+                                ("time", num("Time of the key from the start of the timeline, seconds.", minimum=0, maximum=3600)),
+                                ("value", num("The parameter's value at that time, in its own units.")),
+                            ]))]))])),
+                    ]))]))])),
+            ]))])),
     ])),
     ("definitions", defs),
 ])

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(cmake make g++ pkg-config ccache
   nlohmann-json3-dev libglm-dev libcgal-dev libtinygltf-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev libgmp-dev libmpfr-dev libboost-dev
-  libstb-dev libcli11-dev)
+  libstb-dev libcli11-dev libgif-dev)
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 

@@ -22,6 +22,14 @@ std::string fnv1a(const std::string& bytes) {
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
+// Every frame of a timeline must lower like any spec.
+void check_timeline(const Value& doc, LoadedSpec& out, Diagnostics& local) {
+  out.timeline = read_timeline(doc, local);
+  if (!out.timeline) return;
+  for (std::size_t f = 0; f < out.timeline->frame_count(); ++f)
+    if (!lower_frame(doc, *out.timeline, out.timeline->frame_time(f), local)) break;
+  out.document = std::make_shared<const Value>(doc);
+}
 }  // namespace
 
 LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits) {
@@ -32,6 +40,7 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   Diagnostics local;
   if (validate_against_schema(*doc, local)) {
     out.spec = lower_spec(*doc, local);
+    if (out.spec && doc->find("timeline")) check_timeline(*doc, out, local);
   }
   local.set_file(name);
   for (const Diagnostic& d : local.list()) out.diagnostics.add(d);

@@ -14,6 +14,7 @@
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/dump/reference.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/compiler/timeline/cli.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/mesh/heap.hpp"
@@ -197,7 +198,12 @@ std::optional<int> compile_meshes(const CompileArgs& a, LoadedSpec& loaded, std:
   return std::nullopt;
 }
 
+TimelineCliArgs timeline_args(const CompileArgs& a) {
+  return {a.spec, a.out, a.quality, a.threads, a.time_limit, a.quiet, a.json};
+}
+
 int cmd_compile(const CompileArgs& a) {
+  if (has_timeline(a.spec)) return timeline_compile(timeline_args(a));  // an animated .glb
   LoadedSpec loaded;
   std::vector<NamedMesh> meshes;
   nlohmann::ordered_json summary;
@@ -244,7 +250,8 @@ bool parse_size(const std::string& s, int& w, int& h) {
   return w >= 16 && h >= 16 && w <= 8192 && h <= 8192;
 }
 
-int cmd_render(const CompileArgs& a, const std::string& from, const std::string& view, const std::string& size, bool sheet) {
+int cmd_render(const CompileArgs& a, const std::string& from, const std::string& view, const std::string& size, bool sheet,
+               const std::string& gif) {
   RenderSettings rs;
   if (!parse_size(size, rs.width, rs.height)) {
     std::cerr << "reefc render: --size must be WxH, each from 16 to 8192, found '" << size << "'\n";
@@ -270,6 +277,7 @@ int cmd_render(const CompileArgs& a, const std::string& from, const std::string&
       std::cerr << "reefc render: give a SPEC or --from FILE.glb\n";
       return kUsage;
     }
+    if (has_timeline(a.spec)) return timeline_render(timeline_args(a), rs, gif);  // a phase sheet and a GIF
     LoadedSpec loaded;
     std::vector<NamedMesh> named;
     nlohmann::ordered_json summary;
@@ -319,6 +327,10 @@ int main(int argc, char** argv) {
   auto* tree = app.add_subcommand("tree", "Print the compiled BlobTree as canonical JSON");
   tree->add_option("spec", tspec, "The spec file")->required();
   tree->add_option("-o,--output", tout, "Write to a file instead of stdout");
+  std::optional<long> tframe;
+  std::optional<double> ttime;
+  tree->add_option("--frame", tframe, "A timeline's frame N, from 0");
+  tree->add_option("--time", ttime, "A timeline's frame at T seconds");
 
   CompileArgs ra;
   std::string from, view = "three_quarter", size = "1024x1024";
@@ -330,6 +342,9 @@ int main(int argc, char** argv) {
   rend->add_option("--view", view, "front, top, side, iso or three_quarter (default)");
   rend->add_option("--size", size, "Image size WxH (default 1024x1024)");
   rend->add_flag("--sheet", sheet, "Four views (front, side, top, iso) in one image");
+  std::string gif;
+  rend->add_option("--gif", gif, "A timeline's animated preview (default: the output with .gif)");
+  rend->add_option("--threads", ra.threads, "Meshes made at once (default: all cores)");
   rend->add_option("--quality", ra.quality, "Mesh preset when compiling a spec");
   rend->add_flag("--unreproducible-parallel-mesh", ra.parallel_mesher,
                  "Mesh on every core with Mesh_3's parallel mode: faster, not reproducible");
@@ -348,8 +363,8 @@ int main(int argc, char** argv) {
   try {
     if (*compile) return cmd_compile(ca);
     if (*validate) return cmd_validate(vfiles, vformat, werror);
-    if (*tree) return cmd_tree(tspec, tout);
-    if (*rend) return cmd_render(ra, from, view, size, sheet);
+    if (*tree) return tframe || ttime ? timeline_tree(tspec, tframe, ttime, tout) : cmd_tree(tspec, tout);
+    if (*rend) return cmd_render(ra, from, view, size, sheet, gif);
     if (*schema) {
       if (markdown) {
         std::cout << schema_reference_markdown();

@@ -124,4 +124,11 @@ std::string dump_tree(const CompiledSpec& spec) {
   return j.dump(1) + "\n";
 }
 
+std::string dump_item(const CompiledSpec& spec, std::size_t i) {
+  const SceneItem& item = spec.items.at(i);
+  return json{{"name", item.name}, {"kind", item.kind}, {"pointer", item.pointer},
+              {"root", node_json(spec.tree, item.root, IdScheme{item.pointer, item.name})}}
+             .dump();
+}
+
 }  // namespace reef::compiler

@@ -54,10 +54,11 @@ struct Target {
   std::vector<glm::vec3> colour;
 };
 
-void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, int w, int h) {
+void draw(Target& t, std::span<const Mesh> meshes, View view, int x0, int y0, int w, int h, const std::optional<Box>& fit) {
   const Camera cam = camera_for(view);
   Box box;
   for (const Mesh& m : meshes) box.expand(m.bounds());
+  if (fit && !box.empty()) box = *fit;
   if (box.empty()) return;
   // Fit the model's bounding sphere, so every view of a model has the same scale.
   const vec3 centre = box.centre();
@@ -118,12 +119,12 @@ Image render(std::span<const Mesh> meshes, const RenderSettings& s) {
   t.colour.assign(t.depth.size(), glm::vec3(-1.0f));
   if (s.sheet) {
     const int hw = t.w / 2, hh = t.h / 2;
-    draw(t, meshes, View::front, 0, 0, hw, hh);
-    draw(t, meshes, View::side, hw, 0, t.w - hw, hh);
-    draw(t, meshes, View::top, 0, hh, hw, t.h - hh);
-    draw(t, meshes, View::iso, hw, hh, t.w - hw, t.h - hh);
+    draw(t, meshes, View::front, 0, 0, hw, hh, s.fit);
+    draw(t, meshes, View::side, hw, 0, t.w - hw, hh, s.fit);
+    draw(t, meshes, View::top, 0, hh, hw, t.h - hh, s.fit);
+    draw(t, meshes, View::iso, hw, hh, t.w - hw, t.h - hh, s.fit);
   } else {
-    draw(t, meshes, s.view, 0, 0, t.w, t.h);
+    draw(t, meshes, s.view, 0, 0, t.w, t.h, s.fit);
   }
   Image img{s.width, s.height, std::vector<std::uint8_t>(std::size_t(s.width) * std::size_t(s.height) * 3)};
   for (int y = 0; y < s.height; ++y) {

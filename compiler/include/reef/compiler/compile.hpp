@@ -1,6 +1,7 @@
 #pragma once
 // The whole path in a few calls: spec file -> checked spec -> tree -> meshes -> glTF.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "reef/compiler/lower/lower.hpp"
 #include "reef/compiler/source/diagnostic.hpp"
 #include "reef/compiler/source/reader.hpp"
+#include "reef/compiler/timeline/timeline.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/mesh/mesh_tree.hpp"
 
@@ -20,6 +22,9 @@ struct LoadedSpec {
   Diagnostics diagnostics;
   std::string hash;                  // FNV-1a of the file's bytes, hex
   bool io_failed = false;            // the file could not be read at all
+  // A spec with a timeline: the checked document (defaults filled), for its frames.
+  std::optional<Timeline> timeline;
+  std::shared_ptr<const Value> document;
 };
 
 // Reads, validates and lowers one spec file.

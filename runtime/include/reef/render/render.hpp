@@ -21,6 +21,7 @@ struct RenderSettings {
   View view = View::three_quarter;
   bool sheet = false;   // four views (front, side, top, iso) in one image
   int supersample = 2;  // samples per pixel along each axis, for smooth edges
+  std::optional<Box> fit;  // frame this box instead of the meshes' own (one framing for a whole animation)
 };
 
 struct Image {

@@ -10,4 +10,7 @@ namespace reef::compiler {
 // leave them alone. Byte-identical for the same spec on every run and platform.
 std::string dump_tree(const CompiledSpec& spec);
 
+// One scene item's subtree in the same canonical form: equal dumps mesh alike.
+std::string dump_item(const CompiledSpec& spec, std::size_t item);
+
 }  // namespace reef::compiler

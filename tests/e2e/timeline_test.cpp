@@ -1,0 +1,191 @@
+// Timelines: frames and phase times as the spec says, keyed values exactly at their key
+// times, rigid items meshed once, identical bytes at 1 and 2 threads, every frame's mesh a
+// closed oriented manifold by the independent check, and the Khronos validator's approval.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/compiler/timeline/frames.hpp"
+#include "reef/export/gltf.hpp"
+#include "support/helpers.hpp"
+
+namespace reef::compiler {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A ball that grows, then holds; a capsule that only moves rigidly; a rock that never moves.
+const char* kSpec = R"(version: 1
+units: cm
+mesh: {quality: draft}
+scene:
+  - kind: point
+    name: ball
+    radius: 1
+  - kind: segment
+    name: mover
+    a: [0, 0, 0]
+    b: [1, 0, 0]
+    radius: 0.5
+    transform: {translate: [3, 0, 0]}
+  - kind: disk
+    name: rock
+    radius: 2
+    thickness: 0.5
+    centre: [0, -2, 0]
+timeline:
+  name: all_of_it
+  fps: 4
+  phases:
+    - {name: grow, duration: 1}
+    - {name: hold, duration: 0.5}
+  tracks:
+    - pointer: /scene/0/radius
+      interpolation: smooth
+      keys: [{time: 0, value: 1}, {time: 0.5, value: 1.25}, {time: 1, value: 1.5}]
+    - pointer: /scene/1/transform/translate/1
+      keys: [{time: 0, value: 0}, {time: 1.5, value: 3}]
+    - pointer: /scene/1/transform/rotate/2
+      interpolation: step
+      keys: [{time: 0, value: 0}, {time: 0.75, value: 90}]
+)";
+
+LoadedSpec load() {
+  LoadedSpec l = load_spec_text(kSpec, "timeline.yaml");
+  EXPECT_TRUE(l.spec) << (l.diagnostics.empty() ? "" : l.diagnostics.list().front().message);
+  EXPECT_TRUE(l.timeline);
+  return l;
+}
+
+std::vector<unsigned char> glb_at(const LoadedSpec& l, unsigned threads, TimelineResult* keep = nullptr) {
+  TimelineOptions o;
+  o.threads = threads;
+  TimelineResult r = mesh_timeline(l, o);
+  EXPECT_TRUE(r.status.ok()) << r.status.message;
+  std::vector<unsigned char> bytes = encode_animated_glb(r.book, gltf_options_for(*l.spec, l.hash, QualityPreset::draft));
+  if (keep) *keep = std::move(r);
+  return bytes;
+}
+
+json glb_json(const std::vector<unsigned char>& glb) {
+  std::uint32_t len = 0;
+  std::memcpy(&len, glb.data() + 12, 4);
+  return json::parse(glb.begin() + 20, glb.begin() + 20 + len);
+}
+
+TEST(Timeline, FramesAndPhaseTimesFollowTheSpec) {
+  const LoadedSpec l = load();
+  ASSERT_TRUE(l.timeline);
+  const Timeline& tl = *l.timeline;
+  EXPECT_EQ(tl.frame_count(), 7u);  // 1.5 s at 4 fps, both ends
+  ASSERT_EQ(tl.phases.size(), 2u);
+  EXPECT_EQ(tl.phases[1].start, 1.0);
+  TimelineResult r;
+  const json j = glb_json(glb_at(l, 2, &r));
+  ASSERT_EQ(j["animations"].size(), 3u);
+  const std::vector<std::string> names{"grow", "hold", "all_of_it"};
+  const std::vector<double> lengths{1.0, 0.5, 1.5};
+  const std::vector<std::size_t> counts{5, 3, 7};
+  for (std::size_t a = 0; a < 3; ++a) {
+    const json& anim = j["animations"][a];
+    EXPECT_EQ(anim["name"], names[a]);
+    const json& input = j["accessors"][anim["samplers"][0]["input"].get<int>()];
+    EXPECT_EQ(input["count"].get<std::size_t>(), counts[a]);
+    EXPECT_DOUBLE_EQ(input["min"][0].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(input["max"][0].get<double>(), lengths[a]);
+    bool step_scale = false, rigid = false;
+    for (const json& c : anim["channels"]) {
+      const json& s = anim["samplers"][c["sampler"].get<int>()];
+      if (c["target"]["path"] == "scale") step_scale = step_scale || s["interpolation"] == "STEP";
+      if (c["target"]["path"] == "translation" || c["target"]["path"] == "rotation") rigid = true;
+    }
+    EXPECT_TRUE(step_scale);
+    EXPECT_TRUE(rigid);
+  }
+}
+
+TEST(Timeline, KeyedValueLandsExactlyAtItsKeyTime) {
+  const LoadedSpec l = load();
+  const Track& radius = l.timeline->tracks[0];
+  EXPECT_EQ(radius.at(0.5), 1.25);
+  EXPECT_EQ(radius.at(1.0), 1.5);
+  EXPECT_EQ(radius.at(1.5), 1.5);  // held after the last key
+  EXPECT_GT(radius.at(0.25), 1.0);
+  EXPECT_LT(radius.at(0.25), 1.25);
+  EXPECT_EQ(l.timeline->tracks[2].at(0.7), 0.0);  // step: held until the next key
+  EXPECT_EQ(l.timeline->tracks[2].at(0.75), 90.0);
+  // The frame at the key's time lowers with exactly that value.
+  Diagnostics d;
+  const std::string dump = dump_frame(l, 0.5, d);
+  ASSERT_FALSE(dump.empty());
+  const json j = json::parse(dump);
+  EXPECT_EQ(j["items"][0]["root"]["params"]["shape"]["radius"].get<double>(), 1.25);
+}
+
+TEST(Timeline, RigidAndStaticItemsAreMeshedOnceAndReused) {
+  const LoadedSpec l = load();
+  TimelineResult r;
+  glb_at(l, 2, &r);
+  ASSERT_EQ(r.book.items.size(), 3u);
+  EXPECT_EQ(r.book.items[0].meshes.size(), 5u);  // grows over frames 0-4, then holds (reused)
+  EXPECT_EQ(r.book.items[1].meshes.size(), 1u);  // rigid: meshed once, moved by its node
+  EXPECT_EQ(r.book.items[1].translation.size(), 7u);
+  EXPECT_EQ(r.book.items[2].meshes.size(), 1u);  // static
+  EXPECT_EQ(r.meshed, 7u);
+  EXPECT_EQ(r.item_frames, 21u);
+  EXPECT_NEAR(r.reused_share(), 14.0 / 21.0, 1e-12);
+  // The rigid item's node moves as the keys say: at 0.5 s lifted by 1 and not yet turned;
+  // at the end lifted by 3 and turned by 90 degrees about z (about the spec's origin).
+  EXPECT_NEAR(r.book.items[1].translation[2].y, 1.0, 1e-9);
+  EXPECT_NEAR(r.book.items[1].translation[2].x, 0.0, 1e-9);
+  const vec3 moved = frame_meshes(r.book, 6)[1].bounds().centre();
+  EXPECT_NEAR(moved.x, 3.0, 0.05);  // the capsule, x from 0 to 1 in its own space, now at x = 3, y from 3 to 4
+  EXPECT_NEAR(moved.y, 3.5, 0.05);
+}
+
+TEST(Timeline, SameBytesAtOneAndTwoThreads) {
+  const LoadedSpec l = load();
+  EXPECT_EQ(glb_at(l, 1), glb_at(l, 2));
+}
+
+TEST(Timeline, EveryFrameIsAClosedManifoldAndTheValidatorAgrees) {
+  const LoadedSpec l = load();
+  const fs::path out = fs::path(test::binary_dir()) / "e2e" / "timeline_test.glb";
+  fs::create_directories(out.parent_path());
+  {
+    const std::vector<unsigned char> bytes = glb_at(l, 2);
+    std::ofstream f(out, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  }
+  std::vector<NamedMesh> meshes;
+  ASSERT_TRUE(read_gltf(out.string(), meshes).ok());
+  EXPECT_EQ(meshes.size(), 7u);
+  for (const NamedMesh& m : meshes) {
+    SCOPED_TRACE(m.name);
+    EXPECT_TRUE(test::is_closed_manifold(m.mesh));
+  }
+  const char* node = std::getenv("REEF_NODE");
+  if (!node || !*node) GTEST_SKIP() << "set REEF_NODE to run the Khronos validator";
+  const std::string cmd = std::string(node) + " " + test::source_dir() + "/tests/tools/validate_gltf.mjs " + out.string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+TEST(Timeline, ValidationCoversEveryFrame) {
+  // In range at its keys, the column height is fine; a frame that does not lower is not.
+  std::string spec = kSpec;
+  spec.replace(spec.find("value: 1.5}]"), 12, "value: 1001}]");
+  const LoadedSpec bad = load_spec_text(spec, "bad.yaml");
+  EXPECT_FALSE(bad.spec);
+  ASSERT_FALSE(bad.diagnostics.empty());
+  EXPECT_EQ(bad.diagnostics.list().front().code, DiagnosticCode::out_of_range);
+  EXPECT_EQ(bad.diagnostics.list().front().pointer, "/timeline/tracks/0/keys/2/value");
+}
+
+}  // namespace
+}  // namespace reef::compiler
