@@ -37,7 +37,9 @@ if(REEF_SANITIZE_THREAD)
   # Not Mesh_3's parallel mode: Debian's TBB is not instrumented, so TSan cannot see its
   # synchronisation and reports races inside CGAL's refinement queues (none in Reef's code).
   add_test(NAME tsan.checks_beside_shading COMMAND reef_runtime_tests --gtest_filter=Mesher.*:Fidelity.*:-Mesher.Parallel*)
-  set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading PROPERTIES
+  # A timeline's distinct meshes made side by side, compared at 1 and 2 threads.
+  add_test(NAME tsan.timeline_frames_in_parallel COMMAND reef_timeline_tests --gtest_filter=Timeline.SameBytes*)
+  set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.timeline_frames_in_parallel PROPERTIES
     TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
   return()

@@ -9,6 +9,7 @@
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/source/reader.hpp"
+#include "reef/compiler/timeline/frames.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
 #include "reef/export/gltf.hpp"
@@ -186,6 +187,31 @@ void BM_Pipeline(benchmark::State& state) {
   state.counters["max_error_rel"] = error;
 }
 BENCHMARK(BM_Pipeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The escape-response timeline (examples/escape_response.yaml) at preview on 1 and 2
+// threads: frames per second, distinct meshes, the share of item-frames reused.
+void BM_Timeline(benchmark::State& state) {
+  const std::string text = example_text("escape_response.yaml");
+  const auto threads = static_cast<unsigned>(state.range(0));
+  TimelineResult r;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const LoadedSpec loaded = load_spec_text(text, "escape_response.yaml");
+    TimelineOptions opt;
+    opt.quality = QualityPreset::preview;
+    opt.threads = threads;
+    r = mesh_timeline(loaded, opt);
+    bytes = encode_animated_glb(r.book, gltf_options_for(*loaded.spec, loaded.hash, QualityPreset::preview)).size();
+  }
+  state.SetLabel("preview, " + std::to_string(threads) + " thread(s)");
+  state.counters["frames"] = double(r.frames);
+  state.counters["meshes"] = double(r.meshed);
+  state.counters["reused_share"] = r.reused_share();
+  state.counters["frames_per_s"] = r.mesh_seconds > 0 ? double(r.frames) / r.mesh_seconds : 0.0;
+  state.counters["s_per_mesh"] = r.meshed ? r.mesh_seconds / double(r.meshed) : 0.0;
+  state.counters["glb_bytes"] = double(bytes);
+}
+BENCHMARK(BM_Timeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 

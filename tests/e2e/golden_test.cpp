@@ -8,6 +8,7 @@
 
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/compiler/timeline/frames.hpp"
 #include "support/helpers.hpp"
 
 namespace reef::compiler {
@@ -69,6 +70,25 @@ TEST(Golden, EveryExampleMatchesItsTreeDump) {
     EXPECT_TRUE(want == dump) << spec.filename() << " no longer matches " << file.filename() << "\n"
                               << first_difference(want, dump) << "(REEF_UPDATE_GOLDEN=1 rewrites it)";
   }
+}
+
+// A timeline's middle frame, as `reefc tree SPEC --frame N` prints it.
+TEST(Golden, TimelineMiddleFrameMatchesItsTreeDump) {
+  const fs::path spec = fs::path(test::source_dir()) / "examples" / "escape_response.yaml";
+  const LoadedSpec loaded = load_spec(spec.string());
+  ASSERT_TRUE(loaded.spec && loaded.timeline);
+  const std::size_t frame = loaded.timeline->frame_count() / 2;
+  Diagnostics d;
+  const std::string dump = dump_frame(loaded, loaded.timeline->frame_time(frame), d);
+  ASSERT_FALSE(dump.empty());
+  const fs::path file = fs::path(test::source_dir()) / "tests" / "golden" / ("escape_response.frame_" + std::to_string(frame) + ".tree.json");
+  if (std::getenv("REEF_UPDATE_GOLDEN")) {
+    std::ofstream(file, std::ios::binary) << dump;
+    return;
+  }
+  ASSERT_TRUE(fs::exists(file)) << file << " is missing: run with REEF_UPDATE_GOLDEN=1";
+  const std::string want = read_all(file);
+  EXPECT_TRUE(want == dump) << file.filename() << " no longer matches\n" << first_difference(want, dump);
 }
 
 }  // namespace

@@ -101,6 +101,10 @@ bool has_timeline(const std::string& path) {
 }
 
 int timeline_compile(const TimelineCliArgs& a) {
+  if (std::filesystem::path(a.out).extension() == ".gltf") {
+    std::cerr << "reefc: error: a timeline compiles to a .glb only, found '" << a.out << "'\n";
+    return kUsage;
+  }
   LoadedSpec loaded;
   TimelineResult result;
   QualityPreset preset = QualityPreset::preview;
@@ -149,7 +153,7 @@ int timeline_render(const TimelineCliArgs& a, RenderSettings rs, const std::stri
   }
   if (fit.empty()) fit = all;
   else {
-    const vec3 c = fit.centre(), h = 0.5 * (fit.hi - fit.lo) * 1.8;
+    const vec3 c = fit.centre(), h = 0.5 * (fit.hi - fit.lo) * 1.4;
     fit = Box{c - h, c + h};
   }
   rs.fit = fit;
