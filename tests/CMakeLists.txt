@@ -27,6 +27,7 @@ reef_test(reef_cli_tests e2e/cli_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
 reef_test(reef_timeline_tests e2e/timeline_test.cpp)
+add_dependencies(reef_timeline_tests reefc)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
 

@@ -2,6 +2,8 @@
 // times, rigid items meshed once, identical bytes at 1 and 2 threads, every frame's mesh a
 // closed oriented manifold by the independent check, and the Khronos validator's approval.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -185,6 +187,73 @@ TEST(Timeline, ValidationCoversEveryFrame) {
   ASSERT_FALSE(bad.diagnostics.empty());
   EXPECT_EQ(bad.diagnostics.list().front().code, DiagnosticCode::out_of_range);
   EXPECT_EQ(bad.diagnostics.list().front().pointer, "/timeline/tracks/0/keys/2/value");
+}
+
+// reefc's timeline commands, as a user meets them.
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun reefc(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("reef_tl_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string("CI=true ") + REEF_REEFC + " " + args + " 2>" + err_file.string();
+  CliRun r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  fs::remove(err_file);
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / ("reef_tl_" + std::to_string(::getpid()) + "_" + name);
+}
+
+TEST(TimelineCli, TreeDumpsOneFrame) {
+  const fs::path spec = scratch("spec.yaml");
+  std::ofstream(spec) << kSpec;
+  const LoadedSpec l = load();
+  Diagnostics d;
+  const std::string want = dump_frame(l, 0.5, d);
+  const CliRun by_frame = reefc("tree " + spec.string() + " --frame 2");
+  EXPECT_EQ(by_frame.code, 0) << by_frame.err;
+  EXPECT_EQ(by_frame.out, want);
+  const CliRun by_time = reefc("tree " + spec.string() + " --time 0.5");
+  EXPECT_EQ(by_time.out, want);
+  EXPECT_EQ(reefc("tree " + spec.string() + " --frame 7").code, 2);  // frames 0 to 6
+  EXPECT_EQ(reefc("tree " + spec.string() + " --time 9").code, 2);
+  const fs::path plain = scratch("plain.yaml");
+  std::ofstream(plain) << "version: 1\nscene:\n  - kind: point\n    radius: 1\n";
+  EXPECT_EQ(reefc("tree " + plain.string() + " --frame 0").code, 2);
+  fs::remove(spec);
+  fs::remove(plain);
+}
+
+TEST(TimelineCli, CompileAndRenderShowFramesAndTimeLeft) {
+  const fs::path spec = scratch("spec.yaml"), glb = scratch("out.glb"), png = scratch("sheet.png");
+  std::ofstream(spec) << kSpec;
+  const CliRun c = reefc("compile " + spec.string() + " -o " + glb.string() + " --threads 2");
+  EXPECT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.err.find("frames 7/7 done"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("s left"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("67 % reused"), std::string::npos) << c.err;
+  EXPECT_TRUE(fs::exists(glb));
+  EXPECT_EQ(reefc("compile " + spec.string() + " -o " + scratch("out.gltf").string()).code, 2);
+  const CliRun r = reefc("render " + spec.string() + " -o " + png.string() + " --size 96x64 --quiet");
+  EXPECT_EQ(r.code, 0) << r.err;
+  const fs::path gif = fs::path(png).replace_extension(".gif");
+  ASSERT_TRUE(fs::exists(png));
+  ASSERT_TRUE(fs::exists(gif));
+  std::ifstream in(gif, std::ios::binary);
+  std::string head(6, '\0');
+  in.read(head.data(), 6);
+  EXPECT_EQ(head, "GIF89a");
+  for (const fs::path& p : {spec, glb, png, gif}) fs::remove(p);
 }
 
 }  // namespace
