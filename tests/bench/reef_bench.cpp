@@ -210,6 +210,14 @@ void BM_Timeline(benchmark::State& state) {
   state.counters["frames_per_s"] = r.mesh_seconds > 0 ? double(r.frames) / r.mesh_seconds : 0.0;
   state.counters["s_per_mesh"] = r.meshed ? r.mesh_seconds / double(r.meshed) : 0.0;
   state.counters["glb_bytes"] = double(bytes);
+  // The speed-up two threads could reach with these meshes' times: the work over the
+  // makespan of the same greedy schedule the workers follow (each takes the next mesh).
+  double work = 0, a = 0, b = 0;
+  for (const MeshReport& m : r.reports) {
+    work += m.seconds;
+    (a <= b ? a : b) += m.seconds;
+  }
+  state.counters["two_thread_bound"] = std::max(a, b) > 0 ? work / std::max(a, b) : 0.0;
 }
 BENCHMARK(BM_Timeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 

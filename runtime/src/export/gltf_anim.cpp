@@ -123,7 +123,7 @@ int anim_accessor(Writer& w, const std::vector<float>& data, const char* type, i
 
 }  // namespace
 
-std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfOptions& opt, bool /*quantize*/) {
+std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfOptions& opt) {
   Writer w;
   ojson gltf;
   ojson asset{{"version", "2.0"}, {"generator", opt.generator}};
@@ -240,8 +240,8 @@ std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfO
   return out;
 }
 
-Status write_animated_glb(const Flipbook& book, const GltfOptions& options, const std::string& path, bool quantize) {
-  return write_file_atomically(path, encode_animated_glb(book, options, quantize));
+Status write_animated_glb(const Flipbook& book, const GltfOptions& options, const std::string& path) {
+  return write_file_atomically(path, encode_animated_glb(book, options));
 }
 
 }  // namespace reef

@@ -34,9 +34,10 @@ struct Flipbook {
   std::vector<AnimationClip> clips;
 };
 
-// The .glb's bytes. Positions are quantised to 16 bits and normals to 8 with
-// KHR_mesh_quantization when `quantize` (a third the size of float attributes).
-std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfOptions& options, bool quantize = true);
-Status write_animated_glb(const Flipbook& book, const GltfOptions& options, const std::string& path, bool quantize = true);
+// The .glb's bytes: float positions and normals, sRGB-to-linear byte colours, as the
+// static export writes them. (KHR_mesh_quantization would save about a third, but it is a
+// required extension: a viewer without it shows nothing.)
+std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfOptions& options);
+Status write_animated_glb(const Flipbook& book, const GltfOptions& options, const std::string& path);
 
 }  // namespace reef
