@@ -85,6 +85,12 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 
 # The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
 # example and reject every invalid spec that expected.json marks "schema": true.
+# An animated timeline played in three.js (Debian's libjs-three, when installed).
+if(EXISTS /usr/share/javascript/three/examples/js/loaders/GLTFLoader.js)
+  add_test(NAME e2e.three.escape_response.draft
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/three_play.cjs ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb)
+  set_tests_properties(e2e.three.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft)
+endif()
 add_test(NAME e2e.timeline.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_timeline_tests> --gtest_filter=Timeline.EveryFrame*)
 add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}

@@ -174,7 +174,7 @@ std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfO
     }
     ojson children = ojson::array();
     for (std::size_t m = 0; m < item.meshes.size(); ++m) {
-      const std::string name = item.meshes.size() == 1 ? item.name + ".mesh" : item.name + ".mesh_" + std::to_string(m);
+      const std::string name = item.meshes.size() == 1 ? item.name + "_mesh" : item.name + "_mesh_" + std::to_string(m);
       meshes.push_back(add_mesh(w, item.meshes[m], name, mpu));
       const int node = static_cast<int>(nodes.size());
       ojson nj{{"name", name}, {"mesh", static_cast<int>(meshes.size() - 1)}};
