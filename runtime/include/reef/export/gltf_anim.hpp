@@ -35,8 +35,7 @@ struct Flipbook {
 };
 
 // The .glb's bytes: float positions and normals, sRGB-to-linear byte colours, as the
-// static export writes them. (KHR_mesh_quantization would save about a third, but it is a
-// required extension: a viewer without it shows nothing.)
+// static export writes them (and as read_gltf and the independent checks read them).
 std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfOptions& options);
 Status write_animated_glb(const Flipbook& book, const GltfOptions& options, const std::string& path);
 
