@@ -11,6 +11,7 @@ add_library(reef_compiler
   src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp src/lower/dermasterias.cpp src/lower/pattern.cpp
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
+  src/timeline/timeline.cpp src/timeline/frames.cpp src/timeline/cli.cpp
 )
 target_include_directories(reef_compiler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>

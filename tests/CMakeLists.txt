@@ -38,6 +38,8 @@ reef_test(reef_cli_tests e2e/cli_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp e2e/contact_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
 reef_test(reef_material_tests e2e/material_test.cpp)
+reef_test(reef_timeline_tests e2e/timeline_test.cpp)
+add_dependencies(reef_timeline_tests reefc)
 add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
 reef_test(reef_population_tests e2e/population_test.cpp)
@@ -58,7 +60,9 @@ if(REEF_SANITIZE_THREAD)
   # A population's seeds meshed side by side in reefc (which the tests run with this environment).
   add_test(NAME tsan.population_seeds_in_parallel COMMAND reef_population_tests
     --gtest_filter=Population.ManifestAndFilesEqualPlainCompiles:Population.ShardsUnionIsTheWhole:Population.CarriesOnPastFailedSeeds)
-  set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.population_seeds_in_parallel PROPERTIES
+  # A timeline's distinct meshes made side by side, compared at 1 and 2 threads.
+  add_test(NAME tsan.timeline_frames_in_parallel COMMAND reef_timeline_tests --gtest_filter=Timeline.SameBytes*)
+  set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.population_seeds_in_parallel tsan.timeline_frames_in_parallel PROPERTIES
     TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
   return()
@@ -72,7 +76,13 @@ find_program(NODE_EXECUTABLE node REQUIRED)
 file(GLOB REEF_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.yaml ${PROJECT_SOURCE_DIR}/examples/*.json)
 foreach(spec ${REEF_EXAMPLES})
   get_filename_component(name ${spec} NAME_WE)
-  foreach(quality draft preview final)
+  # A timeline meshes every distinct frame: draft and preview keep CI fast.
+  file(STRINGS ${spec} timeline_line REGEX "^timeline:")
+  set(qualities draft preview final)
+  if(timeline_line)
+    set(qualities draft preview)
+  endif()
+  foreach(quality ${qualities})
     set(glb ${PROJECT_BINARY_DIR}/e2e/${name}.${quality}.glb)
     add_test(NAME e2e.compile.${name}.${quality}
       COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${spec} -o ${glb} --quiet --quality ${quality})
@@ -125,6 +135,14 @@ set_tests_properties(materials.validator PROPERTIES TIMEOUT 600)
 
 # The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
 # example and reject every invalid spec that expected.json marks "schema": true.
+# An animated timeline played in three.js (Debian's libjs-three, when installed).
+if(EXISTS /usr/share/javascript/three/examples/js/loaders/GLTFLoader.js)
+  add_test(NAME e2e.three.escape_response.draft
+    COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/three_play.cjs ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb)
+  set_tests_properties(e2e.three.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft)
+endif()
+add_test(NAME e2e.timeline.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
+  $<TARGET_FILE:reef_timeline_tests> --gtest_filter=Timeline.EveryFrame*)
 add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_compiler_tests> --gtest_filter=AjvAgreement.*)
 # reefc's SARIF judged by ajv against the SARIF 2.1.0 schema of tests/tools/node_modules.

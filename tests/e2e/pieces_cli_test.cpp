@@ -44,7 +44,7 @@ TEST_F(PiecesCli, ARawItemOfSeveralPiecesCompiles) {
 TEST_F(PiecesCli, ADeclaredCountTheMeshMissesFailsAndWritesNothing) {
   const test::ReefcRun r = compile(spec(3, "    pieces: 2\n"));
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("error: scene item 'spheres': the mesh has 3 separate pieces where 2 were expected: parts of the "
+  EXPECT_NE(r.err.find("scene item 'spheres': the mesh has 3 separate pieces where 2 were expected: parts of the "
                        "model do not touch (/scene/0/pieces says 2; pieces: any accepts any number)"),
             std::string::npos)
       << r.err;

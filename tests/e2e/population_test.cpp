@@ -236,7 +236,7 @@ TEST(Population, ReRunSkipsOnlyUntouchedFiles) {
   EXPECT_NE(slurp(f / "balls-1.glb").find("\"quality\":\"preview\""), std::string::npos);
 }
 
-// A seed-dependent failure: the arm length is a seeded draw, and the declared bounds hold
+// A seed-dependent failure: each arm's length is a seeded draw, and the declared bounds hold
 // only the shorter stars. The others are still written, the failures listed, exit 1.
 TEST(Population, CarriesOnPastFailedSeeds) {
   const Folder f("failures");
@@ -244,7 +244,7 @@ TEST(Population, CarriesOnPastFailedSeeds) {
       "version: 1\nseed: 1\n"
       "mesh: {quality: draft, bounds: {min: [-9, -9, -9], max: [9, 9, 9]}}\n"
       "scene:\n  - kind: dermasterias_imbricata\n    name: star\n"
-      "    arms: {count: 5, length: {min: 5, max: 12}}\n"
+      "    arms: {count: 5, length: {min: 6, max: 9.5}}\n"
       "    bumps: {layout: none}\n";
   const std::string spec = write(f, "star.yaml", star);
   const CommandResult r = reefc("compile " + spec + " --seeds 1-6 -o '" + f / "{seed}.glb" + "'");
