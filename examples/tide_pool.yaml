@@ -1,6 +1,7 @@
 # yaml-language-server: $schema=../schema/reef.schema.json
 # The stimulus phase of the paper's section 4: a leather star's arm comes into brief
-# contact with the tentacles of a Stomphia coccinea. Both at their natural sizes: a 3.5 cm
+# contact with the tentacles of a Stomphia coccinea. The star, tilted 12 degrees as if
+# climbing over a rise, lays its arm on the crown. Both at their natural sizes: a 3.5 cm
 # tall anemone with a 5 cm base, a star 20 cm across.
 version: 1
 units: cm
@@ -15,7 +16,11 @@ scene:
   - kind: dermasterias_imbricata
     name: dermasterias_imbricata
     transform:
-      translate: [13.2, 0, 0.8]
-      rotate: [0, 180, 0]
+      translate: [11.0, 1.6, 0.8]
+      rotate: [0, 180, -12]
     arms:
       tip_lift: 40
+# The star's arm presses on the crown: both deform by precise contact, meeting on one
+# surface with a bulge around it, each still its own mesh.
+contact:
+  - between: [stomphia_coccinea, dermasterias_imbricata]

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "reef/compiler/compile.hpp"
 #include "reef/eval/evaluate.hpp"
@@ -100,6 +101,31 @@ TEST(Contact, EachItemIsPressedByItsPartnersUndeformedField) {
   EXPECT_DOUBLE_EQ(evaluate(spec.tree, a, {-2.5, 0, 0}).value, evaluate(spec.tree, plain, {-2.5, 0, 0}).value);
   EXPECT_LT(evaluate(spec.tree, a, {0.2, 0, 0}).value, evaluate(spec.tree, plain, {0.2, 0, 0}).value);
   EXPECT_GE(evaluate(spec.tree, a, {0.9, 0, 0}).value, 0.0);  // never below 0, deep in the partner
+}
+
+TEST(Contact, TidePoolStarPressesOnTheCrown) {
+  // The stimulus phase: the star's arm presses on the anemone's crown. Neither enters the
+  // other, and they meet over an area, not at a point.
+  LoadedSpec s = load_spec(test::source_dir() + "/examples/tide_pool.yaml");
+  ASSERT_TRUE(s.spec);
+  const CompiledSpec& spec = *s.spec;
+  const auto meshes = mesh_spec(spec, CompileOptions{});
+  ASSERT_EQ(meshes.size(), 2u);
+  for (const ItemMesh& m : meshes) {
+    ASSERT_TRUE(m.result.status.ok()) << m.result.status.message;
+    EXPECT_TRUE(test::is_closed_manifold(m.result.mesh)) << m.name;
+  }
+  const double tolerance = 0.02;  // cm: the preview's surface error on the tentacles
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Meeting m = meet(spec, meshes[i].result.mesh, spec.items[1 - i].root, tolerance);
+    EXPECT_LE(m.deepest, tolerance) << meshes[i].name;
+    std::cerr << meshes[i].name << ": deepest " << m.deepest << " cm, contact area " << m.contact_area << " cm2\n";
+    // The anemone's fine mesh lies on the star's pressed surface over an area; the star's
+    // triangles (sized for a 20 cm star) are too coarse to hold vertices in the dent.
+    if (meshes[i].name == "stomphia_coccinea") {
+      EXPECT_GT(m.contact_area, 0.1);
+    }
+  }
 }
 
 }  // namespace
