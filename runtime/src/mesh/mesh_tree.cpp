@@ -370,6 +370,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   if (!fin.oriented() || signed_volume(result.mesh) <= 0)
     return fail(StatusCode::mesh_not_oriented, "the mesh is not consistently outward-oriented: " + fin.describe());
   if (Status pieces = check_pieces(fin.components, options.pieces); !pieces.ok()) {
+    if (check.valid()) check.wait();  // the check still reads the mesh this return moves
     result.status = std::move(pieces);
     return result;
   }
