@@ -11,32 +11,16 @@
 #include <sstream>
 
 #include "support/helpers.hpp"
+#include "support/run_reefc.hpp"
 
 namespace reef {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int code = -1;
-  std::string out;  // stdout; stderr goes to err
-  std::string err;
-};
+using CommandResult = test::ReefcRun;
 
-CommandResult reefc(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("reef_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string("CI=true ") + REEF_REEFC + " " + args + " 2>" + err_file.string();
-  CommandResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err_file);
-  return r;
-}
+CommandResult reefc(const std::string& args) { return test::run_reefc(args); }
 
 std::string write_spec(const std::string& name, const std::string& text) {
   // ctest runs each test in its own process, in parallel: names carry the pid.

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "support/helpers.hpp"
+#include "support/run_reefc.hpp"
 
 namespace reef {
 namespace {
@@ -38,18 +39,8 @@ fs::path scratch(const std::string& name) {
 
 // reefc through the shell with stdout and stderr to pipes and files: never a terminal.
 Outcome reefc(const std::string& args, const std::string& env = "") {
-  const fs::path err_file = scratch("stderr");
-  const std::string cmd = "env -u NO_COLOR CI=true " + env + " " + REEF_REEFC + " " + args + " 2>" + err_file.string();
-  Outcome r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err_file);
-  return r;
+  const test::ReefcRun r = test::run_command("env -u NO_COLOR CI=true " + env + " " + REEF_REEFC + " " + args);
+  return {r.code, r.out, r.err};
 }
 
 // reefc on a pseudo-terminal (stdout and stderr both), as a person runs it; NO_COLOR set

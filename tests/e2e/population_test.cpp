@@ -15,6 +15,7 @@
 
 #include "reef/compiler/population.hpp"
 #include "support/helpers.hpp"
+#include "support/run_reefc.hpp"
 
 namespace reef {
 namespace {
@@ -22,26 +23,11 @@ namespace {
 namespace fs = std::filesystem;
 using namespace reef::compiler;
 
-struct CommandResult {
-  int code = -1;
-  std::string out, err;
-};
+using CommandResult = test::ReefcRun;
 
-CommandResult run(const std::string& cmd) {
-  const fs::path err_file = fs::temp_directory_path() / ("reef_pop_err_" + std::to_string(::getpid()));
-  CommandResult r;
-  FILE* pipe = ::popen((cmd + " 2>" + err_file.string()).c_str(), "r");
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err_file);
-  return r;
-}
+CommandResult run(const std::string& cmd) { return test::run_command(cmd); }
 
-CommandResult reefc(const std::string& args) { return run(std::string("CI=true ") + REEF_REEFC + " " + args); }
+CommandResult reefc(const std::string& args) { return test::run_reefc(args); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

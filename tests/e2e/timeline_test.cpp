@@ -15,6 +15,7 @@
 #include "reef/compiler/timeline/frames.hpp"
 #include "reef/export/gltf.hpp"
 #include "support/helpers.hpp"
+#include "support/run_reefc.hpp"
 
 namespace reef::compiler {
 namespace {
@@ -190,25 +191,9 @@ TEST(Timeline, ValidationCoversEveryFrame) {
 }
 
 // reefc's timeline commands, as a user meets them.
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
+using CliRun = test::ReefcRun;
 
-CliRun reefc(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("reef_tl_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string("CI=true ") + REEF_REEFC + " " + args + " 2>" + err_file.string();
-  CliRun r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err_file);
-  return r;
-}
+CliRun reefc(const std::string& args) { return test::run_reefc(args); }
 
 fs::path scratch(const std::string& name) {
   return fs::temp_directory_path() / ("reef_tl_" + std::to_string(::getpid()) + "_" + name);

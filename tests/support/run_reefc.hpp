@@ -18,13 +18,13 @@ struct ReefcRun {
   std::string out, err;
 };
 
-inline ReefcRun run_reefc(const std::string& args) {
+// A shell command's exit code, stdout and stderr.
+inline ReefcRun run_command(const std::string& command) {
   // ctest runs tests in parallel processes: the stderr file carries the pid.
   const std::filesystem::path err_file =
       std::filesystem::temp_directory_path() / ("reef_run_reefc_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string("CI=true ") + REEF_REEFC + " " + args + " 2>" + err_file.string();
   ReefcRun r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
+  FILE* pipe = ::popen((command + " 2>" + err_file.string()).c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buf{};
   for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.out.append(buf.data(), n);
@@ -35,5 +35,7 @@ inline ReefcRun run_reefc(const std::string& args) {
   std::filesystem::remove(err_file);
   return r;
 }
+
+inline ReefcRun run_reefc(const std::string& args) { return run_command(std::string("CI=true ") + REEF_REEFC + " " + args); }
 
 }  // namespace reef::test
