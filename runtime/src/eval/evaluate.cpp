@@ -110,6 +110,22 @@ vec3 unwarped(const Tree& tree, const Node& node, vec3 p) {
   return q;
 }
 
+// The children's colours weighted by w(i); the fallback child's where no weight is positive.
+template <typename Children, typename Weight, typename Pick>
+Colour weighted_colour(const Children& children, Weight w, Pick pick, std::size_t fallback) {
+  double total = 0.0;
+  Colour acc{0, 0, 0};
+  for (std::size_t i : children) {
+    const double wi = w(i);
+    if (wi <= 0.0) continue;
+    const Colour c = pick(i);
+    acc = {acc.r + wi * c.r, acc.g + wi * c.g, acc.b + wi * c.b};
+    total += wi;
+  }
+  if (total <= 0.0) return pick(fallback);
+  return {acc.r / total, acc.g / total, acc.b / total};
+}
+
 Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   const NodeKind kind = kind_of(node.data);
@@ -135,32 +151,19 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
     const auto& op = std::get<ControlledBlend>(node.data);
     if (op.groups.empty()) return kDefaultColour;
     const auto& members = op.groups[combine(op, samples).group];
-    double total = 0.0;
-    Colour acc{0, 0, 0};
-    for (std::size_t i : members) {
-      const double w = samples[i].value;
-      if (w <= 0.0) continue;
-      const Colour col = pick(i);
-      acc = {acc.r + w * col.r, acc.g + w * col.g, acc.b + w * col.b};
-      total += w;
-    }
-    if (total <= 0.0) return pick(members.front());
-    return {acc.r / total, acc.g / total, acc.b / total};
+    return weighted_colour(members, [&](std::size_t i) { return samples[i].value; }, pick, members.front());
   }
-  double total = 0.0;
-  Colour acc{0, 0, 0};
+  std::vector<std::size_t> all(samples.size());
   std::size_t strongest = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
+    all[i] = i;
     if (samples[i].value > samples[strongest].value) strongest = i;
-    const double w = kind == NodeKind::k_ricci_blend ? attribute_weight(std::get<RicciBlend>(node.data), samples[i])
-                                                    : attribute_weight(Sum{}, samples[i]);
-    if (w <= 0.0) continue;
-    const Colour c = pick(i);
-    acc = {acc.r + w * c.r, acc.g + w * c.g, acc.b + w * c.b};
-    total += w;
   }
-  if (total <= 0.0) return pick(strongest);
-  return {acc.r / total, acc.g / total, acc.b / total};
+  const auto weight = [&](std::size_t i) {
+    return kind == NodeKind::k_ricci_blend ? attribute_weight(std::get<RicciBlend>(node.data), samples[i])
+                                           : attribute_weight(Sum{}, samples[i]);
+  };
+  return weighted_colour(all, weight, pick, strongest);
 }
 
 
