@@ -6,9 +6,8 @@
 
 #include "reef/compiler/lower/access.hpp"
 #include "reef/compiler/lower/context.hpp"
-#include "reef/compiler/lower/dermasterias.hpp"
 #include "reef/compiler/lower/pattern.hpp"
-#include "reef/compiler/lower/stomphia.hpp"
+#include "registry.hpp"
 
 namespace reef::compiler {
 
@@ -267,10 +266,10 @@ void press_contacts(const Value& spec, CompiledSpec& out, Diagnostics& diagnosti
 NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
   const std::string kind = text(v, "kind");
   const std::size_t features_before = cx.features.size();
-  NodeId id = kind == "stomphia_coccinea"        ? lower_stomphia(cx, v, ptr)
-              : kind == "dermasterias_imbricata" ? lower_dermasterias(cx, v, ptr)
-              : is_pattern(kind)                 ? lower_pattern(cx, v, ptr, kind)
-                                                 : lower_raw(cx, v, ptr, kind);
+  const CreatureEntry* creature = find_creature(kind);
+  NodeId id = creature           ? creature->lower(cx, v, ptr)
+              : is_pattern(kind) ? lower_pattern(cx, v, ptr, kind)
+                                 : lower_raw(cx, v, ptr, kind);
   if (const Value* colour = v.find("colour")) {
     if (const auto c = colour_from_hex(colour->text)) cx.tree.node(id).colour = *c;
   }
@@ -335,7 +334,7 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
     si.name = text(item, "name", si.kind + "_" + std::to_string(i));
     si.pointer = ptr;
     si.position = item.position;
-    si.creature = si.kind == "stomphia_coccinea" || si.kind == "dermasterias_imbricata";
+    si.creature = find_creature(si.kind) != nullptr;
     // The schema allows a creature only `pieces: 1`; a raw item without it may have any number.
     if (si.creature) si.pieces = 1;
     else if (const Value* p = item.find("pieces"); p && p->is_number()) si.pieces = static_cast<std::size_t>(p->number);

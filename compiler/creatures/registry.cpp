@@ -1,0 +1,26 @@
+#include "registry.hpp"
+
+#include <array>
+
+#include "reef/compiler/lower/dermasterias.hpp"
+#include "reef/compiler/lower/stomphia.hpp"
+
+namespace reef::compiler {
+
+namespace {
+// One line per creature.
+constexpr std::array kCreatures{
+    CreatureEntry{"stomphia_coccinea", &lower_stomphia},
+    CreatureEntry{"dermasterias_imbricata", &lower_dermasterias},
+};
+}  // namespace
+
+std::span<const CreatureEntry> creatures() { return kCreatures; }
+
+const CreatureEntry* find_creature(std::string_view kind) {
+  for (const CreatureEntry& c : kCreatures)
+    if (c.kind == kind) return &c;
+  return nullptr;
+}
+
+}  // namespace reef::compiler
