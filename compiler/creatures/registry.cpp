@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "reef/compiler/lower/dermasterias.hpp"
+#include "dermasterias_imbricata/dermasterias.hpp"
 #include "reef/compiler/lower/stomphia.hpp"
 
 namespace reef::compiler {

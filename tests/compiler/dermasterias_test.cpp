@@ -265,6 +265,15 @@ TEST(Dermasterias, BadShapesAreSemanticErrors) {
   for (const auto& d : s.diagnostics.list()) pointers.insert(d.pointer);
   EXPECT_TRUE(pointers.count("/scene/0/arms/angles"));
   EXPECT_TRUE(pointers.count("/scene/0/arms/tip_radius"));
+  // A range upside down is an error wherever it stands, on the disk and the bumps too.
+  const LoadedSpec r = load_spec_text(
+      "version: 1\nscene:\n  - kind: dermasterias_imbricata\n    disk: {height: {min: 4, max: 2}}\n"
+      "    bumps: {inset: {min: 1, max: 0.5}}\n",
+      "t.yaml");
+  EXPECT_FALSE(r.spec);
+  pointers.clear();
+  for (const auto& d : r.diagnostics.list()) pointers.insert(d.pointer);
+  EXPECT_EQ(pointers, (std::set<std::string>{"/scene/0/disk/height", "/scene/0/bumps/inset"}));
 }
 
 
