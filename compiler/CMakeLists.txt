@@ -8,13 +8,13 @@ configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/com
 add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
   src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
-  src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp src/lower/pattern.cpp
+  src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp src/lower/pattern.cpp src/lower/surface_scatter.cpp
   creatures/registry.cpp creatures/dermasterias_imbricata/spec.cpp creatures/dermasterias_imbricata/lower.cpp
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
   src/timeline/timeline.cpp src/timeline/frames.cpp src/timeline/cli.cpp
 )
-target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/creatures)
+target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/creatures ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(reef_compiler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)

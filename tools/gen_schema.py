@@ -174,9 +174,10 @@ patterns["phyllotaxis"] = node("phyllotaxis", "Copies of child placed by the pap
     ("irregularity", num("Relative jitter of each copy's place along the curve, growing towards the later cycles.", 0, minimum=0, maximum=1)),
     ("orient", O([("type", "boolean"), ("default", True), ("description", "Turn each copy so that its +y is the surface normal and its +x points back along the curve; otherwise only move it.")])),
     ("join", join(True)), ("seed", SEED), ("vary", VARY), ("child", TEMPLATE)]), ["size", "child"])
-patterns["scatter"] = node("scatter", "Seeded copies of child over the surface of another node with a minimum spacing (dart throwing, a Poisson-disk set), each moved onto the surface by surface search and pushed in by a seeded offset (the star's bumps, section 5.2).", O([
+patterns["scatter"] = node("scatter", "Copies of child over the surface of another node with a minimum spacing, each moved onto the surface by surface search and pushed in by a seeded offset: the star's bump method (section 5.2), which the leather star's bumps use too.", O([
     ("on", ON),
     ("spacing", num("Smallest distance between two copies.", exmin=0, maximum=100000)),
+    ("method", enum("Where the searches start: poisson, seeded darts uniform in the target's box (a Poisson-disk set); grid, the points of a staggered grid over the box at the spacing, from its bottom up (the paper's grid of points: the seed moves none of them).", ["poisson", "grid"], "poisson")),
     ("count", num("Largest number of copies; 0: as many as fit.", 0, minimum=0, maximum=10000, integer=True)),
     ("inset", O([("$ref", "#/definitions/range"), ("default", [0, 0]), ("description", "[low, high]: each copy is pushed into the surface by a seeded distance from this range, so that some sink in.")])),
     ("orient", O([("type", "boolean"), ("default", True), ("description", "Turn each copy so that its +y is the surface normal; otherwise only move it.")])),

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "reef/attr/random.hpp"
 #include "reef/compiler/lower/access.hpp"
 #include "reef/compiler/lower/builder.hpp"
 #include "reef/eval/evaluate.hpp"
+#include "lower/surface_scatter.hpp"
 #include "reef/search/surface_search.hpp"
 #include "spec.hpp"
 
@@ -77,11 +79,9 @@ class Star {
   std::vector<ArmFrame> frames_;
   std::vector<NodeId> body_children_;  // the disk, then the arms
   ControlledBlend graph_;              // the body's web: each arm with the disk and its next neighbour
-  FieldFunction body_field_;
-  SurfaceSearchSettings ss_;
+  // The smooth body's surface, and the bumps and the madreporite already on it.
+  std::optional<SurfaceScatter> surface_;
   Pcg32 bump_rng_{seed_, 33};
-  // Bumps, and the madreporite, already on the surface: a surface point and a radius each.
-  std::vector<std::pair<vec3, double>> placed_;
   std::vector<NodeId> mad_ids_, centre_bumps_;
   std::vector<std::vector<NodeId>> groups_;  // each arm's bumps
 };
@@ -181,16 +181,18 @@ NodeId Star::smooth_body() {
   ControlledBlend body_graph = graph_;
   body_graph.prepare(body_children_.size());
   const NodeId smooth = add_node(tree_, body_graph, body_children_, ptr_ + "/body");
-  body_field_ = [this, smooth](vec3 p) { return evaluate(tree_, smooth, p); };
-  ss_.step = 0.2 * std::min(s_.arms.tip_radius.lo, shape_.bump_r);
-  ss_.fallback_direction = {0, 1, 0};
+  SurfaceSearchSettings ss;
+  ss.step = 0.2 * std::min(s_.arms.tip_radius.lo, shape_.bump_r);
+  ss.fallback_direction = {0, 1, 0};
+  // Cells as wide as two of the largest bumps crowd each other at the grid's spacing.
+  surface_.emplace([this, smooth](vec3 p) { return evaluate(tree_, smooth, p); }, ss, 0.85 * 2.4 * shape_.bump_r);
   return smooth;
 }
 
 // The body's upper surface above (x, z) lies above this point: a march up from the substrate.
 vec3 Star::top_start(double x, double z) const {
   double y = 0.0;
-  while (y < 50.0 && body_field_({x, y, z}).value >= kIso) y += 0.05;
+  while (y < 50.0 && surface_->field()({x, y, z}).value >= kIso) y += 0.05;
   return vec3{x, y, z};
 }
 
@@ -202,34 +204,34 @@ void Star::place_madreporite() {
   const int count = s_.arms.count;
   const double a = (frames_[0].angle + 0.5 * (s_.arms.angles.empty() ? 360.0 / count : frames_[1].angle - frames_[0].angle)) * kDeg;
   const double rho = s_.disk.madreporite_offset * shape_.disk_r;
-  const auto hit = find_surface(body_field_, top_start(rho * std::cos(a), rho * std::sin(a)), ss_);
+  const auto hit = surface_->land(top_start(rho * std::cos(a), rho * std::sin(a)));
   if (!hit) return;
-  const vec3 centre = hit->point - 0.3 * mad_r * hit->normal;
+  const vec3 centre = pushed_in(*hit, 0.3 * mad_r);
   mad_ids_.push_back(add_primitive(tree_, Point{centre, {Kernel::wyvill, mad_r}}, pointer_append(dp_, "madreporite"), std::nullopt,
                                    s_.colours.madreporite));
   ++cx_.primitives;
-  placed_.emplace_back(hit->point, mad_r);  // bumps keep clear of it
+  surface_->keep(hit->point, mad_r);  // bumps keep clear of it
   Feature f{cx_.item_name, "madreporite", -1, centre, hit->normal, mad_r};
   f.depth = 0.3 * mad_r;
   cx_.features.push_back(f);
 }
 
-// A point primitive moved onto the surface, then pushed in by a seeded offset. Two bumps
-// closer than `spacing` times their radii run into one lump whose top shows neither
-// colour: a bump too close to one already placed is made smaller, or left out when it
-// would be under 0.7 of the bump radius.
+// A point primitive moved onto the surface, then pushed in by a seeded offset, by the
+// method the scatter pattern shares (surface_scatter.hpp). Two bumps closer than
+// `spacing` times their radii run into one lump whose top shows neither colour: a bump
+// too close to one already placed is made smaller, or left out when it would be under
+// 0.7 of the bump radius.
 bool Star::place_bump(vec3 start, int group, std::vector<NodeId>& out, const std::string& origin, double spacing) {
-  const auto hit = find_surface(body_field_, start, ss_);
+  const auto hit = surface_->land(start);
   if (!hit) return false;
   const double bump_r = shape_.bump_r;
   const double depth = bump_rng_.uniform(0.0, shape_.inset_max) * bump_r;
-  double radius = bump_r * bump_rng_.uniform(0.8, 1.2);
-  for (const auto& [q, r] : placed_) radius = std::min(radius, glm::length(hit->point - q) / spacing - r);
+  const double radius = surface_->room(hit->point, bump_r * bump_rng_.uniform(0.8, 1.2), spacing);
   const std::vector<Colour>& palette = s_.colours.palette;
   const Colour c = palette[bump_rng_.below(static_cast<std::uint32_t>(palette.size()))];
-  const vec3 centre = hit->point - depth * hit->normal;
+  const vec3 centre = pushed_in(*hit, depth);
   if (radius < 0.7 * bump_r) return false;
-  placed_.emplace_back(hit->point, radius);
+  surface_->keep(hit->point, radius);
   out.push_back(add_primitive(tree_, Point{centre, {Kernel::wyvill, radius}}, origin, std::nullopt, c));
   ++cx_.primitives;
   Feature f{cx_.item_name, "bump", group, centre, hit->normal, radius};

@@ -12,6 +12,7 @@
 #include "reef/compiler/lower/phyllotaxis.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "reef/search/surface_search.hpp"
+#include "surface_scatter.hpp"
 
 namespace reef::compiler {
 
@@ -196,60 +197,108 @@ std::vector<Spot> grid_placements(const Value& v, std::size_t limit) {
   return out;
 }
 
-// Dart throwing over the target's surface: uniform candidates in its box, each moved
-// onto the surface by the paper's search, kept when no copy lies nearer than `spacing`.
-struct Scatter {
-  std::vector<Spot> placements;
-  std::vector<vec3> surface;  // each copy's surface point before its inset
-};
+// The most starts a grid scatter may have: beyond, the spacing is too fine for the target.
+constexpr std::size_t kMostGridStarts = 2'000'000;
 
-Scatter scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg32& rng) {
+double grid_starts(const Box& box, double h) {
+  const vec3 n = glm::floor(box.size() / h) + 1.0;
+  return n.x * n.y * n.z;
+}
+
+// The box's grid at pitch h, each row and layer shifted by half a pitch from the one before.
+std::vector<vec3> staggered_grid(const Box& box, double h) {
+  const vec3 n = glm::floor(box.size() / h) + 1.0;
+  std::vector<vec3> out;
+  for (int j = 0; j < static_cast<int>(n.y); ++j)
+    for (int k = 0; k < static_cast<int>(n.z); ++k)
+      for (int i = 0; i < static_cast<int>(n.x); ++i)
+        out.push_back(box.lo + h * vec3(i + 0.5 * ((j + k) % 2), j, k + 0.5 * (j % 2)));
+  return out;
+}
+
+// Copies over the target's surface with a minimum spacing, by the bump method the star
+// shares (surface_scatter.hpp): each start is moved onto the surface by the search, kept
+// where no copy lies nearer than the spacing (a disc of half the spacing each), and
+// pushed in by a seeded inset. poisson: the starts are darts, uniform in the target's
+// box; grid: the points of a staggered grid over the box at the spacing, in order (the
+// paper's grid of points, section 5.2), from the box's bottom up.
+std::vector<Spot> scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg32& rng) {
   const double spacing = number(v, "spacing");
   const std::size_t wanted = static_cast<std::size_t>(number(v, "count"));
   const std::vector<double> inset = numbers(v, "inset");
   const bool orient = member(v, "orient").boolean;
   const Box box = tree.node(target).bounds;
-  const FieldFunction field = [&tree, target](vec3 p) { return evaluate(tree, target, p); };
   // Steps a 200th of the target's size: below any part a mesh would show, and two sizes
   // reached within the steps allowed, whatever the spacing.
   SurfaceSearchSettings ss;
   ss.step = glm::length(box.size()) / 200;
   ss.max_steps = 400;
-  std::map<std::array<long, 3>, std::vector<std::size_t>> cells;  // a hash grid of spacing-sized cells
-  auto cell_of = [&](vec3 p) {
-    return std::array<long, 3>{std::lround(std::floor(p.x / spacing)), std::lround(std::floor(p.y / spacing)),
-                               std::lround(std::floor(p.z / spacing))};
-  };
-  Scatter out;
+  SurfaceScatter surface([&tree, target](vec3 p) { return evaluate(tree, target, p); }, ss, spacing);
+  std::vector<Spot> out;
   const std::size_t limit = wanted ? wanted : 10000;
-  int misses = 0;
-  for (int attempt = 0; attempt < 50000 && misses < 400 && out.placements.size() < limit; ++attempt) {
-    const vec3 start{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y), rng.uniform(box.lo.z, box.hi.z)};
-    const double depth = rng.uniform(inset[0], inset[1]);
-    if (field(start).value <= 0.0) continue;  // outside the support the search has no normal to follow
-    const auto hit = find_surface(field, start, ss);
-    if (!hit) continue;
-    const auto c = cell_of(hit->point);
-    bool clear = true;
-    for (long dx = -1; dx <= 1 && clear; ++dx)
-      for (long dy = -1; dy <= 1 && clear; ++dy)
-        for (long dz = -1; dz <= 1 && clear; ++dz) {
-          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == cells.end()) continue;
-          for (std::size_t j : it->second) clear = clear && glm::length(out.surface[j] - hit->point) >= spacing;
-        }
-    if (!clear) {
-      ++misses;
-      continue;
-    }
-    misses = 0;
-    cells[c].push_back(out.surface.size());
-    out.surface.push_back(hit->point);
-    const vec3 at = hit->point - depth * hit->normal;
+  // One start: false when it found the surface but had no room there.
+  auto try_start = [&](vec3 start, double depth) {
+    if (surface.field()(start).value <= 0.0) return true;  // outside the support the search has no normal to follow
+    const auto hit = surface.land(start);
+    if (!hit) return true;
+    if (surface.room(hit->point, 0.5 * spacing, 1.0) < 0.5 * spacing) return false;
+    surface.keep(hit->point, 0.5 * spacing);
     const mat3 turn(hit->tangent, hit->normal, glm::cross(hit->tangent, hit->normal));
-    out.placements.push_back({place(at, orient ? turn : mat3(1.0)), hit->point, hit->normal, depth});
+    out.push_back({place(pushed_in(*hit, depth), orient ? turn : mat3(1.0)), hit->point, hit->normal, depth});
+    return true;
+  };
+  if (text(v, "method") == "grid") {
+    for (const vec3& start : staggered_grid(box, spacing)) {
+      if (out.size() >= limit) break;
+      try_start(start, rng.uniform(inset[0], inset[1]));
+    }
+    return out;
+  }
+  int misses = 0;
+  for (int attempt = 0; attempt < 50000 && misses < 400 && out.size() < limit; ++attempt) {
+    const vec3 start{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y), rng.uniform(box.lo.z, box.hi.z)};
+    const std::size_t before = out.size();
+    const bool room = try_start(start, rng.uniform(inset[0], inset[1]));
+    if (!room) ++misses;
+    else if (out.size() > before) misses = 0;
   }
   return out;
+}
+
+// The scatter's copies on its target, or an error naming why there are none or too few.
+// Errors before `errors_before` (the pattern's own, from its vary list) skip the placement.
+std::vector<Spot> scatter_on_target(LowerContext& cx, const Value& v, const std::string& ptr, std::optional<NodeId>& base,
+                                    Pcg32& rng, std::size_t errors_before) {
+  auto error = [&](const std::string& key, const std::string& message) {
+    cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
+  };
+  base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
+  const Box box = cx.tree.node(*base).bounds;
+  const double spacing = number(v, "spacing");
+  if (box.empty() || cx.diagnostics.list().size() > errors_before) {
+    if (cx.diagnostics.list().size() == errors_before) error("on", "the scatter's target has no surface to place copies on");
+    return {};
+  }
+  if (spacing > glm::length(box.size())) {
+    error("spacing", "found spacing " + format_number(spacing) + ", larger than the whole target (" +
+                         format_number(glm::length(box.size())) + " across its box): expected a spacing that leaves room for copies");
+    return {};
+  }
+  if (text(v, "method") == "grid" && grid_starts(box, spacing) > double(kMostGridStarts)) {
+    error("spacing", "found spacing " + format_number(spacing) + ", which lays a grid of " + format_number(grid_starts(box, spacing)) +
+                         " starts over the target's box: expected a spacing that needs at most " +
+                         std::to_string(kMostGridStarts) + " starts");
+    return {};
+  }
+  std::vector<Spot> placements = scatter_placements(v, cx.tree, *base, rng);
+  const std::size_t wanted = static_cast<std::size_t>(number(v, "count"));
+  if (placements.empty())
+    error("on", "no copy could be placed on the target's surface: expected a target with a surface and a "
+                "spacing below its size (found spacing " + format_number(spacing) + ")");
+  else if (wanted && placements.size() < wanted)
+    error("count", "only " + std::to_string(placements.size()) + " copies fit on the target at spacing " + format_number(spacing) +
+                       ", expected " + std::to_string(wanted) + ": lower the count or the spacing");
+  return placements;
 }
 
 // A generating curve in the (radius, height) plane, walked by arc length.
@@ -534,28 +583,7 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
                            "a phyllotaxis needs its surface: expected either a profile or an on node, not both");
     else placements = phyllotaxis_placements(cx, v, ptr, base, rng);
   } else {
-    base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
-    if (cx.tree.node(*base).bounds.empty() || cx.diagnostics.list().size() > errors_before) {
-      if (cx.diagnostics.list().size() == errors_before)
-        cx.diagnostics.error(DiagnosticCode::semantic, member(v, "on").position, pointer_append(ptr, "on"),
-                             "the scatter's target has no surface to place copies on");
-    } else if (const vec3 size = cx.tree.node(*base).bounds.size(); number(v, "spacing") > glm::length(size)) {
-      cx.diagnostics.error(DiagnosticCode::semantic, member(v, "spacing").position, pointer_append(ptr, "spacing"),
-                           "found spacing " + format_number(number(v, "spacing")) + ", larger than the whole target (" +
-                               format_number(glm::length(size)) + " across its box): expected a spacing that leaves room for copies");
-    } else {
-      placements = scatter_placements(v, cx.tree, *base, rng).placements;
-      const std::size_t wanted = static_cast<std::size_t>(number(v, "count"));
-      if (placements.empty())
-        cx.diagnostics.error(DiagnosticCode::semantic, member(v, "on").position, pointer_append(ptr, "on"),
-                             "no copy could be placed on the target's surface: expected a target with a surface and a "
-                             "spacing below its size (found spacing " + format_number(number(v, "spacing")) + ")");
-      else if (wanted && placements.size() < wanted)
-        cx.diagnostics.error(DiagnosticCode::semantic, member(v, "count").position, pointer_append(ptr, "count"),
-                             "only " + std::to_string(placements.size()) + " copies fit on the target at spacing " +
-                                 format_number(number(v, "spacing")) + ", expected " + std::to_string(wanted) +
-                                 ": lower the count or the spacing");
-    }
+    placements = scatter_on_target(cx, v, ptr, base, rng, errors_before);
   }
   if (placements.size() > cx.limits.max_primitives) {
     cx.diagnostics.error(DiagnosticCode::limit, v.position, ptr,
