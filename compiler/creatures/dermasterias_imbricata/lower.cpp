@@ -4,12 +4,10 @@
 #include <cmath>
 #include <optional>
 
+#include "lower/surface_scatter.hpp"
 #include "reef/attr/random.hpp"
-#include "reef/compiler/lower/access.hpp"
 #include "reef/compiler/lower/builder.hpp"
 #include "reef/eval/evaluate.hpp"
-#include "lower/surface_scatter.hpp"
-#include "reef/search/surface_search.hpp"
 #include "spec.hpp"
 
 namespace reef::compiler {
