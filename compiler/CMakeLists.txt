@@ -5,6 +5,12 @@ file(READ ${REEF_SCHEMA_FILE} REEF_SCHEMA_TEXT)
 configure_file(src/check/schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
 configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp @ONLY)
 
+# Private headers (the lowering's context and access, the source excerpts, reefc's console
+# and report, the timeline commands): never installed, seen by the compiler itself and,
+# through reef_compiler_internal, by the tests.
+add_library(reef_compiler_internal INTERFACE)
+target_include_directories(reef_compiler_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/internal)
+
 add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
   src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
@@ -13,12 +19,14 @@ add_library(reef_compiler
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
   src/timeline/timeline.cpp src/timeline/frames.cpp src/timeline/cli.cpp
+  src/api/commands.cpp src/api/console.cpp src/api/report.cpp
 )
 target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/creatures)
 target_include_directories(reef_compiler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(reef_compiler PUBLIC reef_runtime nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:reef_flags> yaml-cpp)
+target_link_libraries(reef_compiler PUBLIC reef_runtime nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:reef_flags> $<BUILD_INTERFACE:reef_compiler_internal> $<BUILD_INTERFACE:reef_runtime_internal> yaml-cpp)
 
 add_executable(reefc src/cli/main.cpp)
 target_link_libraries(reefc PRIVATE reef_compiler reef_flags CLI11::CLI11)
@@ -29,6 +37,14 @@ set_target_properties(reef_compiler PROPERTIES EXPORT_NAME compiler)
 install(TARGETS reef_compiler EXPORT ReefTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/reef/compiler DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef)
+# The public headers, listed: the compile pipeline and reefc's commands as a library, and
+# what they include. The creature generators' headers are for the build only.
+set(REEF_COMPILER_PUBLIC_HEADERS
+  api.hpp compile.hpp population.hpp
+  lower/lower.hpp source/diagnostic.hpp source/document.hpp source/reader.hpp timeline/timeline.hpp)
+foreach(h ${REEF_COMPILER_PUBLIC_HEADERS})
+  get_filename_component(dir ${h} DIRECTORY)
+  install(FILES include/reef/compiler/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef/compiler/${dir})
+endforeach()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef/compiler)
 install(TARGETS reefc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

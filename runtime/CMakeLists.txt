@@ -39,6 +39,11 @@ reef_embed_text(${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp reef::viewer_asset
   orbit_controls_js ${REEF_THREE_DIR}/examples/js/controls/OrbitControls.js)
 target_include_directories(reef_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+# Private headers (the heap tuning, the value cache, sizing, parts): never installed, seen
+# by the runtime itself and, through reef_runtime_internal, by the tests and the benchmark.
+add_library(reef_runtime_internal INTERFACE)
+target_include_directories(reef_runtime_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/internal)
+target_link_libraries(reef_runtime PRIVATE $<BUILD_INTERFACE:reef_runtime_internal>)
 # The object libraries' objects are inside reef_runtime itself: they and reef_flags are
 # build-only. Installed, reef_runtime links what they link (CGAL's GMP and MPFR, tinygltf),
 # link-only, so no CGAL header or flag reaches a consumer.
@@ -51,7 +56,7 @@ target_link_libraries(reef_runtime PUBLIC glm::glm
 # CGAL lives in this one translation unit (about two minutes and 3 GB to compile). TBB is
 # for Mesh_3's parallel mode, which only the unreproducible option turns on.
 add_library(reef_cgal OBJECT src/mesh/cgal_mesher.cpp)
-target_include_directories(reef_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(reef_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src/internal)
 target_compile_definitions(reef_cgal PRIVATE CGAL_LINKED_WITH_TBB)
 target_link_libraries(reef_cgal PUBLIC CGAL::CGAL glm::glm TBB::tbb TBB::tbbmalloc PRIVATE reef_flags)
 set_target_properties(reef_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -67,7 +72,7 @@ endif()
 
 # tinygltf lives in this one translation unit.
 add_library(reef_gltf OBJECT src/export/gltf_io.cpp)
-target_include_directories(reef_gltf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(reef_gltf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src/internal)
 target_link_libraries(reef_gltf PUBLIC TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glm::glm PRIVATE reef_flags)
 
 # Installed as a library (Reef::runtime) with its public headers.
@@ -75,4 +80,19 @@ set_target_properties(reef_runtime PROPERTIES EXPORT_NAME runtime)
 install(TARGETS reef_runtime EXPORT ReefTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/reef DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The public headers, listed: the tree, evaluation, meshing and export, and what they
+# include. The tree's node kinds are the folders field/, ops/ and warp/ (tree.hpp includes
+# each kind's header), installed whole so that a new kind needs no line here. Every other
+# header under include/ is for the build only; tests/consumer compiles each installed one.
+set(REEF_RUNTIME_PUBLIC_HEADERS
+  reef/math.hpp reef/status.hpp reef/tree.hpp
+  reef/attr/colour.hpp reef/attr/material.hpp reef/attr/pattern.hpp
+  reef/eval/evaluate.hpp
+  reef/mesh/mesh.hpp reef/mesh/mesh_check.hpp reef/mesh/mesher.hpp reef/mesh/mesh_tree.hpp
+  reef/export/gltf.hpp reef/export/html.hpp)
+foreach(h ${REEF_RUNTIME_PUBLIC_HEADERS})
+  get_filename_component(dir ${h} DIRECTORY)
+  install(FILES include/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir})
+endforeach()
+install(DIRECTORY include/reef/field include/reef/ops include/reef/warp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef
+  FILES_MATCHING PATTERN "*.hpp")

@@ -5,7 +5,7 @@ add_library(reef_test_support INTERFACE)
 target_include_directories(reef_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(reef_test_support INTERFACE
   REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" REEF_BINARY_DIR="${PROJECT_BINARY_DIR}" REEF_REEFC="$<TARGET_FILE:reefc>")
-target_link_libraries(reef_test_support INTERFACE reef_flags GTest::gtest GTest::gtest_main)
+target_link_libraries(reef_test_support INTERFACE reef_flags reef_compiler_internal reef_runtime_internal GTest::gtest GTest::gtest_main)
 
 function(reef_test name)
   add_executable(${name} ${ARGN})
@@ -35,6 +35,8 @@ reef_test(reef_hooks_tests e2e/hooks_test.cpp)
 target_link_libraries(reef_hooks_tests PRIVATE yaml-cpp)
 add_dependencies(reef_hooks_tests reefc)
 reef_test(reef_cli_tests e2e/cli_test.cpp)
+# reefc's commands through the library, and its exit code for a bug.
+reef_test(reef_api_tests compiler/api_test.cpp)
 reef_test(reef_creature_mesh_tests e2e/creature_mesh_test.cpp e2e/contact_test.cpp)
 reef_test(reef_reliability_tests e2e/reliability_test.cpp)
 reef_test(reef_material_tests e2e/material_test.cpp)
@@ -152,7 +154,7 @@ add_test(NAME spec.sarif_schema COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE
 if(REEF_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(bench bench/reef_bench.cpp)
-  target_link_libraries(bench PRIVATE reef_compiler reef_runtime reef_flags benchmark::benchmark)
+  target_link_libraries(bench PRIVATE reef_compiler reef_runtime reef_runtime_internal reef_flags benchmark::benchmark)
   target_compile_definitions(bench PRIVATE REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "reef/compiler/api.hpp"
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/source/reader.hpp"
 #include "reef/export/gltf.hpp"
@@ -318,8 +319,8 @@ int run_population(const PopulationRequest& r) {
   if (std::string e = check_output_template(r.output, seeds->size()); !e.empty()) return usage(e);
   std::optional<QualityPreset> quality;
   if (!r.quality.empty()) {
-    quality = preset_from_name(r.quality);
-    if (!quality) return usage("unknown quality '" + r.quality + "' (expected draft, preview or final)");
+    quality = parse_quality(r.quality, error);
+    if (!quality) return usage(error);
   }
 
   std::ifstream in(r.spec, std::ios::binary);

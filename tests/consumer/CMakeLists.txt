@@ -10,3 +10,10 @@ find_package(Reef 0.1 REQUIRED)
 
 add_executable(reef_consumer main.cpp)
 target_link_libraries(reef_consumer PRIVATE Reef::compiler Reef::runtime)
+
+# run_consumer.cmake's one source per installed header: each compiles by itself.
+if(REEF_HEADER_SOURCES_DIR)
+  file(GLOB header_sources ${REEF_HEADER_SOURCES_DIR}/*.cpp)
+  add_library(reef_headers OBJECT ${header_sources})
+  target_link_libraries(reef_headers PRIVATE Reef::compiler Reef::runtime)
+endif()

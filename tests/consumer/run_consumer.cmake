@@ -40,8 +40,27 @@ foreach(f bin/reefc include/reef/tree.hpp include/reef/compiler/compile.hpp)
   endif()
 endforeach()
 
+# The public API is a short list: the build's private headers stay out of the install.
+foreach(f include/reef/mesh/heap.hpp include/reef/mesh/value_cache.hpp include/reef/mesh/sizing.hpp
+          include/reef/compiler/lower/access.hpp include/reef/compiler/lower/context.hpp
+          include/reef/compiler/lower/stomphia.hpp include/reef/compiler/source/excerpt.hpp)
+  if(EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "consumer: the install holds the private header ${f}")
+  endif()
+endforeach()
+# Every installed header compiles on its own, against the install alone: none includes a
+# header left out of it.
+file(GLOB_RECURSE installed RELATIVE ${prefix}/include ${prefix}/include/reef/*.hpp)
+list(SORT installed)
+foreach(h ${installed})
+  string(MAKE_C_IDENTIFIER ${h} stem)
+  file(WRITE ${work}/headers/${stem}.cpp "#include <${h}>\n")
+endforeach()
+list(LENGTH installed header_count)
+message(STATUS "consumer: ${header_count} installed headers")
+
 set(configure ${CMAKE_COMMAND} -S ${REEF_CONSUMER_SOURCE} -B ${build} -DCMAKE_BUILD_TYPE=Release
-  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DREEF_HEADER_SOURCES_DIR=${work}/headers)
 if(REEF_CXX)
   list(APPEND configure -DCMAKE_CXX_COMPILER=${REEF_CXX})
 endif()

@@ -1,16 +1,15 @@
 #include "reef/compiler/timeline/cli.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "reef/compiler/api.hpp"
+#include "reef/compiler/api/console.hpp"
 #include "reef/compiler/timeline/frames.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/render/gif.hpp"
@@ -37,10 +36,7 @@ struct FrameProgress {
   bool quiet, live;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::size_t last_tenth = 0;
-  explicit FrameProgress(bool q) : quiet(q) {
-    const char* ci = std::getenv("CI");
-    live = !q && isatty(STDERR_FILENO) && !(ci && *ci && std::string(ci) != "false" && std::string(ci) != "0");
-  }
+  explicit FrameProgress(bool q) : quiet(q), live(live_progress(q)) {}
   void operator()(std::size_t meshes_done, std::size_t meshes, std::size_t frames_done, std::size_t frames) {
     if (quiet) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -61,9 +57,10 @@ std::optional<int> mesh(const TimelineCliArgs& a, LoadedSpec& loaded, TimelineRe
   if (auto code = load(a.spec, loaded)) return code;
   TimelineOptions opt;
   if (!a.quality.empty()) {
-    opt.quality = preset_from_name(a.quality);
+    std::string error;
+    opt.quality = parse_quality(a.quality, error);
     if (!opt.quality) {
-      std::cerr << "reefc: unknown quality '" << a.quality << "' (expected draft, preview or final)\n";
+      std::cerr << "reefc: " << error << "\n";
       return kUsage;
     }
   }
