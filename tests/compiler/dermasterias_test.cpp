@@ -12,36 +12,20 @@
 #include <nlohmann/json.hpp>
 
 #include "support/helpers.hpp"
+#include "support/spec_helpers.hpp"
 
 namespace reef::compiler {
 namespace {
+
+using test::compile_text;
+using test::find_origin;
+using test::of_kind;
 
 CompiledSpec load_example(const std::string& name) {
   LoadedSpec s = load_spec(test::source_dir() + "/examples/" + name);
   for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
   EXPECT_TRUE(s.spec);
   return s.spec ? std::move(*s.spec) : CompiledSpec{};
-}
-
-CompiledSpec compile_text(const std::string& text) {
-  LoadedSpec s = load_spec_text(text, "t.yaml");
-  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
-  EXPECT_TRUE(s.spec);
-  return s.spec ? std::move(*s.spec) : CompiledSpec{};
-}
-
-std::vector<Feature> of_kind(const CompiledSpec& c, const std::string& kind) {
-  std::vector<Feature> out;
-  for (const Feature& f : c.features)
-    if (f.kind == kind) out.push_back(f);
-  return out;
-}
-
-NodeId find_origin(const Tree& t, const std::string& origin) {
-  for (NodeId i = 0; i < t.size(); ++i)
-    if (t.node(i).origin == origin) return i;
-  ADD_FAILURE() << "no node from " << origin;
-  return 0;
 }
 
 // The surface crossing on the segment from `inside` (F >= T) along dir, by march and bisection.

@@ -21,9 +21,12 @@
 
 #include "reef/compiler/compile.hpp"
 #include "support/helpers.hpp"
+#include "support/read_text.hpp"
 
 namespace reef::compiler {
 namespace {
+
+using test::read_text;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -45,11 +48,6 @@ std::vector<std::string> pinned_files() {
   if (!expected().is_null())
     for (auto it = expected()["specs"].begin(); it != expected()["specs"].end(); ++it) out.push_back(it.key());
   return out;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 std::string describe(const Diagnostic& d) {

@@ -10,16 +10,13 @@
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "support/helpers.hpp"
+#include "support/spec_helpers.hpp"
 
 namespace reef::compiler {
 namespace {
 
-CompiledSpec compile_text(const std::string& text) {
-  LoadedSpec s = load_spec_text(text, "p.yaml");
-  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
-  EXPECT_TRUE(s.spec);
-  return s.spec ? std::move(*s.spec) : CompiledSpec{};
-}
+using test::compile_text;
+using test::of_kind;
 
 std::vector<Diagnostic> errors_of(const std::string& text) {
   const LoadedSpec s = load_spec_text(text, "p.yaml");
@@ -31,13 +28,6 @@ std::vector<Feature> copies(const CompiledSpec& c) {
   std::vector<Feature> out;
   for (const Feature& f : c.features)
     if (f.kind == "pattern_copy") out.push_back(f);
-  return out;
-}
-
-std::vector<NodeId> of_kind(const CompiledSpec& c, NodeKind kind) {
-  std::vector<NodeId> out;
-  for (NodeId i = 0; i < c.tree.size(); ++i)
-    if (kind_of(c.tree.node(i).data) == kind) out.push_back(i);
   return out;
 }
 

@@ -9,32 +9,16 @@
 #include <algorithm>
 #include <iostream>
 #include "support/helpers.hpp"
+#include "support/spec_helpers.hpp"
 
 namespace reef::compiler {
 namespace {
 
-CompiledSpec compile_text(const std::string& text) {
-  LoadedSpec s = load_spec_text(text, "t.yaml");
-  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
-  EXPECT_TRUE(s.spec);
-  return s.spec ? std::move(*s.spec) : CompiledSpec{};
-}
+using test::compile_text;
+using test::find_origin;
+using test::of_kind;
 
 const char* kDefault = "version: 1\nscene:\n  - kind: stomphia_coccinea\n";
-
-std::vector<Feature> of_kind(const CompiledSpec& c, const std::string& kind) {
-  std::vector<Feature> out;
-  for (const Feature& f : c.features)
-    if (f.kind == kind) out.push_back(f);
-  return out;
-}
-
-NodeId find_origin(const Tree& t, const std::string& origin) {
-  for (NodeId i = 0; i < t.size(); ++i)
-    if (t.node(i).origin == origin) return i;
-  ADD_FAILURE() << "no node from " << origin;
-  return 0;
-}
 
 TEST(Stomphia, TentaclesPerCycleEqualTheSpec) {
   const std::vector<std::pair<std::string, std::vector<int>>> cases{

@@ -16,18 +16,16 @@
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/dump/reference.hpp"
 #include "support/helpers.hpp"
+#include "support/read_text.hpp"
 
 namespace reef {
 namespace {
 
+using test::read_text;
+
 namespace fs = std::filesystem;
 
 const char* const kRefresh = "./build/reefc schema --markdown > schema/REFERENCE.md";
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 // stdout of reefc with `args`, and its exit code.
 std::string reefc_stdout(const std::string& args, int& code) {

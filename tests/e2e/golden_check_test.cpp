@@ -5,18 +5,16 @@
 #include <fstream>
 
 #include "support/run_reefc.hpp"
+#include "support/read_text.hpp"
 
 namespace reef {
 namespace {
 
+using test::read_text;
+
 namespace fs = std::filesystem;
 
 test::ReefcRun reefc(const std::string& args) { return test::run_reefc(args); }
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 struct GoldenCli : ::testing::Test {
   // ctest runs each test in its own process, in parallel: the folder carries the pid.
@@ -45,7 +43,7 @@ TEST_F(GoldenCli, CheckAndUpdateRoundTrip) {
   EXPECT_EQ(check(" --update").code, 0);
   const test::ReefcRun dump = reefc("tree " + spec.string());
   ASSERT_EQ(dump.code, 0);
-  EXPECT_EQ(read(golden), dump.out);  // the golden is exactly `reefc tree`'s output
+  EXPECT_EQ(read_text(golden), dump.out);  // the golden is exactly `reefc tree`'s output
   const test::ReefcRun same = check();
   EXPECT_EQ(same.code, 0) << same.out << same.err;
   EXPECT_EQ(same.out, "");
@@ -56,7 +54,7 @@ TEST_F(GoldenCli, CheckAndUpdateRoundTrip) {
   EXPECT_NE(changed.out.find("/items/0/root/children/1/params/shape/radius: 1.0 -> 2.0 (node pair/children/1)"),
             std::string::npos)
       << changed.out;
-  EXPECT_EQ(read(golden), dump.out);  // a failed check leaves the golden alone
+  EXPECT_EQ(read_text(golden), dump.out);  // a failed check leaves the golden alone
 
   EXPECT_EQ(check(" --update").code, 0);
   EXPECT_EQ(check().code, 0);

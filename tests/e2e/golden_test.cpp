@@ -10,18 +10,14 @@
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/compiler/timeline/frames.hpp"
 #include "support/helpers.hpp"
+#include "support/read_text.hpp"
 
 namespace reef::compiler {
 namespace {
 
-namespace fs = std::filesystem;
+using test::read_text;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+namespace fs = std::filesystem;
 
 std::vector<std::string> lines_of(const std::string& s) {
   std::vector<std::string> out;
@@ -66,7 +62,7 @@ TEST(Golden, EveryExampleMatchesItsTreeDump) {
       continue;
     }
     ASSERT_TRUE(fs::exists(file)) << file << " is missing: run with REEF_UPDATE_GOLDEN=1";
-    const std::string want = read_all(file);
+    const std::string want = read_text(file);
     EXPECT_TRUE(want == dump) << spec.filename() << " no longer matches " << file.filename() << "\n"
                               << first_difference(want, dump) << "(REEF_UPDATE_GOLDEN=1 rewrites it)";
   }
@@ -87,7 +83,7 @@ TEST(Golden, TimelineMiddleFrameMatchesItsTreeDump) {
     return;
   }
   ASSERT_TRUE(fs::exists(file)) << file << " is missing: run with REEF_UPDATE_GOLDEN=1";
-  const std::string want = read_all(file);
+  const std::string want = read_text(file);
   EXPECT_TRUE(want == dump) << file.filename() << " no longer matches\n" << first_difference(want, dump);
 }
 

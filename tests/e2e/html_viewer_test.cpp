@@ -20,16 +20,14 @@
 #include <vector>
 
 #include "reef/export/html.hpp"
+#include "support/read_text.hpp"
 
 namespace reef {
 namespace {
 
-namespace fs = std::filesystem;
+using test::read_text;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+namespace fs = std::filesystem;
 
 // A decoder of its own, so that the page's base64 is not judged by the code that wrote it.
 std::vector<unsigned char> decode_base64(const std::string& text) {
@@ -113,7 +111,7 @@ TEST(HtmlViewer, ThreeJsInlinedWhole) {
   const std::string page = encode_html({}, HtmlOptions{});
   std::size_t last = 0;
   for (const char* file : {"three.min.js", "examples/js/loaders/GLTFLoader.js", "examples/js/controls/OrbitControls.js"}) {
-    const std::string js = read_file(fs::path(REEF_THREE_DIR) / file);
+    const std::string js = read_text(fs::path(REEF_THREE_DIR) / file);
     ASSERT_GT(js.size(), 10000u) << file;
     const std::size_t at = page.find("<script>\n" + js + "\n</script>");
     ASSERT_NE(at, std::string::npos) << file << " is not in the page whole";
@@ -135,13 +133,13 @@ TEST(HtmlViewer, ReefcWritesThePageAtomically) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
   ASSERT_EQ(reefc("ball.yaml"), 0);
-  const std::string page = read_file(dir / "ball.html");
+  const std::string page = read_text(dir / "ball.html");
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(page.find("<title>ball</title>"), std::string::npos);
   const std::vector<unsigned char> glb = decode_base64(embedded_base64(page));
   EXPECT_EQ(std::string(glb.begin(), glb.begin() + std::min<std::ptrdiff_t>(4, std::ssize(glb))), "glTF");
   EXPECT_EQ(reefc("bad.yaml"), 1);
-  EXPECT_EQ(read_file(dir / "ball.html"), page);
+  EXPECT_EQ(read_text(dir / "ball.html"), page);
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 3u) << "a stray file beside the page";
@@ -151,7 +149,7 @@ TEST(HtmlViewer, ReefcWritesThePageAtomically) {
 class Page : public ::testing::Test {
  protected:
   void SetUp() override {
-    page = read_file(html_path);
+    page = read_text(html_path);
     ASSERT_FALSE(page.empty()) << html_path;
   }
   const fs::path html_path = REEF_VIEWER_HTML, glb_path = REEF_VIEWER_GLB;
@@ -160,7 +158,7 @@ class Page : public ::testing::Test {
 
 // The page carries the very bytes reefc writes to a .glb of the same spec.
 TEST_F(Page, EmbeddedGlbRoundTrips) {
-  const std::string glb = read_file(glb_path);
+  const std::string glb = read_text(glb_path);
   ASSERT_GT(glb.size(), 1000u);
   const std::vector<unsigned char> decoded = decode_base64(embedded_base64(page));
   ASSERT_EQ(decoded.size(), glb.size());
@@ -236,7 +234,7 @@ BrowserRun chromium(const fs::path& page, const std::string& mode) {
   for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.out.append(buf.data(), n);
   const int status = ::pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read_file(err_file);
+  r.err = read_text(err_file);
   fs::remove(err_file);
   fs::remove_all(profile);
   return r;

@@ -16,9 +16,12 @@
 #include "reef/compiler/population.hpp"
 #include "support/helpers.hpp"
 #include "support/run_reefc.hpp"
+#include "support/read_text.hpp"
 
 namespace reef {
 namespace {
+
+using test::read_text;
 
 namespace fs = std::filesystem;
 using namespace reef::compiler;
@@ -28,11 +31,6 @@ using CommandResult = test::ReefcRun;
 CommandResult run(const std::string& cmd) { return test::run_command(cmd); }
 
 CommandResult reefc(const std::string& args) { return test::run_reefc(args); }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 std::vector<nlohmann::json> manifest_lines(const fs::path& p) {
   std::vector<nlohmann::json> out;
@@ -144,7 +142,7 @@ TEST(Population, ManifestAndFilesEqualPlainCompiles) {
     hashes.insert(j["sha256"]);
     const std::string single = write(f, "single.yaml", with_seed(kBalls, seed));
     ASSERT_EQ(reefc("compile " + single + " --quiet --threads 1 -o " + f / "single.glb").code, 0);
-    EXPECT_EQ(slurp(out), slurp(f / "single.glb")) << "seed " << seed;
+    EXPECT_EQ(read_text(out), read_text(f / "single.glb")) << "seed " << seed;
   }
   EXPECT_EQ(hashes.size(), 3u) << "the seeds gave the same file";
 }
@@ -161,7 +159,7 @@ TEST(Population, JsonSpecWithoutASeed) {
   for (const char* seed : {"2", "3"}) {
     const std::string single = write(f, "single.json", std::string("{\"seed\": ") + seed + ", " + body);
     ASSERT_EQ(reefc("compile " + single + " --quiet -o " + f / "single.glb").code, 0);
-    EXPECT_EQ(slurp(f / (std::string("ball-") + seed + ".glb")), slurp(f / "single.glb")) << seed;
+    EXPECT_EQ(read_text(f / (std::string("ball-") + seed + ".glb")), read_text(f / "single.glb")) << seed;
   }
 }
 
@@ -180,7 +178,7 @@ TEST(Population, ShardsUnionIsTheWhole) {
   for (int seed = 1; seed <= 5; ++seed) {
     const std::string name = std::to_string(seed) + ".glb";
     ASSERT_TRUE(fs::exists(f / ("split/" + name))) << name;
-    EXPECT_EQ(slurp(f / ("split/" + name)), slurp(f / ("whole/" + name))) << name;
+    EXPECT_EQ(read_text(f / ("split/" + name)), read_text(f / ("whole/" + name))) << name;
   }
   // An unsharded re-run over the shards' folder finds every seed in their manifests.
   const CommandResult again = reefc("compile " + spec + " --seeds 1-5 -o '" + f / "split/{seed}.glb" + "'");
@@ -194,8 +192,8 @@ TEST(Population, ReRunSkipsOnlyUntouchedFiles) {
   const std::string into = "compile " + spec + " -o '" + f / "{name}-{seed}.glb" + "'";
   const std::string args = into + " --seeds 1-3";
   ASSERT_EQ(reefc(args).code, 0);
-  const std::string first = slurp(f / "manifest.jsonl");
-  const std::string two = slurp(f / "balls-2.glb");
+  const std::string first = read_text(f / "manifest.jsonl");
+  const std::string two = read_text(f / "balls-2.glb");
   // Seed 2's file edited, seed 3's removed: those two compile again, seed 1 is skipped.
   // Lines a killed run or a hand edit left are passed over.
   std::ofstream(f / "manifest.jsonl", std::ios::app) << "{\"seed\": \"2\", \"output\": 7}\n{\"seed\": 3, \"outp";
@@ -206,7 +204,7 @@ TEST(Population, ReRunSkipsOnlyUntouchedFiles) {
   EXPECT_NE(r.err.find("skipping 1 of 3 seeds"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("seed 1:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("seed 2:"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(f / "balls-2.glb"), two);
+  EXPECT_EQ(read_text(f / "balls-2.glb"), two);
   EXPECT_TRUE(fs::exists(f / "balls-3.glb"));
   // The manifest is rewritten whole: still one line per seed, the same hashes.
   const auto before = manifest_lines(f / "manifest.jsonl");
@@ -219,7 +217,7 @@ TEST(Population, ReRunSkipsOnlyUntouchedFiles) {
   const CommandResult preview = reefc(into + " --quality preview --seeds 1");
   EXPECT_EQ(preview.code, 0) << preview.err;
   EXPECT_EQ(preview.err.find("skipping"), std::string::npos) << preview.err;
-  EXPECT_NE(slurp(f / "balls-1.glb").find("\"quality\":\"preview\""), std::string::npos);
+  EXPECT_NE(read_text(f / "balls-1.glb").find("\"quality\":\"preview\""), std::string::npos);
 }
 
 // A seed-dependent failure: each arm's length is a seeded draw, and the declared bounds hold
@@ -245,7 +243,7 @@ TEST(Population, CarriesOnPastFailedSeeds) {
       // Here the seed shapes the creature: still the plain compile's bytes.
       const std::string single = write(f, "single.yaml", with_seed(star, j["seed"].get<std::uint32_t>()));
       ASSERT_EQ(reefc("compile " + single + " --quiet -o " + f / "single.glb").code, 0);
-      EXPECT_EQ(slurp(out), slurp(f / "single.glb")) << out;
+      EXPECT_EQ(read_text(out), read_text(f / "single.glb")) << out;
     } else {
       ++failed;
       EXPECT_EQ(j["status"], "failed");

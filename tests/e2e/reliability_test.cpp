@@ -17,11 +17,14 @@
 #include "reef/compiler/compile.hpp"
 #include "reef/export/gltf.hpp"
 #include "support/helpers.hpp"
+#include "support/read_text.hpp"
 
 extern char** environ;
 
 namespace reef {
 namespace {
+
+using test::read_text;
 
 namespace fs = std::filesystem;
 
@@ -52,13 +55,6 @@ std::string write(const std::string& name, const std::string& text) {
   const fs::path p = scratch(name);
   std::ofstream(p, std::ios::binary) << text;
   return p.string();
-}
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 std::string example(const std::string& name) { return test::source_dir() + "/examples/" + name; }
@@ -144,7 +140,7 @@ TEST(Reliability, AKilledCompileLeavesTheEarlierFileIntact) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the compile finished before it could be killed";
-  EXPECT_EQ(read_all(out), earlier);
+  EXPECT_EQ(read_text(out), earlier);
   // Nothing else was left in the folder: no partial file under any name.
   for (const auto& e : fs::directory_iterator(out.parent_path()))
     EXPECT_TRUE(e.path().extension() != ".glb" || e.path() == out) << e.path();
@@ -164,12 +160,12 @@ TEST(Reliability, EveryExampleGivesTheSameBytesAtOneAndTwoThreads) {
       ASSERT_EQ(reefc("compile " + e.path().string() + " -q --threads " + threads + " -o " + glb.string()).code, 0);
       ASSERT_EQ(reefc("tree " + e.path().string() + " -o " + tree.string()).code, 0);
       if (run == 0) {
-        first_glb = read_all(glb);
-        first_tree = read_all(tree);
+        first_glb = read_text(glb);
+        first_tree = read_text(tree);
         EXPECT_GT(first_glb.size(), 1000u);
       } else {
-        EXPECT_TRUE(read_all(glb) == first_glb) << "run " << run << " wrote different .glb bytes";
-        EXPECT_TRUE(read_all(tree) == first_tree) << "run " << run << " wrote a different tree";
+        EXPECT_TRUE(read_text(glb) == first_glb) << "run " << run << " wrote different .glb bytes";
+        EXPECT_TRUE(read_text(tree) == first_tree) << "run " << run << " wrote a different tree";
       }
     }
   }
@@ -195,7 +191,7 @@ TEST(Reliability, HowTheHeapIsTunedLeavesTheBytesAlone) {
     const GltfBytes bytes =
         encode_gltf(named, compiler::gltf_options_for(*loaded.spec, loaded.hash, loaded.spec->preset), true);
     const std::string in_process(bytes.main.begin(), bytes.main.end());
-    EXPECT_TRUE(read_all(glb) == in_process) << "reefc and this process wrote different bytes";
+    EXPECT_TRUE(read_text(glb) == in_process) << "reefc and this process wrote different bytes";
   }
 }
 

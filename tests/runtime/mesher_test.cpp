@@ -9,14 +9,7 @@
 namespace reef {
 namespace {
 
-Tree single(NodeData data) {
-  Tree t;
-  Node n;
-  n.data = std::move(data);
-  t.set_root(t.add(std::move(n)));
-  t.finalise();
-  return t;
-}
+using test::single;
 
 NodeId leaf(Tree& t, NodeData data) {
   Node n;

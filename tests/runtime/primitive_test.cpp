@@ -6,15 +6,7 @@
 namespace reef {
 namespace {
 
-// One tree per primitive, with the primitive as its root.
-Tree single(NodeData data) {
-  Tree t;
-  Node n;
-  n.data = std::move(data);
-  t.set_root(t.add(std::move(n)));
-  t.finalise();
-  return t;
-}
+using test::single;
 
 std::vector<std::pair<std::string, Tree>> all_primitives() {
   std::vector<std::pair<std::string, Tree>> out;

@@ -10,6 +10,7 @@
 #include "reef/math.hpp"
 #include "reef/mesh/mesh.hpp"
 #include "reef/mesh/mesh_check.hpp"
+#include "reef/tree.hpp"
 
 namespace reef::test {
 
@@ -31,6 +32,16 @@ inline ::testing::AssertionResult is_closed_manifold(const Mesh& mesh, std::size
     return ::testing::AssertionFailure() << c.components << " components, expected " << components;
   if (signed_volume(mesh) <= 0) return ::testing::AssertionFailure() << "faces wind inward";
   return ::testing::AssertionSuccess();
+}
+
+// A tree of one node, the root.
+inline Tree single(NodeData data) {
+  Tree t;
+  Node n;
+  n.data = std::move(data);
+  t.set_root(t.add(std::move(n)));
+  t.finalise();
+  return t;
 }
 
 inline std::string source_dir() { return REEF_SOURCE_DIR; }
