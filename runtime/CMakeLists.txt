@@ -10,7 +10,7 @@ add_library(reef_runtime
   src/eval/evaluate.cpp src/eval/flat_field.cpp
   src/search/surface_search.cpp
   src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp src/mesh/parts.cpp src/mesh/sizing.cpp src/mesh/heap.cpp
-  src/io/atomic_file.cpp
+  src/io/atomic_file.cpp src/io/read_file.cpp
   src/render/render.cpp src/render/gif.cpp
   src/export/gltf_anim.cpp
   src/export/html_viewer.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp

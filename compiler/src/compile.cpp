@@ -3,11 +3,10 @@
 #include <atomic>
 #include <cstdlib>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "reef/compiler/check/schema.hpp"
+#include "reef/io/read_file.hpp"
 
 namespace reef::compiler {
 
@@ -50,17 +49,13 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
 }
 
 LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    LoadedSpec out;
-    out.io_failed = true;
-    out.diagnostics.error(DiagnosticCode::io_error, {}, "", "cannot open the file");
-    out.diagnostics.set_file(path);
-    return out;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_spec_text(ss.str(), path, limits);
+  const std::optional<std::string> text = read_file(path);
+  if (text) return load_spec_text(*text, path, limits);
+  LoadedSpec out;
+  out.io_failed = true;
+  out.diagnostics.error(DiagnosticCode::io_error, {}, "", "cannot open the file");
+  out.diagnostics.set_file(path);
+  return out;
 }
 
 Status check_item_pieces(const SceneItem& item, std::size_t found) {

@@ -12,7 +12,6 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 
 #include "reef/compiler/api.hpp"
@@ -20,6 +19,7 @@
 #include "reef/compiler/source/reader.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
+#include "reef/io/read_file.hpp"
 
 namespace reef::compiler {
 
@@ -59,10 +59,9 @@ std::optional<std::size_t> offset_of(const std::string& text, int line, int colu
 }
 
 std::string file_sha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return sha256_hex(bytes);
+  const std::optional<std::string> bytes = read_file(path);
+  if (!bytes) return {};
+  return sha256_hex(std::span(reinterpret_cast<const unsigned char*>(bytes->data()), bytes->size()));
 }
 
 struct Clock {
@@ -323,11 +322,9 @@ int run_population(const PopulationRequest& r) {
     if (!quality) return usage(error);
   }
 
-  std::ifstream in(r.spec, std::ios::binary);
-  if (!in) return usage(r.spec + ": cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::optional<std::string> read = read_file(r.spec);
+  if (!read) return usage(r.spec + ": cannot open the file");
+  const std::string& text = *read;
   // The spec as written must be valid; a seed cannot repair it.
   const LoadedSpec base = load_spec_text(text, r.spec);
   for (const Diagnostic& x : base.diagnostics.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";

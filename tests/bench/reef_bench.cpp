@@ -2,8 +2,6 @@
 // measured here, never asserted by a test. Run with tests/bench/run.sh.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "reef/attr/random.hpp"
 #include "reef/compiler/check/schema.hpp"
@@ -13,6 +11,7 @@
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
 #include "reef/export/gltf.hpp"
+#include "reef/io/read_file.hpp"
 #include "reef/mesh/heap.hpp"
 
 namespace {
@@ -21,10 +20,7 @@ using namespace reef;
 using namespace reef::compiler;
 
 std::string example_text(const std::string& name = "stomphia_coccinea_72.yaml") {
-  std::ifstream in(std::string(REEF_SOURCE_DIR) + "/examples/" + name);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_file(std::string(REEF_SOURCE_DIR) + "/examples/" + name).value_or("");
 }
 
 const CompiledSpec& anemone() {

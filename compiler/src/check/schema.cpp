@@ -25,25 +25,33 @@ bool is_supported_keyword(std::string_view k) {
 
 namespace {
 
-std::string describe(const Value& v) {
-  switch (v.type) {
-    case Value::Type::null: return "null";
-    case Value::Type::boolean: return v.boolean ? "true" : "false";
-    case Value::Type::integer:
-    case Value::Type::number: return v.text.empty() ? format_number(v.number) : v.text;
-    case Value::Type::string: return "the string '" + v.text + "'";
-    case Value::Type::sequence: return "an array of " + count_of(v.items.size(), "item", "items");
-    case Value::Type::mapping: return "an object";
+bool is_integral(const Value& v) {
+  return v.type == Value::Type::integer || (v.type == Value::Type::number && std::floor(v.number) == v.number);
+}
+
+}  // namespace
+
+const json& resolve_ref(const json& s) {
+  if (s.contains("$ref")) {
+    const std::string ref = s["$ref"].get<std::string>();
+    const std::string prefix = "#/definitions/";
+    return schema_json()["definitions"][ref.substr(prefix.size())];
   }
-  return "a value";
+  return s;
 }
 
-std::string json_text(const json& j) {
-  if (j.is_string()) return "'" + j.get<std::string>() + "'";
-  return j.dump();
+bool type_matches(const Value& v, std::string_view t) {
+  if (t == "object") return v.type == Value::Type::mapping;
+  if (t == "array") return v.type == Value::Type::sequence;
+  if (t == "string") return v.type == Value::Type::string;
+  if (t == "number") return v.is_number();
+  if (t == "integer") return is_integral(v);
+  if (t == "boolean") return v.type == Value::Type::boolean;
+  if (t == "null") return v.type == Value::Type::null;
+  return false;
 }
 
-Value from_json(const json& j, Position pos) {
+Value default_value(const json& j, Position pos) {
   Value v;
   v.position = pos;
   v.is_default = true;
@@ -65,27 +73,32 @@ Value from_json(const json& j, Position pos) {
     v.text = j.get<std::string>();
   } else if (j.is_array()) {
     v.type = Value::Type::sequence;
-    for (const json& e : j) v.items.push_back(from_json(e, pos));
+    for (const json& e : j) v.items.push_back(default_value(e, pos));
   } else {
     v.type = Value::Type::mapping;
-    for (auto it = j.begin(); it != j.end(); ++it) v.members.push_back({it.key(), pos, from_json(it.value(), pos)});
+    for (auto it = j.begin(); it != j.end(); ++it) v.members.push_back({it.key(), pos, default_value(it.value(), pos)});
   }
   return v;
 }
 
-bool is_integral(const Value& v) {
-  return v.type == Value::Type::integer || (v.type == Value::Type::number && std::floor(v.number) == v.number);
+namespace {
+
+std::string describe(const Value& v) {
+  switch (v.type) {
+    case Value::Type::null: return "null";
+    case Value::Type::boolean: return v.boolean ? "true" : "false";
+    case Value::Type::integer:
+    case Value::Type::number: return v.text.empty() ? format_number(v.number) : v.text;
+    case Value::Type::string: return "the string '" + v.text + "'";
+    case Value::Type::sequence: return "an array of " + count_of(v.items.size(), "item", "items");
+    case Value::Type::mapping: return "an object";
+  }
+  return "a value";
 }
 
-bool type_matches(const Value& v, std::string_view t) {
-  if (t == "object") return v.type == Value::Type::mapping;
-  if (t == "array") return v.type == Value::Type::sequence;
-  if (t == "string") return v.type == Value::Type::string;
-  if (t == "number") return v.is_number();
-  if (t == "integer") return is_integral(v);
-  if (t == "boolean") return v.type == Value::Type::boolean;
-  if (t == "null") return v.type == Value::Type::null;
-  return false;
+std::string json_text(const json& j) {
+  if (j.is_string()) return "'" + j.get<std::string>() + "'";
+  return j.dump();
 }
 
 bool equals(const Value& v, const json& j) {
@@ -115,17 +128,8 @@ std::string item_count(const json& s, std::size_t n) {
   return count_of(n, "item", "items");
 }
 
-const json& resolve(const json& s) {
-  if (s.contains("$ref")) {
-    const std::string ref = s["$ref"].get<std::string>();
-    const std::string prefix = "#/definitions/";
-    return schema_json()["definitions"][ref.substr(prefix.size())];
-  }
-  return s;
-}
-
 std::string expectation(const json& raw) {
-  const json& s = resolve(raw);
+  const json& s = resolve_ref(raw);
   if (s.contains("const")) return json_text(s["const"]);
   if (s.contains("enum")) {
     std::string out = "one of ";
@@ -157,7 +161,7 @@ class Checker {
   Checker(Diagnostics* out, bool fill) : out_(out), fill_(fill) {}
 
   bool check(const json& raw, Value& v, const std::string& ptr) {
-    const json& s = resolve(raw);
+    const json& s = resolve_ref(raw);
     if (s.contains("const") && !equals(v, s["const"]))
       return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + json_text(s["const"]));
     if (s.contains("enum")) {
@@ -278,7 +282,7 @@ class Checker {
       for (auto it = props->begin(); it != props->end(); ++it) {
         const json& ps = it.value();
         if (v.find(it.key()) || !ps.contains("default")) continue;
-        v.members.push_back({it.key(), v.position, from_json(ps["default"], v.position)});
+        v.members.push_back({it.key(), v.position, default_value(ps["default"], v.position)});
         check(ps, v.members.back().value, pointer_append(ptr, it.key()));
       }
     }
@@ -296,14 +300,14 @@ class Checker {
     if (matching.empty()) {
       // Report the branch whose type fits, so the message is specific.
       for (const json& branch : s["oneOf"]) {
-        const json& b = resolve(branch);
+        const json& b = resolve_ref(branch);
         if (b.contains("type") && type_matches(v, b["type"].get<std::string>())) return check(branch, v, ptr);
       }
       // A string where some forms are fixed words ('golden'): a misspelt word, most likely.
       if (v.type == Value::Type::string) {
         std::vector<std::string> words;
         for (const json& branch : s["oneOf"]) {
-          const json& b = resolve(branch);
+          const json& b = resolve_ref(branch);
           if (b.contains("const") && b["const"].is_string()) words.push_back(b["const"].get<std::string>());
           if (b.contains("enum"))
             for (const json& e : b["enum"])

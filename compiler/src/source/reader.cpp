@@ -8,7 +8,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -773,31 +772,6 @@ std::optional<Value> read_document(std::string_view text, const std::string& fil
   }
   // Scalar errors (NaN, tags, merge keys) leave a usable document; structural ones do not.
   return out;
-}
-
-std::optional<Value> read_file(const std::string& path, Diagnostics& diagnostics, const ReaderLimits& limits) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Diagnostics local;
-    local.error(DiagnosticCode::io_error, {}, "", "cannot open the file");
-    local.set_file(path);
-    for (const Diagnostic& d : local.list()) diagnostics.add(d);
-    return std::nullopt;
-  }
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::size_t>(in.tellg());
-  if (size > limits.max_bytes) {
-    Diagnostics local;
-    local.error(DiagnosticCode::file_too_large, {}, "",
-                "the file has " + std::to_string(size) + " bytes, over the limit of " + std::to_string(limits.max_bytes));
-    local.set_file(path);
-    for (const Diagnostic& d : local.list()) diagnostics.add(d);
-    return std::nullopt;
-  }
-  in.seekg(0);
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  return read_document(text, path, diagnostics, limits);
 }
 
 }  // namespace reef::compiler

@@ -3,15 +3,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/api/console.hpp"
 #include "reef/compiler/timeline/frames.hpp"
 #include "reef/io/atomic_file.hpp"
+#include "reef/io/read_file.hpp"
 #include "reef/render/gif.hpp"
 
 namespace reef::compiler {
@@ -88,12 +87,10 @@ std::size_t phase_frame(const Timeline& tl, const Phase& p) { return tl.frame_at
 }  // namespace
 
 bool has_timeline(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::optional<std::string> text = read_file(path);
+  if (!text) return false;
   Diagnostics d;
-  std::optional<Value> doc = read_document(ss.str(), path, d);
+  std::optional<Value> doc = read_document(*text, path, d);
   return doc && doc->type == Value::Type::mapping && doc->find("timeline");
 }
 

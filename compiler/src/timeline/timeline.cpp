@@ -77,30 +77,11 @@ std::vector<std::string> split_pointer(const std::string& p) {
   return out;
 }
 
-const json& deref(const json& s) {
-  if (s.is_object() && s.contains("$ref")) {
-    const std::string ref = s["$ref"].get<std::string>();
-    return schema_json()["definitions"][ref.substr(std::string("#/definitions/").size())];
-  }
-  return s;
-}
-
-bool type_fits(const Value& v, const json& s) {
-  if (!s.contains("type")) return true;
-  const std::string t = s["type"].get<std::string>();
-  if (t == "object") return v.type == Value::Type::mapping;
-  if (t == "array") return v.type == Value::Type::sequence;
-  if (t == "number" || t == "integer") return v.is_number();
-  if (t == "string") return v.type == Value::Type::string;
-  if (t == "boolean") return v.type == Value::Type::boolean;
-  return false;
-}
-
 // The schemas that apply to `v`: `s` itself and the `then` of every `if` on its kind that
 // holds, with `oneOf` narrowed to the branch whose type fits.
 std::vector<const json*> applicable(const json& raw, const Value& v) {
   std::vector<const json*> out;
-  const json& s = deref(raw);
+  const json& s = resolve_ref(raw);
   out.push_back(&s);
   if (s.contains("allOf"))
     for (const json& sub : s["allOf"]) {
@@ -113,42 +94,13 @@ std::vector<const json*> applicable(const json& raw, const Value& v) {
     }
   if (s.contains("oneOf"))
     for (const json& branch : s["oneOf"]) {
-      const json& b = deref(branch);
-      if (type_fits(v, b)) {
+      const json& b = resolve_ref(branch);
+      if (!b.contains("type") || type_matches(v, b["type"].get<std::string>())) {
         for (const json* x : applicable(b, v)) out.push_back(x);
         break;
       }
     }
   return out;
-}
-
-Value value_from_json(const json& j, Position pos) {
-  Value v;
-  v.position = pos;
-  v.is_default = true;
-  if (j.is_boolean()) {
-    v.type = Value::Type::boolean;
-    v.boolean = j.get<bool>();
-  } else if (j.is_number_integer() || j.is_number_unsigned()) {
-    v.type = Value::Type::integer;
-    v.integer = j.get<std::int64_t>();
-    v.number = static_cast<double>(v.integer);
-    v.text = j.dump();
-  } else if (j.is_number()) {
-    v.type = Value::Type::number;
-    v.number = j.get<double>();
-    v.text = j.dump();
-  } else if (j.is_string()) {
-    v.type = Value::Type::string;
-    v.text = j.get<std::string>();
-  } else if (j.is_array()) {
-    v.type = Value::Type::sequence;
-    for (const json& e : j) v.items.push_back(value_from_json(e, pos));
-  } else if (j.is_object()) {
-    v.type = Value::Type::mapping;
-    for (auto it = j.begin(); it != j.end(); ++it) v.members.push_back({it.key(), pos, value_from_json(it.value(), pos)});
-  }
-  return v;
 }
 
 struct Target {
@@ -199,9 +151,9 @@ Target resolve(Value& doc, const std::string& pointer) {
       }
       Value* next = v->find(seg);
       if (!next) {
-        const json& c = deref(*child);
-        if (child->contains("default")) v->members.push_back({seg, v->position, value_from_json((*child)["default"], v->position)});
-        else if (c.contains("default")) v->members.push_back({seg, v->position, value_from_json(c["default"], v->position)});
+        const json& c = resolve_ref(*child);
+        if (child->contains("default")) v->members.push_back({seg, v->position, default_value((*child)["default"], v->position)});
+        else if (c.contains("default")) v->members.push_back({seg, v->position, default_value(c["default"], v->position)});
         else if (c.contains("type") && c["type"] == "object") {
           Value m;
           m.type = Value::Type::mapping;

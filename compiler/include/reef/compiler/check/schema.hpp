@@ -18,6 +18,14 @@ const nlohmann::json& schema_json();
 // defaults for absent keys (marked is_default). True when valid.
 bool validate_against_schema(Value& doc, Diagnostics& diagnostics);
 
+// The walk over the schema that the validator, the timeline's pointers and the defaults
+// share: the schema a `$ref` names (the schema itself when it has none), whether a value
+// is of a JSON Schema type ("object", "integer", ...), and a default as a document value
+// at `pos` (marked is_default).
+const nlohmann::json& resolve_ref(const nlohmann::json& schema);
+bool type_matches(const Value& v, std::string_view type);
+Value default_value(const nlohmann::json& value, Position pos);
+
 // Keywords the validator implements; a test checks the schema uses no others.
 bool is_supported_keyword(std::string_view keyword);
 

@@ -19,6 +19,5 @@ struct ReaderLimits {
 // `diagnostics`; nullopt when nothing usable was read.
 std::optional<Value> read_document(std::string_view text, const std::string& file, Diagnostics& diagnostics,
                                    const ReaderLimits& limits = {});
-std::optional<Value> read_file(const std::string& path, Diagnostics& diagnostics, const ReaderLimits& limits = {});
 
 }  // namespace reef::compiler
