@@ -19,14 +19,8 @@ namespace {
 
 using test::compile_text;
 using test::find_origin;
+using test::load_example;
 using test::of_kind;
-
-CompiledSpec load_example(const std::string& name) {
-  LoadedSpec s = load_spec(test::source_dir() + "/examples/" + name);
-  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
-  EXPECT_TRUE(s.spec);
-  return s.spec ? std::move(*s.spec) : CompiledSpec{};
-}
 
 // The surface crossing on the segment from `inside` (F >= T) along dir, by march and bisection.
 vec3 crossing(const Tree& t, NodeId id, const vec3 inside, const vec3 dir, double step = 0.01, double limit = 10.0) {

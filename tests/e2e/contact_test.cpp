@@ -8,16 +8,12 @@
 #include "reef/compiler/compile.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "support/helpers.hpp"
+#include "support/spec_helpers.hpp"
 
 namespace reef::compiler {
 namespace {
 
-CompiledSpec compile_text(const std::string& text) {
-  LoadedSpec s = load_spec_text(text, "contact.yaml");
-  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
-  EXPECT_TRUE(s.spec);
-  return s.spec ? std::move(*s.spec) : CompiledSpec{};
-}
+using test::compile_text;
 
 const std::string kSpheres =
     "version: 1\nmesh: {quality: preview}\nscene:\n"

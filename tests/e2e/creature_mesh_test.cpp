@@ -13,16 +13,12 @@
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
 #include "support/helpers.hpp"
+#include "support/spec_helpers.hpp"
 
 namespace reef::compiler {
 namespace {
 
-CompiledSpec load_example(const std::string& name) {
-  LoadedSpec s = load_spec(test::source_dir() + "/examples/" + name);
-  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
-  EXPECT_TRUE(s.spec);
-  return std::move(*s.spec);
-}
+using test::load_example;
 
 std::vector<ItemMesh> mesh_all(const CompiledSpec& spec) {
   const std::vector<ItemMesh> meshes = mesh_spec(spec, CompileOptions{});

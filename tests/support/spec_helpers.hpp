@@ -1,17 +1,26 @@
 #pragma once
-// Shared helpers of the compiler's tests: a spec's text compiled (its diagnostics failing
-// the test), its features or nodes of one kind, and the node built from a spec path.
+// Shared helpers of the compiler's tests: a spec's text or an example compiled (its
+// diagnostics failing the test), its features or nodes of one kind, and the node built
+// from a spec path.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
 #include "reef/compiler/compile.hpp"
+#include "support/helpers.hpp"
 
 namespace reef::test {
 
 inline compiler::CompiledSpec compile_text(const std::string& text) {
   compiler::LoadedSpec s = compiler::load_spec_text(text, "t.yaml");
+  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << compiler::format_diagnostic(d, compiler::DiagnosticFormat::text);
+  EXPECT_TRUE(s.spec);
+  return s.spec ? std::move(*s.spec) : compiler::CompiledSpec{};
+}
+
+inline compiler::CompiledSpec load_example(const std::string& name) {
+  compiler::LoadedSpec s = compiler::load_spec(source_dir() + "/examples/" + name);
   for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << compiler::format_diagnostic(d, compiler::DiagnosticFormat::text);
   EXPECT_TRUE(s.spec);
   return s.spec ? std::move(*s.spec) : compiler::CompiledSpec{};
