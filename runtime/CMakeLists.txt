@@ -12,7 +12,7 @@ add_library(reef_runtime
   src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp src/mesh/parts.cpp src/mesh/sizing.cpp src/mesh/heap.cpp
   src/io/atomic_file.cpp
   src/render/render.cpp src/render/gif.cpp
-  src/export/gltf_anim.cpp
+  src/export/gltf_anim.cpp src/export/gltf_buffer.cpp
   src/export/html_viewer.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
 )
 # The viewer page (reefc compile -o X.html) inlines three.js (r111 in Debian 12) with its

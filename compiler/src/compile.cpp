@@ -23,16 +23,16 @@ std::string fnv1a(const std::string& bytes) {
   return buf;
 }
 // Every frame of a timeline must lower like any spec.
-void check_timeline(const Value& doc, LoadedSpec& out, Diagnostics& local) {
+void check_timeline(const Value& doc, LoadedSpec& out, Diagnostics& local, unsigned threads) {
   out.timeline = read_timeline(doc, local);
   if (!out.timeline) return;
-  for (std::size_t f = 0; f < out.timeline->frame_count(); ++f)
-    if (!lower_frame(doc, *out.timeline, out.timeline->frame_time(f), local)) break;
+  if (auto frames = lower_frames(doc, *out.timeline, threads, local))
+    out.frames = std::make_shared<const std::vector<CompiledSpec>>(std::move(*frames));
   out.document = std::make_shared<const Value>(doc);
 }
 }  // namespace
 
-LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits) {
+LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits, unsigned threads) {
   LoadedSpec out;
   out.hash = fnv1a(text);
   out.source = text;
@@ -41,7 +41,7 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   Diagnostics local;
   if (validate_against_schema(*doc, local)) {
     out.spec = lower_spec(*doc, local);
-    if (out.spec && doc->find("timeline")) check_timeline(*doc, out, local);
+    if (out.spec && doc->find("timeline")) check_timeline(*doc, out, local, threads);
   }
   local.set_file(name);
   for (const Diagnostic& d : local.list()) out.diagnostics.add(d);
@@ -49,7 +49,7 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   return out;
 }
 
-LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits) {
+LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits, unsigned threads) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     LoadedSpec out;
@@ -60,7 +60,7 @@ LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits) {
   }
   std::ostringstream ss;
   ss << in.rdbuf();
-  return load_spec_text(ss.str(), path, limits);
+  return load_spec_text(ss.str(), path, limits, threads);
 }
 
 Status check_item_pieces(const SceneItem& item, std::size_t found) {

@@ -2,6 +2,7 @@
 // measured here, never asserted by a test. Run with tests/bench/run.sh.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -195,19 +196,30 @@ void BM_Timeline(benchmark::State& state) {
   const auto threads = static_cast<unsigned>(state.range(0));
   TimelineResult r;
   std::size_t bytes = 0;
+  double whole = 0, load = 0;
   for (auto _ : state) {
-    const LoadedSpec loaded = load_spec_text(text, "escape_response.yaml");
+    const auto t0 = std::chrono::steady_clock::now();
+    const LoadedSpec loaded = load_spec_text(text, "escape_response.yaml", {}, threads);
+    load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     TimelineOptions opt;
     opt.quality = QualityPreset::preview;
     opt.threads = threads;
     r = mesh_timeline(loaded, opt);
-    bytes = encode_animated_glb(r.book, gltf_options_for(*loaded.spec, loaded.hash, QualityPreset::preview)).size();
+    GltfOptions go = gltf_options_for(*loaded.spec, loaded.hash, QualityPreset::preview);
+    go.quantise = true;  // as reefc compile writes a timeline
+    bytes = encode_animated_glb(r.book, go).size();
+    whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   state.SetLabel("preview, " + std::to_string(threads) + " thread(s)");
   state.counters["frames"] = double(r.frames);
   state.counters["meshes"] = double(r.meshed);
   state.counters["reused_share"] = r.reused_share();
-  state.counters["frames_per_s"] = r.mesh_seconds > 0 ? double(r.frames) / r.mesh_seconds : 0.0;
+  // The whole timeline (load with every frame lowered, meshes, the .glb) and its parts.
+  state.counters["frames_per_s"] = whole > 0 ? double(r.frames) / whole : 0.0;
+  state.counters["mesh_frames_per_s"] = r.mesh_seconds > 0 ? double(r.frames) / r.mesh_seconds : 0.0;
+  state.counters["load_s"] = load;
+  state.counters["mesh_s"] = r.mesh_seconds;
+  state.counters["rest_s"] = whole - load - r.mesh_seconds;
   state.counters["s_per_mesh"] = r.meshed ? r.mesh_seconds / double(r.meshed) : 0.0;
   state.counters["glb_bytes"] = double(bytes);
   // The speed-up two threads could reach with these meshes' times: the work over the

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/compiler/timeline/frames.hpp"
@@ -66,12 +67,14 @@ LoadedSpec load() {
   return l;
 }
 
-std::vector<unsigned char> glb_at(const LoadedSpec& l, unsigned threads, TimelineResult* keep = nullptr) {
+std::vector<unsigned char> glb_at(const LoadedSpec& l, unsigned threads, TimelineResult* keep = nullptr, bool quantise = true) {
   TimelineOptions o;
   o.threads = threads;
   TimelineResult r = mesh_timeline(l, o);
   EXPECT_TRUE(r.status.ok()) << r.status.message;
-  std::vector<unsigned char> bytes = encode_animated_glb(r.book, gltf_options_for(*l.spec, l.hash, QualityPreset::draft));
+  GltfOptions go = gltf_options_for(*l.spec, l.hash, QualityPreset::draft);
+  go.quantise = quantise;
+  std::vector<unsigned char> bytes = encode_animated_glb(r.book, go);
   if (keep) *keep = std::move(r);
   return bytes;
 }
@@ -152,31 +155,99 @@ TEST(Timeline, RigidAndStaticItemsAreMeshedOnceAndReused) {
   EXPECT_NEAR(moved.y, 3.5, 0.05);
 }
 
+TEST(Timeline, AnItemInAContactIsLoweredAtEveryFrame) {
+  // Moving the capsule changes how it presses the ball: not rigid any more, so each of its
+  // frames is lowered with its transform, and its meshes follow its place.
+  std::string spec = kSpec;
+  spec.replace(spec.find("timeline:"), 9, "contact:\n  - between: [ball, mover]\ntimeline:");
+  const LoadedSpec l = load_spec_text(spec, "contact.yaml");
+  ASSERT_TRUE(l.timeline) << (l.diagnostics.empty() ? "" : l.diagnostics.list().front().message);
+  for (const Track& t : l.timeline->tracks) EXPECT_FALSE(t.rigid) << t.target;
+  ASSERT_TRUE(l.frames);
+  const std::string first = dump_item((*l.frames)[0], 1), last = dump_item((*l.frames).back(), 1);
+  EXPECT_NE(first, last);
+  EXPECT_TRUE(load().timeline->tracks[1].rigid);  // without the contact it is
+}
+
+TEST(Timeline, FramesLowerTheSameOnAnyNumberOfThreads) {
+  const LoadedSpec one = load_spec_text(kSpec, "timeline.yaml", {}, 1), two = load_spec_text(kSpec, "timeline.yaml", {}, 2);
+  ASSERT_TRUE(one.frames && two.frames);
+  ASSERT_EQ(one.frames->size(), 7u);
+  for (std::size_t f = 0; f < 7; ++f) EXPECT_EQ(dump_tree((*one.frames)[f]), dump_tree((*two.frames)[f])) << f;
+}
+
 TEST(Timeline, SameBytesAtOneAndTwoThreads) {
   const LoadedSpec l = load();
   EXPECT_EQ(glb_at(l, 1), glb_at(l, 2));
 }
 
+fs::path write_glb(const std::vector<unsigned char>& bytes, const std::string& name) {
+  const fs::path out = fs::path(test::binary_dir()) / "e2e" / name;
+  fs::create_directories(out.parent_path());
+  std::ofstream f(out, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  return out;
+}
+
 TEST(Timeline, EveryFrameIsAClosedManifoldAndTheValidatorAgrees) {
   const LoadedSpec l = load();
-  const fs::path out = fs::path(test::binary_dir()) / "e2e" / "timeline_test.glb";
-  fs::create_directories(out.parent_path());
-  {
-    const std::vector<unsigned char> bytes = glb_at(l, 2);
-    std::ofstream f(out, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  }
-  std::vector<NamedMesh> meshes;
-  ASSERT_TRUE(read_gltf(out.string(), meshes).ok());
-  EXPECT_EQ(meshes.size(), 7u);
-  for (const NamedMesh& m : meshes) {
-    SCOPED_TRACE(m.name);
-    EXPECT_TRUE(test::is_closed_manifold(m.mesh));
+  const fs::path quantised = write_glb(glb_at(l, 2), "timeline_test.glb");
+  const fs::path floats = write_glb(glb_at(l, 2, nullptr, false), "timeline_test_float.glb");
+  for (const fs::path& out : {quantised, floats}) {
+    SCOPED_TRACE(out.string());
+    std::vector<NamedMesh> meshes;
+    ASSERT_TRUE(read_gltf(out.string(), meshes).ok());
+    EXPECT_EQ(meshes.size(), 7u);
+    for (const NamedMesh& m : meshes) {
+      SCOPED_TRACE(m.name);
+      EXPECT_TRUE(test::is_closed_manifold(m.mesh));
+    }
   }
   const char* node = std::getenv("REEF_NODE");
   if (!node || !*node) GTEST_SKIP() << "set REEF_NODE to run the Khronos validator";
-  const std::string cmd = std::string(node) + " " + test::source_dir() + "/tests/tools/validate_gltf.mjs " + out.string();
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const fs::path& out : {quantised, floats}) {
+    const std::string cmd = std::string(node) + " " + test::source_dir() + "/tests/tools/validate_gltf.mjs " + out.string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+}
+
+// KHR_mesh_quantization: int16 positions on a grid as fine as the mesh's longest side
+// allows, int8 normals. Read back, each mesh keeps its topology and every vertex stays its
+// own (no two land on one grid point, no triangle collapses), within half a grid step of
+// the float file's vertex, at a smaller size.
+TEST(Timeline, QuantisedMeshesKeepEveryVertexAndShrinkTheFile) {
+  const LoadedSpec l = load();
+  const std::vector<unsigned char> qbytes = glb_at(l, 2), fbytes = glb_at(l, 2, nullptr, false);
+  EXPECT_LT(double(qbytes.size()), 0.8 * double(fbytes.size()));
+  const json j = glb_json(qbytes);
+  EXPECT_EQ(j["extensionsRequired"], json::array({"KHR_mesh_quantization"}));
+  const json& prim = j["meshes"][0]["primitives"][0];
+  EXPECT_EQ(j["accessors"][prim["attributes"]["POSITION"].get<int>()]["componentType"], 5122);  // SHORT
+  EXPECT_EQ(j["accessors"][prim["attributes"]["NORMAL"].get<int>()]["componentType"], 5120);    // BYTE
+  std::vector<NamedMesh> q, f;
+  ASSERT_TRUE(read_gltf(write_glb(qbytes, "timeline_q.glb").string(), q).ok());
+  ASSERT_TRUE(read_gltf(write_glb(fbytes, "timeline_f.glb").string(), f).ok());
+  ASSERT_EQ(q.size(), f.size());
+  for (std::size_t m = 0; m < q.size(); ++m) {
+    SCOPED_TRACE(q[m].name);
+    const Mesh &a = q[m].mesh, &b = f[m].mesh;
+    ASSERT_EQ(a.triangles, b.triangles);
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    const vec3 size = b.bounds().hi - b.bounds().lo;
+    const double step = std::max({size.x, size.y, size.z}) / 65534.0;
+    std::set<std::array<double, 3>> distinct;
+    double worst = 0, worst_normal = 0;
+    for (std::size_t v = 0; v < a.positions.size(); ++v) {
+      distinct.insert({a.positions[v].x, a.positions[v].y, a.positions[v].z});
+      worst = std::max(worst, glm::length(a.positions[v] - b.positions[v]));
+      worst_normal = std::max(worst_normal, std::acos(std::min(1.0, glm::dot(a.normals[v], b.normals[v]))));
+    }
+    EXPECT_EQ(distinct.size(), a.positions.size()) << "two vertices share a grid point";
+    EXPECT_LE(worst, 0.5 * std::sqrt(3.0) * step + 1e-7);  // and the float file's own rounding
+    EXPECT_LT(worst_normal, 0.02);  // radians: int8 steps of 1/127
+    for (const auto& t : a.triangles)
+      EXPECT_GT(glm::length(glm::cross(a.positions[t[1]] - a.positions[t[0]], a.positions[t[2]] - a.positions[t[0]])), 0.0);
+  }
 }
 
 TEST(Timeline, ValidationCoversEveryFrame) {

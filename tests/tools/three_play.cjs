@@ -1,6 +1,7 @@
 // Plays an animated Reef .glb in three.js (Debian's libjs-three, r111) under Node, as a
 // viewer would: every animation loads, and at every frame time of every animation exactly
-// one mesh of each flipbook item is visible.
+// one mesh of each flipbook item is visible, dequantised (KHR_mesh_quantization) to a
+// creature's size in metres.
 //   node three_play.cjs FILE.glb [THREE_DIR]
 const fs = require('fs'), vm = require('vm');
 const dir = process.argv[3] || '/usr/share/javascript/three';
@@ -25,10 +26,18 @@ new THREE.GLTFLoader().parse(ab, '', (gltf) => {
       gltf.scene.updateMatrixWorld(true);
       for (const item of items) {
         let shown = 0;
-        item.traverse(o => { if (o.isMesh && o.getWorldScale(new THREE.Vector3()).x > 0.5) ++shown; });
+        let size = 0;
+        // Hidden is scale 0; shown is the mesh node's own scale (1, or its dequantisation's).
+        item.traverse(o => {
+          if (!o.isMesh || !(o.getWorldScale(new THREE.Vector3()).x > 0)) return;
+          ++shown;
+          o.geometry.computeBoundingBox();
+          size = o.geometry.boundingBox.clone().applyMatrix4(o.matrixWorld).getSize(new THREE.Vector3()).length();
+        });
         if (shown !== 1) { console.error(`${clip.name} at ${t} s: ${shown} meshes of ${item.name} visible, expected 1`); process.exit(1); }
+        if (!(size > 0.005 && size < 2)) { console.error(`${clip.name} at ${t} s: ${item.name} is ${size} m across`); process.exit(1); }
       }
     }
-    console.log(`${clip.name}: ${clip.duration.toFixed(3)} s, ${times.length} frames, one mesh per item at each`);
+    console.log(`${clip.name}: ${clip.duration.toFixed(3)} s, ${times.length} frames, one mesh per item at each, creature-sized`);
   }
 }, (e) => { console.error('three.js could not load it:', e); process.exit(1); });

@@ -21,8 +21,8 @@ namespace {
 
 constexpr int kOk = 0, kInvalid = 1, kUsage = 2;
 
-std::optional<int> load(const std::string& path, LoadedSpec& loaded) {
-  loaded = load_spec(path);
+std::optional<int> load(const std::string& path, LoadedSpec& loaded, unsigned threads = 0) {
+  loaded = load_spec(path, {}, threads);
   for (const Diagnostic& d : loaded.diagnostics.list()) std::cerr << format_diagnostic(d, DiagnosticFormat::text) << "\n";
   if (!loaded.spec) return loaded.io_failed ? kUsage : kInvalid;
   if (!loaded.timeline) {
@@ -58,7 +58,7 @@ struct FrameProgress {
 };
 
 std::optional<int> mesh(const TimelineCliArgs& a, LoadedSpec& loaded, TimelineResult& result, QualityPreset& preset) {
-  if (auto code = load(a.spec, loaded)) return code;
+  if (auto code = load(a.spec, loaded, a.threads)) return code;
   TimelineOptions opt;
   if (!a.quality.empty()) {
     opt.quality = preset_from_name(a.quality);
@@ -112,6 +112,7 @@ int timeline_compile(const TimelineCliArgs& a) {
   GltfOptions go = gltf_options_for(*loaded.spec, loaded.hash, preset);
   go.extras["frames"] = std::to_string(result.frames);
   go.extras["fps"] = format_number(loaded.timeline->fps);
+  go.quantise = true;  // a flipbook holds many meshes: quantised attributes keep the file small
   const std::vector<unsigned char> bytes = encode_animated_glb(result.book, go);
   if (Status s = write_file_atomically(a.out, bytes); !s.ok()) {
     std::cerr << "reefc: error: " << s.message << "\n";

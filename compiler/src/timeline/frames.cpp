@@ -38,18 +38,19 @@ TimelineResult mesh_timeline(const LoadedSpec& loaded, const TimelineOptions& op
   auto clock = std::chrono::steady_clock::now();
   auto since = [](auto t0) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
 
-  // Every frame lowered, rigid tracks left to the nodes.
-  std::vector<CompiledSpec> specs;
-  specs.reserve(n);
-  for (std::size_t f = 0; f < n; ++f) {
+  // Every frame lowered, rigid tracks left to the nodes: by the load's check when it ran.
+  std::shared_ptr<const std::vector<CompiledSpec>> lowered = loaded.frames;
+  if (!lowered) {
     Diagnostics d;
-    std::optional<CompiledSpec> s = lower_frame(doc, tl, tl.frame_time(f), d, true);
-    if (!s) {
-      out.status = Status::error(StatusCode::invalid_argument, "frame " + std::to_string(f) + " does not lower");
+    auto frames = lower_frames(doc, tl, options.threads, d);
+    if (!frames) {
+      out.status = Status::error(StatusCode::invalid_argument, "a frame does not lower: " +
+                                                                   (d.list().empty() ? std::string() : d.list().back().message));
       return out;
     }
-    specs.push_back(std::move(*s));
+    lowered = std::make_shared<const std::vector<CompiledSpec>>(std::move(*frames));
   }
+  const std::vector<CompiledSpec>& specs = *lowered;
   out.lower_seconds = since(clock);
   const std::size_t items = specs.front().items.size();
   out.item_frames = n * items;

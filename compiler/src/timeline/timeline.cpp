@@ -1,9 +1,11 @@
 #include "reef/compiler/timeline/timeline.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/lower/access.hpp"
@@ -400,6 +402,15 @@ std::optional<Timeline> read_timeline(const Value& doc, Diagnostics& d) {
   std::map<int, bool> all_rigid;
   for (const Track& t : tl.tracks)
     if (t.item >= 0) all_rigid[t.item] = all_rigid.count(t.item) ? all_rigid[t.item] && t.rigid : t.rigid;
+  // An item in a contact presses its partner where it stands: moving it changes the
+  // partner's tree, so it is lowered at every frame like any other.
+  std::set<std::string> in_contact;
+  for (const Value& c : member(doc, "contact").items)
+    for (const Value& name : member(c, "between").items) in_contact.insert(name.text);
+  const Value& scene = member(doc, "scene");
+  for (auto& [item, rigid] : all_rigid)
+    if (item < static_cast<int>(scene.items.size()) && in_contact.count(text(scene.items[std::size_t(item)], "name")))
+      rigid = false;
   for (Track& t : tl.tracks) t.rigid = t.item >= 0 && all_rigid[t.item];
 
   for (std::size_t i = errors_before; i < d.list().size(); ++i)
@@ -433,6 +444,38 @@ std::optional<CompiledSpec> lower_frame(const Value& doc, const Timeline& timeli
     diagnostics.add(std::move(dg));
   }
   if (local.has_errors()) out.reset();
+  return out;
+}
+
+std::optional<std::vector<CompiledSpec>> lower_frames(const Value& doc, const Timeline& timeline, unsigned threads,
+                                                     Diagnostics& diagnostics) {
+  const std::size_t n = timeline.frame_count();
+  std::vector<std::optional<CompiledSpec>> specs(n);
+  std::vector<Diagnostics> found(n);
+  std::atomic<std::size_t> next{0}, first_failed{n};
+  auto worker = [&] {
+    for (std::size_t f = next++; f < n; f = next++) {
+      if (f > first_failed) continue;  // a frame after one that failed is never reported
+      specs[f] = lower_frame(doc, timeline, timeline.frame_time(f), found[f], true);
+      if (!specs[f]) {
+        std::size_t seen = first_failed;
+        while (f < seen && !first_failed.compare_exchange_weak(seen, f)) {
+        }
+      }
+    }
+  };
+  threads = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<std::size_t>(threads, n); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  // The diagnostics in frame order, up to the first frame that fails: as one thread finds them.
+  for (std::size_t f = 0; f < std::min(n, first_failed.load() + 1); ++f)
+    for (const Diagnostic& d : found[f].list()) diagnostics.add(d);
+  if (first_failed < n) return std::nullopt;
+  std::vector<CompiledSpec> out;
+  out.reserve(n);
+  for (std::optional<CompiledSpec>& s : specs) out.push_back(std::move(*s));
   return out;
 }
 

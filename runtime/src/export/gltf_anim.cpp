@@ -7,116 +7,67 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
-#include "reef/attr/colour.hpp"
+#include "gltf_buffer.hpp"
 #include "reef/io/atomic_file.hpp"
 
 namespace reef {
 
 namespace {
 
-using nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
-constexpr int kFloat = 5126, kUShort = 5123, kUInt = 5125, kUByte = 5121;
-constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-
-struct Writer {
-  std::vector<unsigned char> bin;
-  ojson views = ojson::array(), accessors = ojson::array();
-
-  template <typename T>
-  int view(const std::vector<T>& data, int target) {
-    while (bin.size() % 4 != 0) bin.push_back(0);
-    const std::size_t offset = bin.size();
-    const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
-    bin.insert(bin.end(), bytes, bytes + data.size() * sizeof(T));
-    ojson v{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", data.size() * sizeof(T)}};
-    if (target) v["target"] = target;
-    views.push_back(v);
-    return static_cast<int>(views.size() - 1);
+ojson views_json(const gltf::Buffer& b) {
+  ojson out = ojson::array();
+  for (const gltf::View& v : b.views) {
+    ojson j{{"buffer", 0}, {"byteOffset", v.offset}, {"byteLength", v.length}};
+    if (v.stride) j["byteStride"] = v.stride;
+    if (v.target) j["target"] = v.target;
+    out.push_back(j);
   }
-  int accessor(int view, int component, const char* type, std::size_t count, bool normalized = false) {
-    ojson a{{"bufferView", view}, {"componentType", component}, {"count", count}, {"type", type}};
-    if (normalized) a["normalized"] = true;
-    accessors.push_back(a);
-    return static_cast<int>(accessors.size() - 1);
-  }
-};
-
-std::uint8_t to_byte(double linear) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(linear, 0.0, 1.0) * 255.0));
+  return out;
 }
 
-ojson add_mesh(Writer& w, const Mesh& mesh, const std::string& name, double mpu) {
-  const std::size_t n = mesh.positions.size();
-  std::vector<float> pos(3 * n), nor(3 * n);
-  ojson lo = ojson::array(), hi = ojson::array();
-  std::array<double, 3> mn{INFINITY, INFINITY, INFINITY}, mx{-INFINITY, -INFINITY, -INFINITY};
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      const float v = static_cast<float>(mesh.positions[i][k] * mpu);
-      pos[3 * i + k] = v;
-      mn[k] = std::min(mn[k], double(v));
-      mx[k] = std::max(mx[k], double(v));
-    }
-    glm::vec3 nv = i < mesh.normals.size() ? glm::vec3(mesh.normals[i]) : glm::vec3(0, 1, 0);
-    nv = glm::length(nv) > 0 ? glm::normalize(nv) : glm::vec3(0, 1, 0);
-    for (int k = 0; k < 3; ++k) nor[3 * i + k] = nv[k];
+ojson accessors_json(const gltf::Buffer& b) {
+  ojson out = ojson::array();
+  for (const gltf::Accessor& a : b.accessors) {
+    ojson j{{"bufferView", a.view}, {"componentType", a.component}, {"count", a.count}, {"type", gltf::type_name(a.width)}};
+    if (a.normalized) j["normalized"] = true;
+    if (!a.min.empty()) j["min"] = a.min;
+    if (!a.max.empty()) j["max"] = a.max;
+    out.push_back(j);
   }
-  for (int k = 0; k < 3; ++k) {
-    lo.push_back(mn[k]);
-    hi.push_back(mx[k]);
-  }
-  ojson attributes;
-  const int pa = w.accessor(w.view(pos, kArrayBuffer), kFloat, "VEC3", n);
-  w.accessors[pa]["min"] = lo;
-  w.accessors[pa]["max"] = hi;
-  attributes["POSITION"] = pa;
-  attributes["NORMAL"] = w.accessor(w.view(nor, kArrayBuffer), kFloat, "VEC3", n);
-  if (mesh.colours.size() == n) {
-    std::vector<std::uint8_t> col(4 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Colour& c = mesh.colours[i];
-      col[4 * i + 0] = to_byte(srgb_to_linear(c.r));
-      col[4 * i + 1] = to_byte(srgb_to_linear(c.g));
-      col[4 * i + 2] = to_byte(srgb_to_linear(c.b));
-      col[4 * i + 3] = 255;
-    }
-    attributes["COLOR_0"] = w.accessor(w.view(col, kArrayBuffer), kUByte, "VEC4", n, true);
-  }
-  int indices = 0;
-  const std::size_t count = mesh.triangles.size() * 3;
-  if (n < 65535) {
-    std::vector<std::uint16_t> idx;
-    idx.reserve(count);
-    for (const auto& t : mesh.triangles) for (std::uint32_t v : t) idx.push_back(static_cast<std::uint16_t>(v));
-    indices = w.accessor(w.view(idx, kElementArrayBuffer), kUShort, "SCALAR", count);
-  } else {
-    std::vector<std::uint32_t> idx;
-    idx.reserve(count);
-    for (const auto& t : mesh.triangles) for (std::uint32_t v : t) idx.push_back(v);
-    indices = w.accessor(w.view(idx, kElementArrayBuffer), kUInt, "SCALAR", count);
-  }
-  return ojson{{"name", name},
-               {"primitives", ojson::array({ojson{{"attributes", attributes}, {"indices", indices}, {"material", 0}, {"mode", 4}}})}};
+  return out;
+}
+
+struct AddedMesh {
+  ojson mesh;
+  gltf::VertexAttributes attributes;
+};
+
+AddedMesh add_mesh(gltf::Buffer& b, const Mesh& mesh, const std::string& name, double mpu, bool quantise) {
+  AddedMesh out;
+  out.attributes = gltf::add_vertex_attributes(b, mesh, mpu, quantise);
+  ojson attributes{{"POSITION", out.attributes.position}, {"NORMAL", out.attributes.normal}};
+  if (out.attributes.colour >= 0) attributes["COLOR_0"] = out.attributes.colour;
+  const int indices = gltf::add_indices(b, mesh);
+  out.mesh = ojson{{"name", name},
+                   {"primitives", ojson::array({ojson{{"attributes", attributes}, {"indices", indices}, {"material", 0}, {"mode", 4}}})}};
+  return out;
 }
 
 // A float accessor of animation data (no buffer target), with min and max when asked.
-int anim_accessor(Writer& w, const std::vector<float>& data, const char* type, int width, bool bounds) {
-  const int a = w.accessor(w.view(data, 0), kFloat, type, data.size() / std::size_t(width));
+int anim_accessor(gltf::Buffer& b, const std::vector<float>& data, int width, bool bounds) {
+  const int a = b.accessor(b.view(data, 0), gltf::kFloat, width, data.size() / std::size_t(width));
   if (bounds) {
-    ojson lo = ojson::array(), hi = ojson::array();
     for (int k = 0; k < width; ++k) {
       float mn = INFINITY, mx = -INFINITY;
       for (std::size_t i = std::size_t(k); i < data.size(); i += std::size_t(width)) {
         mn = std::min(mn, data[i]);
         mx = std::max(mx, data[i]);
       }
-      lo.push_back(mn);
-      hi.push_back(mx);
+      b.accessors[std::size_t(a)].min.push_back(mn);
+      b.accessors[std::size_t(a)].max.push_back(mx);
     }
-    w.accessors[a]["min"] = lo;
-    w.accessors[a]["max"] = hi;
   }
   return a;
 }
@@ -124,7 +75,7 @@ int anim_accessor(Writer& w, const std::vector<float>& data, const char* type, i
 }  // namespace
 
 std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfOptions& opt) {
-  Writer w;
+  gltf::Buffer w;
   ojson gltf;
   ojson asset{{"version", "2.0"}, {"generator", opt.generator}};
   if (!opt.extras.empty()) {
@@ -175,17 +126,27 @@ std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfO
     ojson children = ojson::array();
     for (std::size_t m = 0; m < item.meshes.size(); ++m) {
       const std::string name = item.meshes.size() == 1 ? item.name + "_mesh" : item.name + "_mesh_" + std::to_string(m);
-      meshes.push_back(add_mesh(w, item.meshes[m], name, mpu));
-      const int node = static_cast<int>(nodes.size());
+      AddedMesh added = add_mesh(w, item.meshes[m], name, mpu, opt.quantise);
+      meshes.push_back(std::move(added.mesh));
       ojson nj{{"name", name}, {"mesh", static_cast<int>(meshes.size() - 1)}};
+      if (added.attributes.quantised) {
+        const gltf::Dequantisation& dq = added.attributes.dequantisation;
+        nj["translation"] = dq.translation;
+        nj["scale"] = {dq.scale, dq.scale, dq.scale};
+      }
+      // The mesh's node holds only its way into the mesh's space (its dequantisation), so
+      // that a reader may apply it; the visibility goes on a parent of its own.
+      const int node = static_cast<int>(nodes.size());
       if (item.meshes.size() > 1) {
+        ojson shown{{"name", name + "_shown"}, {"children", {node + 1}}};
         Channel s{node, "scale", {}, 3, true};
         for (std::size_t f = 0; f < frames; ++f) {
           const float v = item.frame_mesh[f] == m ? 1.0f : 0.0f;
           s.values.insert(s.values.end(), {v, v, v});
         }
-        if (s.values[0] == 0.0f) nj["scale"] = {0.0, 0.0, 0.0};
+        if (s.values[0] == 0.0f) shown["scale"] = {0.0, 0.0, 0.0};
         channels.push_back(std::move(s));
+        nodes.push_back(shown);
       }
       nodes.push_back(nj);
       children.push_back(node);
@@ -198,27 +159,34 @@ std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfO
     if (channels.empty() || clip.last >= frames || clip.first > clip.last) break;
     std::vector<float> times;
     for (std::size_t f = clip.first; f <= clip.last; ++f) times.push_back(static_cast<float>(book.times[f] - book.times[clip.first]));
-    const int input = anim_accessor(w, times, "SCALAR", 1, true);
+    const int input = anim_accessor(w, times, 1, true);
     ojson samplers = ojson::array(), chans = ojson::array();
     for (const Channel& c : channels) {
       std::vector<float> out(c.values.begin() + std::ptrdiff_t(clip.first * std::size_t(c.width)),
                              c.values.begin() + std::ptrdiff_t((clip.last + 1) * std::size_t(c.width)));
-      const int output = anim_accessor(w, out, c.width == 4 ? "VEC4" : "VEC3", c.width, false);
+      const int output = anim_accessor(w, out, c.width, false);
       samplers.push_back({{"input", input}, {"output", output}, {"interpolation", c.step ? "STEP" : "LINEAR"}});
       chans.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", c.node}, {"path", c.path}}}});
     }
     animations.push_back({{"name", clip.name}, {"samplers", samplers}, {"channels", chans}});
   }
 
-  while (w.bin.size() % 4 != 0) w.bin.push_back(0);
+  w.pad();
+  if (opt.quantise) {
+    // Integer attributes are not core glTF: a viewer that cannot read them must refuse the file.
+    ojson used = gltf.contains("extensionsUsed") ? gltf["extensionsUsed"] : ojson::array();
+    used.push_back("KHR_mesh_quantization");
+    gltf["extensionsUsed"] = used;
+    gltf["extensionsRequired"] = ojson::array({"KHR_mesh_quantization"});
+  }
   gltf["scene"] = 0;
   gltf["scenes"] = ojson::array({ojson{{"name", "reef"}, {"nodes", roots}}});
   gltf["nodes"] = nodes;
   gltf["meshes"] = meshes;
   gltf["materials"] = ojson::array({material});
   if (!animations.empty()) gltf["animations"] = animations;
-  gltf["accessors"] = w.accessors;
-  gltf["bufferViews"] = w.views;
+  gltf["accessors"] = accessors_json(w);
+  gltf["bufferViews"] = views_json(w);
   gltf["buffers"] = ojson::array({ojson{{"byteLength", w.bin.size()}}});
 
   std::string text = gltf.dump();

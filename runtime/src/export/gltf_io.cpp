@@ -2,12 +2,15 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "gltf_buffer.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/mesh/parts.hpp"
@@ -15,102 +18,6 @@
 namespace reef {
 
 namespace {
-
-template <typename T>
-std::size_t append(std::vector<unsigned char>& buf, const std::vector<T>& data) {
-  while (buf.size() % 4 != 0) buf.push_back(0);
-  const std::size_t offset = buf.size();
-  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
-  buf.insert(buf.end(), bytes, bytes + data.size() * sizeof(T));
-  return offset;
-}
-
-int add_view(tinygltf::Model& m, std::size_t offset, std::size_t length, int target) {
-  tinygltf::BufferView view;
-  view.buffer = 0;
-  view.byteOffset = offset;
-  view.byteLength = length;
-  view.target = target;
-  m.bufferViews.push_back(view);
-  return static_cast<int>(m.bufferViews.size() - 1);
-}
-
-int add_accessor(tinygltf::Model& m, int view, int component, int type, std::size_t count, bool normalized = false) {
-  tinygltf::Accessor a;
-  a.bufferView = view;
-  a.byteOffset = 0;
-  a.componentType = component;
-  a.type = type;
-  a.count = count;
-  a.normalized = normalized;
-  m.accessors.push_back(a);
-  return static_cast<int>(m.accessors.size() - 1);
-}
-
-std::uint8_t to_byte(double linear) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(linear, 0.0, 1.0) * 255.0));
-}
-
-// The vertex attributes of one mesh, written once and shared by all its primitives.
-std::map<std::string, int> add_vertex_attributes(tinygltf::Model& model, std::vector<unsigned char>& buf, const Mesh& mesh,
-                                                 const GltfOptions& opt) {
-  const std::size_t n = mesh.positions.size();
-  std::vector<float> pos(3 * n), nor(3 * n);
-  std::vector<double> lo(3, INFINITY), hi(3, -INFINITY);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      const float v = static_cast<float>(mesh.positions[i][k] * opt.metres_per_unit);
-      pos[3 * i + k] = v;
-      lo[k] = std::min(lo[k], double(v));
-      hi[k] = std::max(hi[k], double(v));
-    }
-    // Normalise in float so the written vector is unit to float precision.
-    glm::vec3 nv = i < mesh.normals.size() ? glm::vec3(mesh.normals[i]) : glm::vec3(0, 1, 0);
-    nv = glm::length(nv) > 0 ? glm::normalize(nv) : glm::vec3(0, 1, 0);
-    for (int k = 0; k < 3; ++k) nor[3 * i + k] = nv[k];
-  }
-  std::map<std::string, int> attributes;
-  const int pos_acc = add_accessor(model, add_view(model, append(buf, pos), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                   TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  model.accessors[pos_acc].minValues = lo;
-  model.accessors[pos_acc].maxValues = hi;
-  attributes["POSITION"] = pos_acc;
-  attributes["NORMAL"] = add_accessor(model, add_view(model, append(buf, nor), nor.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  if (mesh.colours.size() == n) {
-    std::vector<std::uint8_t> col(4 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Colour& c = mesh.colours[i];
-      col[4 * i + 0] = to_byte(srgb_to_linear(c.r));
-      col[4 * i + 1] = to_byte(srgb_to_linear(c.g));
-      col[4 * i + 2] = to_byte(srgb_to_linear(c.b));
-      col[4 * i + 3] = 255;
-    }
-    attributes["COLOR_0"] = add_accessor(model, add_view(model, append(buf, col), col.size(), TINYGLTF_TARGET_ARRAY_BUFFER),
-                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, n, true);
-  }
-  return attributes;
-}
-
-// The index accessor of the given triangles (all of them, or one part's).
-template <typename Index>
-int add_indices_as(tinygltf::Model& model, std::vector<unsigned char>& buf, const Mesh& mesh,
-                   const std::vector<std::uint32_t>& triangles, int component) {
-  std::vector<Index> idx;
-  idx.reserve(triangles.size() * 3);
-  for (std::uint32_t t : triangles)
-    for (std::uint32_t v : mesh.triangles[t]) idx.push_back(static_cast<Index>(v));
-  return add_accessor(model, add_view(model, append(buf, idx), idx.size() * sizeof(Index), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-                      component, TINYGLTF_TYPE_SCALAR, idx.size());
-}
-
-int add_indices(tinygltf::Model& model, std::vector<unsigned char>& buf, const Mesh& mesh,
-                const std::vector<std::uint32_t>& triangles) {
-  // 65535 is the primitive restart value, so 16-bit indices serve up to 65535 vertices.
-  if (mesh.positions.size() < 65535)
-    return add_indices_as<std::uint16_t>(model, buf, mesh, triangles, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-  return add_indices_as<std::uint32_t>(model, buf, mesh, triangles, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
-}
 
 void use_extension(tinygltf::Model& model, const std::string& name) {
   if (std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), name) == model.extensionsUsed.end())
@@ -177,10 +84,11 @@ class Materials {
 
 // One glTF mesh and node per creature: one primitive per material part, all over the same
 // vertex attributes, so the parts together are the one closed surface.
-void add_mesh(tinygltf::Model& model, std::vector<unsigned char>& buf, const NamedMesh& nm, const GltfOptions& opt,
-              Materials& materials) {
+void add_mesh(tinygltf::Model& model, gltf::Buffer& buf, const NamedMesh& nm, const GltfOptions& opt, Materials& materials) {
   const Mesh& mesh = nm.mesh;
-  const std::map<std::string, int> attributes = add_vertex_attributes(model, buf, mesh, opt);
+  const gltf::VertexAttributes va = gltf::add_vertex_attributes(buf, mesh, opt.metres_per_unit, opt.quantise);
+  std::map<std::string, int> attributes{{"POSITION", va.position}, {"NORMAL", va.normal}};
+  if (va.colour >= 0) attributes["COLOR_0"] = va.colour;
   const std::vector<std::vector<std::uint32_t>> parts = triangles_by_part(mesh);
   tinygltf::Mesh gm;
   gm.name = nm.name;
@@ -190,14 +98,48 @@ void add_mesh(tinygltf::Model& model, std::vector<unsigned char>& buf, const Nam
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.material = mesh.parts.empty() ? 0 : materials.index_of(mesh.parts[k]);
     prim.attributes = attributes;
-    prim.indices = add_indices(model, buf, mesh, parts[k]);
+    prim.indices = gltf::add_indices(buf, mesh, &parts[k]);
     gm.primitives.push_back(prim);
   }
   model.meshes.push_back(gm);
   tinygltf::Node node;
   node.name = nm.name;
   node.mesh = static_cast<int>(model.meshes.size() - 1);
+  if (va.quantised) {
+    const gltf::Dequantisation& dq = va.dequantisation;
+    node.translation = {dq.translation[0], dq.translation[1], dq.translation[2]};
+    node.scale = {dq.scale, dq.scale, dq.scale};
+  }
   model.nodes.push_back(node);
+}
+
+// The shared buffer's views and accessors as tinygltf's, in the same order.
+void put_buffer(tinygltf::Model& model, gltf::Buffer& buf) {
+  buf.pad();
+  tinygltf::Buffer buffer;
+  buffer.data = buf.bin;
+  model.buffers.push_back(buffer);
+  for (const gltf::View& v : buf.views) {
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = v.offset;
+    view.byteLength = v.length;
+    view.byteStride = v.stride;
+    view.target = v.target;
+    model.bufferViews.push_back(view);
+  }
+  for (const gltf::Accessor& x : buf.accessors) {
+    tinygltf::Accessor a;
+    a.bufferView = x.view;
+    a.byteOffset = 0;
+    a.componentType = x.component;
+    a.type = x.width == 1 ? TINYGLTF_TYPE_SCALAR : x.width == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
+    a.count = x.count;
+    a.normalized = x.normalized;
+    a.minValues = x.min;
+    a.maxValues = x.max;
+    model.accessors.push_back(a);
+  }
 }
 
 tinygltf::Model build_model(const std::vector<NamedMesh>& nodes, const GltfOptions& opt) {
@@ -222,16 +164,19 @@ tinygltf::Model build_model(const std::vector<NamedMesh>& nodes, const GltfOptio
   }
   model.materials.push_back(mat);
 
-  tinygltf::Buffer buffer;
+  gltf::Buffer buffer;
   tinygltf::Scene scene;
   scene.name = "reef";
   Materials materials(model, opt);
   for (const NamedMesh& nm : nodes) {
-    add_mesh(model, buffer.data, nm, opt, materials);
+    add_mesh(model, buffer, nm, opt, materials);
     scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
   }
-  while (buffer.data.size() % 4 != 0) buffer.data.push_back(0);
-  model.buffers.push_back(buffer);
+  put_buffer(model, buffer);
+  if (opt.quantise) {
+    use_extension(model, "KHR_mesh_quantization");
+    model.extensionsRequired.push_back("KHR_mesh_quantization");
+  }
   model.scenes.push_back(scene);
   model.defaultScene = 0;
   return model;
@@ -316,24 +261,81 @@ Material material_from(const tinygltf::Material& m) {
 
 double linear_to_srgb(double lin) { return lin <= 0.0031308 ? 12.92 * lin : 1.055 * std::pow(lin, 1 / 2.4) - 0.055; }
 
-// Appends a primitive's vertices to the node's mesh; returns the index of its first one.
-std::uint32_t append_vertices(const tinygltf::Model& model, const tinygltf::Primitive& prim, Mesh& mesh) {
+// An attribute's values as doubles, `width` per element: floats as they are, integers
+// normalised when the accessor says so (KHR_mesh_quantization's rule for signed ones).
+std::vector<double> attribute_values(const tinygltf::Model& m, int accessor_index) {
+  const tinygltf::Accessor& a = m.accessors.at(accessor_index);
+  const tinygltf::BufferView& v = m.bufferViews.at(a.bufferView);
+  const int width = tinygltf::GetNumComponentsInType(a.type);
+  const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
+  if (width < 1 || size < 1) throw std::out_of_range("accessor type");
+  const std::size_t stride = v.byteStride ? v.byteStride : std::size_t(width * size);
+  const std::vector<unsigned char>& data = m.buffers.at(v.buffer).data;
+  const std::size_t base = v.byteOffset + a.byteOffset;
+  if (a.count && base + (a.count - 1) * stride + std::size_t(width * size) > data.size()) throw std::out_of_range("accessor");
+  std::vector<double> out;
+  out.reserve(a.count * std::size_t(width));
+  for (std::size_t i = 0; i < a.count; ++i)
+    for (int k = 0; k < width; ++k) {
+      const unsigned char* p = data.data() + base + i * stride + std::size_t(k * size);
+      auto as = [&](auto zero, double unit) {
+        decltype(zero) x;
+        std::memcpy(&x, p, sizeof x);
+        return a.normalized ? std::max(double(x) / unit, -1.0) : double(x);
+      };
+      switch (a.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: out.push_back(as(float{}, 1.0)); break;
+        case TINYGLTF_COMPONENT_TYPE_BYTE: out.push_back(as(std::int8_t{}, 127.0)); break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out.push_back(as(std::uint8_t{}, 255.0)); break;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: out.push_back(as(std::int16_t{}, 32767.0)); break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: out.push_back(as(std::uint16_t{}, 65535.0)); break;
+        default: throw std::out_of_range("component type");
+      }
+    }
+  return out;
+}
+
+// A node's own transform (not its parents'): a quantised mesh's dequantisation.
+mat4 node_matrix(const tinygltf::Node& n) {
+  if (n.matrix.size() == 16) {
+    mat4 m;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m[c][r] = n.matrix[std::size_t(4 * c + r)];
+    return m;
+  }
+  mat4 m(1.0);
+  if (n.translation.size() == 3) m = glm::translate(m, vec3(n.translation[0], n.translation[1], n.translation[2]));
+  if (n.rotation.size() == 4) m = m * glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
+  if (n.scale.size() == 3) m = glm::scale(m, vec3(n.scale[0], n.scale[1], n.scale[2]));
+  return m;
+}
+
+// Appends a primitive's vertices to the node's mesh, moved by the node's own transform;
+// returns the index of its first one.
+std::uint32_t append_vertices(const tinygltf::Model& model, const tinygltf::Primitive& prim, const mat4& to_mesh, Mesh& mesh) {
   const auto base = static_cast<std::uint32_t>(mesh.positions.size());
-  std::size_t count = 0;
-  int comp = 0;
-  const float* pos = accessor_data<float>(model, prim.attributes.at("POSITION"), count, comp);
-  for (std::size_t i = 0; i < count; ++i) mesh.positions.push_back({pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]});
+  const std::vector<double> pos = attribute_values(model, prim.attributes.at("POSITION"));
+  for (std::size_t i = 0; i + 2 < pos.size(); i += 3) mesh.positions.push_back(vec3(to_mesh * glm::dvec4(pos[i], pos[i + 1], pos[i + 2], 1.0)));
   if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
-    const float* n = accessor_data<float>(model, it->second, count, comp);
-    for (std::size_t i = 0; i < count; ++i) mesh.normals.push_back({n[3 * i], n[3 * i + 1], n[3 * i + 2]});
+    const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(to_mesh)));
+    const bool identity = to_mesh == mat4(1.0);
+    const std::vector<double> n = attribute_values(model, it->second);
+    for (std::size_t i = 0; i + 2 < n.size(); i += 3) {
+      const vec3 raw(n[i], n[i + 1], n[i + 2]);
+      // An integer normal is unit to its quantum only: renormalised, as a renderer does.
+      const bool exact = identity && model.accessors.at(it->second).componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+      mesh.normals.push_back(exact ? raw : glm::normalize(normal_matrix * raw));
+    }
   }
   if (auto it = prim.attributes.find("COLOR_0"); it != prim.attributes.end()) {
-    const std::uint8_t* c = accessor_data<std::uint8_t>(model, it->second, count, comp);
     // Back to sRGB, the space Reef's colours live in.
-    if (comp == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE)
-      for (std::size_t i = 0; i < count; ++i)
-        mesh.colours.push_back({linear_to_srgb(c[4 * i] / 255.0), linear_to_srgb(c[4 * i + 1] / 255.0),
-                                linear_to_srgb(c[4 * i + 2] / 255.0)});
+    if (model.accessors.at(it->second).componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
+      const std::vector<double> c = attribute_values(model, it->second);
+      const double unit = model.accessors.at(it->second).normalized ? 1.0 : 1.0 / 255.0;
+      const std::size_t w = std::size_t(tinygltf::GetNumComponentsInType(model.accessors.at(it->second).type));
+      for (std::size_t i = 0; i + w - 1 < c.size(); i += w)
+        mesh.colours.push_back({linear_to_srgb(c[i] * unit), linear_to_srgb(c[i + 1] * unit), linear_to_srgb(c[i + 2] * unit)});
+    }
   }
   return base;
 }
@@ -360,7 +362,7 @@ Status read_gltf(const std::string& path, std::vector<NamedMesh>& out) {
       for (const tinygltf::Primitive& prim : model.meshes.at(node.mesh).primitives) {
         const int position = prim.attributes.at("POSITION");
         auto [where, fresh] = vertex_base.try_emplace(position, 0u);
-        if (fresh) where->second = append_vertices(model, prim, nm.mesh);
+        if (fresh) where->second = append_vertices(model, prim, node_matrix(node), nm.mesh);
         const std::uint32_t base = where->second;
         const auto [it, added] = part_of.try_emplace(prim.material, static_cast<std::uint32_t>(nm.mesh.parts.size()));
         if (added)

@@ -25,11 +25,14 @@ struct LoadedSpec {
   // A spec with a timeline: the checked document (defaults filled), for its frames.
   std::optional<Timeline> timeline;
   std::shared_ptr<const Value> document;
+  // Its frames as lower_frames made them while checking, for mesh_timeline.
+  std::shared_ptr<const std::vector<CompiledSpec>> frames;
 };
 
-// Reads, validates and lowers one spec file.
-LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits = {});
-LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits = {});
+// Reads, validates and lowers one spec file; a timeline's frames `threads` at once (0: hardware).
+LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits = {}, unsigned threads = 0);
+LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits = {},
+                          unsigned threads = 0);
 
 struct CompileOptions {
   std::optional<QualityPreset> quality;  // overrides the spec's preset

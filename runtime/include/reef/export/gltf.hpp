@@ -21,6 +21,9 @@ struct GltfOptions {
   double roughness = 0.45;                    // wet skin: glossy, not mirror-like
   bool transmission = false;                  // KHR_materials_transmission for translucent tissue
   double transmission_factor = 0.3;
+  // KHR_mesh_quantization (required when on): int16 positions dequantised by their mesh
+  // node's translation and uniform scale, int8 normalised normals; shared vertices stay shared.
+  bool quantise = false;
 };
 
 // The file's bytes; .glb when binary, else the .gltf JSON referring to `bin_uri`.
@@ -34,7 +37,8 @@ GltfBytes encode_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& op
 // Picks .glb or .gltf by the path's extension and writes atomically.
 Status write_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& options, const std::string& path);
 
-// Reads every mesh node back (in metres); for previews and independent checks.
+// Reads every mesh node back (in metres, each moved by its own node's transform, so that
+// quantised positions are dequantised); for previews and independent checks.
 Status read_gltf(const std::string& path, std::vector<NamedMesh>& out);
 
 }  // namespace reef

@@ -1,7 +1,7 @@
 #pragma once
 // An animated glTF 2.0 binary: a flipbook of meshes whose visibility is keyed by STEP
-// scale channels (0 hidden, 1 shown; glTF has no visibility channel without
-// KHR_node_visibility), rigid motion as node translation and rotation channels, and one
+// scale channels on each mesh node's parent (0 hidden, 1 shown; glTF has no visibility
+// channel without KHR_node_visibility), rigid motion as node translation and rotation channels, and one
 // animation per named clip. Plays in three.js, model-viewer and Blender.
 #include <string>
 #include <vector>
@@ -34,8 +34,8 @@ struct Flipbook {
   std::vector<AnimationClip> clips;
 };
 
-// The .glb's bytes: float positions and normals, sRGB-to-linear byte colours, as the
-// static export writes them (and as read_gltf and the independent checks read them).
+// The .glb's bytes: float positions and normals (or quantised, GltfOptions::quantise),
+// sRGB-to-linear byte colours, laid out as the static export lays them out.
 std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfOptions& options);
 Status write_animated_glb(const Flipbook& book, const GltfOptions& options, const std::string& path);
 

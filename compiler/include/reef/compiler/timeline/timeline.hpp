@@ -64,6 +64,13 @@ Value frame_document(const Value& doc, const Timeline& timeline, double t, bool 
 std::optional<CompiledSpec> lower_frame(const Value& doc, const Timeline& timeline, double t, Diagnostics& diagnostics,
                                         bool skip_rigid = false);
 
+// Every frame validated and lowered with its rigid tracks left to the nodes (a rigid
+// track's values are range-checked by read_timeline, and a rigid item presses no partner),
+// `threads` at once (0: hardware). Diagnostics come in frame order up to the first frame
+// that fails, as one thread would find them; nullopt when one fails.
+std::optional<std::vector<CompiledSpec>> lower_frames(const Value& doc, const Timeline& timeline, unsigned threads,
+                                                     Diagnostics& diagnostics);
+
 // The rigid motion of a scene item at time t: its transform at t (from the spec and the
 // rigid tracks), as translate, rotate (degrees) and scale.
 struct ItemTransform {

@@ -1,0 +1,76 @@
+#pragma once
+// The binary chunk of a glTF and the buffer views and accessors over it, as plain records:
+// the static export turns them into tinygltf's, the animated one into JSON, so that both
+// lay out a mesh's attributes and indices the same way.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "reef/mesh/mesh.hpp"
+
+namespace reef::gltf {
+
+constexpr int kByte = 5120, kUByte = 5121, kShort = 5122, kUShort = 5123, kUInt = 5125, kFloat = 5126;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+struct View {
+  std::size_t offset = 0, length = 0, stride = 0;  // stride 0: tightly packed
+  int target = 0;                                  // 0: none (animation data)
+};
+
+struct Accessor {
+  int view = 0, component = kFloat;
+  int width = 1;  // 1 SCALAR, 3 VEC3, 4 VEC4
+  std::size_t count = 0;
+  bool normalized = false;
+  std::vector<double> min, max;  // empty: not written
+};
+
+const char* type_name(int width);
+
+struct Buffer {
+  std::vector<unsigned char> bin;
+  std::vector<View> views;
+  std::vector<Accessor> accessors;
+
+  // Appends `data` at a 4-byte boundary as a new view of its own; returns the view.
+  template <typename T>
+  int view(const std::vector<T>& data, int target, std::size_t stride = 0) {
+    while (bin.size() % 4 != 0) bin.push_back(0);
+    const std::size_t offset = bin.size();
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+    bin.insert(bin.end(), bytes, bytes + data.size() * sizeof(T));
+    views.push_back({offset, data.size() * sizeof(T), stride, target});
+    return static_cast<int>(views.size() - 1);
+  }
+  int accessor(int view, int component, int width, std::size_t count, bool normalized = false);
+  void pad() {
+    while (bin.size() % 4 != 0) bin.push_back(0);
+  }
+};
+
+// KHR_mesh_quantization's dequantisation, the mesh node's transform: a position is
+// translation + scale * its int16 coordinates (one scale for all axes, so normals keep
+// their directions).
+struct Dequantisation {
+  std::array<double, 3> translation{0, 0, 0};
+  double scale = 1;
+};
+
+struct VertexAttributes {
+  int position = -1, normal = -1, colour = -1;  // accessors; colour -1 when the mesh has none
+  bool quantised = false;
+  Dequantisation dequantisation;  // when quantised
+};
+
+// A mesh's positions (metres) and unit normals, as floats or, quantised, as int16
+// positions and int8 normalised normals (each padded to 4 bytes per vertex, as vertex
+// attributes must be); sRGB colours as linear normalised bytes.
+VertexAttributes add_vertex_attributes(Buffer& buffer, const Mesh& mesh, double metres_per_unit, bool quantise);
+
+// The index accessor of the given triangles (all when null): 16-bit below 65535 vertices
+// (65535 is the primitive restart value), else 32-bit.
+int add_indices(Buffer& buffer, const Mesh& mesh, const std::vector<std::uint32_t>* triangles = nullptr);
+
+}  // namespace reef::gltf
