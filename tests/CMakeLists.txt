@@ -141,6 +141,14 @@ if(EXISTS /usr/share/javascript/three/examples/js/loaders/GLTFLoader.js)
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/three_play.cjs ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb)
   set_tests_properties(e2e.three.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft)
 endif()
+# And in a second viewer, model-viewer (tests/tools/package.json) in headless Chromium, offline.
+find_program(CHROMIUM_EXECUTABLE chromium)
+if(CHROMIUM_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/node_modules/@google/model-viewer/dist/model-viewer-umd.min.js)
+  add_test(NAME e2e.model_viewer.escape_response.draft
+    COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_viewer_play.mjs
+            ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb ${CHROMIUM_EXECUTABLE})
+  set_tests_properties(e2e.model_viewer.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft TIMEOUT 600)
+endif()
 add_test(NAME e2e.timeline.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_timeline_tests> --gtest_filter=Timeline.EveryFrame*)
 add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}

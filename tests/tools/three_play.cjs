@@ -28,8 +28,10 @@ new THREE.GLTFLoader().parse(ab, '', (gltf) => {
         let shown = 0;
         let size = 0;
         // Hidden is scale 0; shown is the mesh node's own scale (1, or its dequantisation's).
+        // Read from the matrix: newer three.js decomposes a singular one to scale 1.
         item.traverse(o => {
-          if (!o.isMesh || !(o.getWorldScale(new THREE.Vector3()).x > 0)) return;
+          const e = o.matrixWorld.elements;
+          if (!o.isMesh || !(Math.hypot(e[0], e[1], e[2]) > 0)) return;
           ++shown;
           o.geometry.computeBoundingBox();
           size = o.geometry.boundingBox.clone().applyMatrix4(o.matrixWorld).getSize(new THREE.Vector3()).length();

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -25,6 +26,18 @@ mat4 matrix_of(const ItemTransform& t) { return Affine::compose(t.translate, t.r
 
 std::string settings_key(const MeshQuality& q) {
   return std::to_string(q.surface_error) + "/" + std::to_string(q.facet_size) + "/" + std::to_string(q.facet_angle);
+}
+
+// fn(0) ... fn(n - 1) on `threads` threads; each call writes only its own results.
+void for_each_index(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& fn) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k = next++; k < n; k = next++) fn(k);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<std::size_t>(threads, n); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
 }
 
 }  // namespace
@@ -54,6 +67,15 @@ TimelineResult mesh_timeline(const LoadedSpec& loaded, const TimelineOptions& op
   out.lower_seconds = since(clock);
   const std::size_t items = specs.front().items.size();
   out.item_frames = n * items;
+  unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+
+  // Each item-frame's key: its mesh settings and canonical tree (the dumps cost as much as
+  // a few lowerings, so they are made side by side too).
+  std::vector<std::string> keys(n * items);
+  for_each_index(n * items, threads, [&](std::size_t k) {
+    const std::size_t f = k / items, i = k % items;
+    keys[k] = settings_key(options.quality ? quality_for(*options.quality) : specs[f].quality) + dump_item(specs[f], i);
+  });
 
   // Distinct meshes: an item's frame reuses the mesh of the first frame with the same tree.
   struct Job {
@@ -68,8 +90,7 @@ TimelineResult mesh_timeline(const LoadedSpec& loaded, const TimelineOptions& op
   for (std::size_t f = 0; f < n; ++f) {
     for (std::size_t i = 0; i < items; ++i) {
       FlipbookItem& fi = out.book.items[i];
-      const MeshQuality q = options.quality ? quality_for(*options.quality) : specs[f].quality;
-      auto [it, fresh] = seen[i].emplace(settings_key(q) + dump_item(specs[f], i), job_of[i].size());
+      auto [it, fresh] = seen[i].emplace(std::move(keys[f * items + i]), job_of[i].size());
       if (fresh) {
         job_of[i].push_back(jobs.size());
         jobs.push_back({f, i});
@@ -100,7 +121,6 @@ TimelineResult mesh_timeline(const LoadedSpec& loaded, const TimelineOptions& op
   // The meshes, side by side; each is a pure function of its tree and settings.
   clock = std::chrono::steady_clock::now();
   std::vector<MeshResult> results(jobs.size());
-  unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, jobs.size())));
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
