@@ -60,8 +60,8 @@ if(REEF_SANITIZE_THREAD)
   # A population's seeds meshed side by side in reefc (which the tests run with this environment).
   add_test(NAME tsan.population_seeds_in_parallel COMMAND reef_population_tests
     --gtest_filter=Population.ManifestAndFilesEqualPlainCompiles:Population.ShardsUnionIsTheWhole:Population.CarriesOnPastFailedSeeds)
-  # A timeline's distinct meshes made side by side, compared at 1 and 2 threads.
-  add_test(NAME tsan.timeline_frames_in_parallel COMMAND reef_timeline_tests --gtest_filter=Timeline.SameBytes*)
+  # A timeline's frames lowered and its distinct meshes made side by side, compared at 1 and 2 threads.
+  add_test(NAME tsan.timeline_frames_in_parallel COMMAND reef_timeline_tests --gtest_filter=Timeline.SameBytes*:Timeline.FramesLower*)
   set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.population_seeds_in_parallel tsan.timeline_frames_in_parallel PROPERTIES
     TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")

@@ -1,6 +1,7 @@
 #include "reef/compiler/compile.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
@@ -26,8 +27,10 @@ std::string fnv1a(const std::string& bytes) {
 void check_timeline(const Value& doc, LoadedSpec& out, Diagnostics& local, unsigned threads) {
   out.timeline = read_timeline(doc, local);
   if (!out.timeline) return;
+  const auto start = std::chrono::steady_clock::now();
   if (auto frames = lower_frames(doc, *out.timeline, threads, local))
     out.frames = std::make_shared<const std::vector<CompiledSpec>>(std::move(*frames));
+  out.frames_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.document = std::make_shared<const Value>(doc);
 }
 }  // namespace

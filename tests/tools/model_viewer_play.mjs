@@ -1,5 +1,5 @@
 // Plays an animated Reef .glb in a second viewer, Google's <model-viewer> (its bundled
-// three.js), in headless Chromium through the DevTools protocol, offline (file:// only):
+// three.js), in headless Chromium through the DevTools protocol, page and file from file:// URLs:
 // the file loads, every animation is listed, and at every frame time before a clip's end
 // (model-viewer loops, so its end is its start) exactly one mesh of each item is shown,
 // creature-sized in metres.

@@ -43,35 +43,6 @@ std::string json_text(const json& j) {
   return j.dump();
 }
 
-Value from_json(const json& j, Position pos) {
-  Value v;
-  v.position = pos;
-  v.is_default = true;
-  if (j.is_null()) v.type = Value::Type::null;
-  else if (j.is_boolean()) {
-    v.type = Value::Type::boolean;
-    v.boolean = j.get<bool>();
-  } else if (j.is_number_integer() || j.is_number_unsigned()) {
-    v.type = Value::Type::integer;
-    v.integer = j.get<std::int64_t>();
-    v.number = static_cast<double>(v.integer);
-    v.text = j.dump();
-  } else if (j.is_number()) {
-    v.type = Value::Type::number;
-    v.number = j.get<double>();
-    v.text = j.dump();
-  } else if (j.is_string()) {
-    v.type = Value::Type::string;
-    v.text = j.get<std::string>();
-  } else if (j.is_array()) {
-    v.type = Value::Type::sequence;
-    for (const json& e : j) v.items.push_back(from_json(e, pos));
-  } else {
-    v.type = Value::Type::mapping;
-    for (auto it = j.begin(); it != j.end(); ++it) v.members.push_back({it.key(), pos, from_json(it.value(), pos)});
-  }
-  return v;
-}
 
 bool is_integral(const Value& v) {
   return v.type == Value::Type::integer || (v.type == Value::Type::number && std::floor(v.number) == v.number);
@@ -278,7 +249,7 @@ class Checker {
       for (auto it = props->begin(); it != props->end(); ++it) {
         const json& ps = it.value();
         if (v.find(it.key()) || !ps.contains("default")) continue;
-        v.members.push_back({it.key(), v.position, from_json(ps["default"], v.position)});
+        v.members.push_back({it.key(), v.position, value_from_json(ps["default"], v.position)});
         check(ps, v.members.back().value, pointer_append(ptr, it.key()));
       }
     }
@@ -325,6 +296,36 @@ class Checker {
 };
 
 }  // namespace
+
+Value value_from_json(const json& j, Position pos) {
+  Value v;
+  v.position = pos;
+  v.is_default = true;
+  if (j.is_null()) v.type = Value::Type::null;
+  else if (j.is_boolean()) {
+    v.type = Value::Type::boolean;
+    v.boolean = j.get<bool>();
+  } else if (j.is_number_integer() || j.is_number_unsigned()) {
+    v.type = Value::Type::integer;
+    v.integer = j.get<std::int64_t>();
+    v.number = static_cast<double>(v.integer);
+    v.text = j.dump();
+  } else if (j.is_number()) {
+    v.type = Value::Type::number;
+    v.number = j.get<double>();
+    v.text = j.dump();
+  } else if (j.is_string()) {
+    v.type = Value::Type::string;
+    v.text = j.get<std::string>();
+  } else if (j.is_array()) {
+    v.type = Value::Type::sequence;
+    for (const json& e : j) v.items.push_back(value_from_json(e, pos));
+  } else {
+    v.type = Value::Type::mapping;
+    for (auto it = j.begin(); it != j.end(); ++it) v.members.push_back({it.key(), pos, value_from_json(it.value(), pos)});
+  }
+  return v;
+}
 
 bool validate_against_schema(Value& doc, Diagnostics& diagnostics) {
   Checker checker(&diagnostics, true);

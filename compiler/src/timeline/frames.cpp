@@ -64,7 +64,7 @@ TimelineResult mesh_timeline(const LoadedSpec& loaded, const TimelineOptions& op
     lowered = std::make_shared<const std::vector<CompiledSpec>>(std::move(*frames));
   }
   const std::vector<CompiledSpec>& specs = *lowered;
-  out.lower_seconds = since(clock);
+  out.lower_seconds = loaded.frames ? loaded.frames_seconds : since(clock);
   const std::size_t items = specs.front().items.size();
   out.item_frames = n * items;
   unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());

@@ -124,35 +124,6 @@ std::vector<const json*> applicable(const json& raw, const Value& v) {
   return out;
 }
 
-Value value_from_json(const json& j, Position pos) {
-  Value v;
-  v.position = pos;
-  v.is_default = true;
-  if (j.is_boolean()) {
-    v.type = Value::Type::boolean;
-    v.boolean = j.get<bool>();
-  } else if (j.is_number_integer() || j.is_number_unsigned()) {
-    v.type = Value::Type::integer;
-    v.integer = j.get<std::int64_t>();
-    v.number = static_cast<double>(v.integer);
-    v.text = j.dump();
-  } else if (j.is_number()) {
-    v.type = Value::Type::number;
-    v.number = j.get<double>();
-    v.text = j.dump();
-  } else if (j.is_string()) {
-    v.type = Value::Type::string;
-    v.text = j.get<std::string>();
-  } else if (j.is_array()) {
-    v.type = Value::Type::sequence;
-    for (const json& e : j) v.items.push_back(value_from_json(e, pos));
-  } else if (j.is_object()) {
-    v.type = Value::Type::mapping;
-    for (auto it = j.begin(); it != j.end(); ++it) v.members.push_back({it.key(), pos, value_from_json(it.value(), pos)});
-  }
-  return v;
-}
-
 struct Target {
   Value* value = nullptr;       // the number at the pointer
   json range = json::object();  // minimum, maximum, exclusiveMinimum, exclusiveMaximum

@@ -25,8 +25,10 @@ struct LoadedSpec {
   // A spec with a timeline: the checked document (defaults filled), for its frames.
   std::optional<Timeline> timeline;
   std::shared_ptr<const Value> document;
-  // Its frames as lower_frames made them while checking, for mesh_timeline.
+  // Its frames as lower_frames made them while checking, for mesh_timeline, and the wall
+  // time that took.
   std::shared_ptr<const std::vector<CompiledSpec>> frames;
+  double frames_seconds = 0;
 };
 
 // Reads, validates and lowers one spec file; a timeline's frames `threads` at once (0: hardware).

@@ -18,6 +18,9 @@ const nlohmann::json& schema_json();
 // defaults for absent keys (marked is_default). True when valid.
 bool validate_against_schema(Value& doc, Diagnostics& diagnostics);
 
+// A JSON value (a schema default) as a document value at `pos`, marked is_default.
+Value value_from_json(const nlohmann::json& j, Position pos);
+
 // Keywords the validator implements; a test checks the schema uses no others.
 bool is_supported_keyword(std::string_view keyword);
 

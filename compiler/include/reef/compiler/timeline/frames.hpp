@@ -28,7 +28,7 @@ struct TimelineResult {
   std::size_t item_frames = 0;   // frames x scene items: the meshes a naive flipbook would make
   std::size_t meshed = 0;        // distinct meshes actually made
   std::vector<MeshReport> reports;  // one per distinct mesh
-  double lower_seconds = 0, mesh_seconds = 0;
+  double lower_seconds = 0, mesh_seconds = 0;  // the frames' lowering (at load, when it lowered them) and the meshes
   double reused_share() const { return item_frames ? 1.0 - double(meshed) / double(item_frames) : 0.0; }
 };
 
