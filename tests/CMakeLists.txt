@@ -65,8 +65,8 @@ if(REEF_SANITIZE_THREAD)
   # A population's seeds meshed side by side in reefc (which the tests run with this environment).
   add_test(NAME tsan.population_seeds_in_parallel COMMAND reef_population_tests
     --gtest_filter=Population.ManifestAndFilesEqualPlainCompiles:Population.ShardsUnionIsTheWhole:Population.CarriesOnPastFailedSeeds)
-  # A timeline's distinct meshes made side by side, compared at 1 and 2 threads.
-  add_test(NAME tsan.timeline_frames_in_parallel COMMAND reef_timeline_tests --gtest_filter=Timeline.SameBytes*)
+  # A timeline's frames lowered and its distinct meshes made side by side, compared at 1 and 2 threads.
+  add_test(NAME tsan.timeline_frames_in_parallel COMMAND reef_timeline_tests --gtest_filter=Timeline.SameBytes*:Timeline.FramesLower*)
   set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.population_seeds_in_parallel tsan.timeline_frames_in_parallel PROPERTIES
     TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
@@ -145,6 +145,14 @@ if(EXISTS /usr/share/javascript/three/examples/js/loaders/GLTFLoader.js)
   add_test(NAME e2e.three.escape_response.draft
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/three_play.cjs ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb)
   set_tests_properties(e2e.three.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft)
+endif()
+# And in a second viewer, model-viewer (tests/tools/package.json) in headless Chromium, offline.
+find_program(CHROMIUM_EXECUTABLE chromium)
+if(CHROMIUM_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/node_modules/@google/model-viewer/dist/model-viewer-umd.min.js)
+  add_test(NAME e2e.model_viewer.escape_response.draft
+    COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_viewer_play.mjs
+            ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb ${CHROMIUM_EXECUTABLE})
+  set_tests_properties(e2e.model_viewer.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft TIMEOUT 600)
 endif()
 add_test(NAME e2e.timeline.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_timeline_tests> --gtest_filter=Timeline.EveryFrame*)

@@ -1,6 +1,7 @@
 #include "reef/compiler/compile.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <cstdio>
 #include <thread>
@@ -22,16 +23,18 @@ std::string fnv1a(const std::string& bytes) {
   return buf;
 }
 // Every frame of a timeline must lower like any spec.
-void check_timeline(const Value& doc, LoadedSpec& out, Diagnostics& local) {
+void check_timeline(const Value& doc, LoadedSpec& out, Diagnostics& local, unsigned threads) {
   out.timeline = read_timeline(doc, local);
   if (!out.timeline) return;
-  for (std::size_t f = 0; f < out.timeline->frame_count(); ++f)
-    if (!lower_frame(doc, *out.timeline, out.timeline->frame_time(f), local)) break;
+  const auto start = std::chrono::steady_clock::now();
+  if (auto frames = lower_frames(doc, *out.timeline, threads, local))
+    out.frames = std::make_shared<const std::vector<CompiledSpec>>(std::move(*frames));
+  out.frames_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.document = std::make_shared<const Value>(doc);
 }
 }  // namespace
 
-LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits) {
+LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits, unsigned threads) {
   LoadedSpec out;
   out.hash = fnv1a(text);
   out.source = text;
@@ -40,7 +43,7 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   Diagnostics local;
   if (validate_against_schema(*doc, local)) {
     out.spec = lower_spec(*doc, local);
-    if (out.spec && doc->find("timeline")) check_timeline(*doc, out, local);
+    if (out.spec && doc->find("timeline")) check_timeline(*doc, out, local, threads);
   }
   local.set_file(name);
   for (const Diagnostic& d : local.list()) out.diagnostics.add(d);
@@ -48,9 +51,9 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   return out;
 }
 
-LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits) {
+LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits, unsigned threads) {
   const std::optional<std::string> text = read_file(path);
-  if (text) return load_spec_text(*text, path, limits);
+  if (text) return load_spec_text(*text, path, limits, threads);
   LoadedSpec out;
   out.io_failed = true;
   out.diagnostics.error(DiagnosticCode::io_error, {}, "", "cannot open the file");
