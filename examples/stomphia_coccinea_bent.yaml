@@ -1,11 +1,12 @@
 # yaml-language-server: $schema=../schema/reef.schema.json
 # The anemone's body bent through 270 degrees (paper, figure 8): the global bend sits above
-# the tentacles in the hierarchy, so they stay attached with the structure intact.
-# A 270 degree curl of the usual 3.5 cm column cannot fit: a column 1.4 cm across needs
-# about 4.6 cm of its length for the curl alone. So this is the anemone of the elongation
-# phase of section 4 ("the column elongates"), its column drawn out to 12 cm and thinned
-# to 0.7 cm. Its top turns aside by 70 degrees first: a crown curled through 270 degrees
-# would otherwise look straight back at its own column, and press its tentacles into it.
+# the tentacles in the hierarchy, so they follow the body with the structure intact.
+# The 270 degrees are a 180 degree curl over the top and a 90 degree turn aside below the
+# crown, which then looks sideways, clear of its own column. A curl of 270 degrees in one
+# plane ends at its own column, heading back at it: the tightest curl (1.4 column radii)
+# fuses its end with the column below it, a handle even with a single tentacle (tested).
+# The curl of this 2.2 cm column takes 6.3 cm of its length, so this is the anemone of
+# the elongation phase of section 4 ("the column elongates"), drawn out to 16 cm.
 version: 1
 units: cm
 seed: 13
@@ -17,8 +18,8 @@ scene:
     transform:
       rotate: [0, 45, 0]
     body:
-      height: 12
-      column_radius: 0.7
+      height: 16
     bend:
-      angle: 270
-      turn: 70
+      angle: 180
+      radius: 2
+      turn: 90

@@ -225,11 +225,11 @@ stomphia = node("stomphia_coccinea", "The sea anemone Stomphia coccinea (paper, 
         ("orientation_variation", num("Largest noise turn of the outer and inner cycles' bending direction about the normal, degrees (the middle cycles turn every way).", 25, minimum=0, maximum=180)),
     ]))),
     ("bend", obj("A global bend of the whole anemone (figure 8), above the tentacles.", O([
-        ("angle", num("Bend angle over the column, degrees (0: upright; figure 8: 270).", 0, minimum=-270, maximum=270)),
+        ("angle", num("Bend angle of the curl over the column, degrees (0: upright). Figure 8's 270 degrees: a curl of 180 and a turn of 90; a curl of 270 in one plane ends back at its own column.", 0, minimum=-270, maximum=270)),
         ("radius", num("Radius of curvature of the bent column, cm; 0: the tightest curl that never folds it (1.4 column radii). "
                        "A wider curl holds the crown clear of the column.", 0, minimum=0, maximum=1000)),
-        ("turn", num("Bend of the top of the column aside (towards +x), degrees, before the curl: a crown curled through "
-                     "270 degrees then looks past the column instead of at it.", 0, minimum=-180, maximum=180)),
+        ("turn", num("Bend of the top of the column aside (towards +x), degrees, between the curl and the crown: after a "
+                     "curl of 180 degrees a turn of 90 has the crown look sideways, clear of the column.", 0, minimum=-180, maximum=180)),
     ]))),
     ("colours", obj("The palette of section 3.1.", O([
         ("column", colour("Column: pale orange.", "#f5c9a6")),

@@ -44,12 +44,14 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
   const NodeId place = spec.items[0].root;
   const NodeId curl = t.node(place).children[0];
   ASSERT_TRUE(std::holds_alternative<Bend>(t.node(curl).data));
-  EXPECT_NEAR(std::abs(std::get<Bend>(t.node(curl).data).angle()), 270 * kPi / 180, 1e-9);
   // Below the curl: turn_out, turn (a bend), turn_in, then the anemone's sum.
   const NodeId turn_out = t.node(curl).children[0];
   const NodeId turn = t.node(turn_out).children[0];
   const NodeId turn_in = t.node(turn).children[0];
   ASSERT_TRUE(std::holds_alternative<Bend>(t.node(turn).data));
+  // Figure 8's 270 degrees: a 180 degree curl over the top, then 90 aside.
+  EXPECT_NEAR(std::abs(std::get<Bend>(t.node(curl).data).angle()), 180 * kPi / 180, 1e-9);
+  EXPECT_NEAR(std::abs(std::get<Bend>(t.node(turn).data).angle()), 90 * kPi / 180, 1e-9);
   const NodeId body = t.node(t.node(turn_in).children[0]).children[0];
   ASSERT_EQ(t.node(body).origin, "/scene/0/mouth");
   const FlatField body_field(t, body);
@@ -74,7 +76,7 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
     if (f.kind != "tentacle_tip") continue;
     ++tips;
     // The turned crown looks past the column: hardly a tip touches the body (a plain
-    // 270 degree curl pressed 21 of 72 into it).
+    // 270 degree curl of a 12 cm column pressed 21 of 72 into it).
     if (body_at(f.position) < kIso) ++free_tips;
     for (const vec3& v : mesh.positions)
       if (glm::length(v - f.position) <= 3 * f.radius) {
@@ -87,8 +89,25 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
   EXPECT_EQ(present, tips);
 }
 
-// Tentacles join the body, not each other, and never touch: the upright anemones are one
-// sphere-like piece at every preset (summed tentacles gave genus 8 and 6 at preview).
+// Why the bent example turns aside after a 180 degree curl instead of curling through 270
+// in one plane: the plane curl's end comes back onto the column it rose from and closes a
+// handle, even with a single tentacle and the tightest curl that never folds the column.
+TEST(CreatureMesh, PlaneCurlOf270DegreesClosesAHandle) {
+  LoadedSpec s = load_spec_text(
+      "version: 1\nmesh: {quality: draft}\nscene:\n  - kind: stomphia_coccinea\n    name: curl\n"
+      "    tentacles: {cycles: [1]}\n    body: {height: 14, column_radius: 0.7}\n    bend: {angle: 270}\n",
+      "curl.yaml");
+  ASSERT_TRUE(s.spec);
+  const auto meshes = mesh_all(*s.spec);
+  const Mesh& mesh = meshes[0].result.mesh;
+  const TopologyCheck c = check_topology(mesh.positions.size(), mesh.triangles, true);
+  EXPECT_EQ(c.components, 1u);
+  EXPECT_GE((2 * long(c.components) - c.euler_characteristic) / 2, 1);
+}
+
+// Tentacles join the body, not each other, and never touch: every anemone example is one
+// sphere-like piece at every preset (summed tentacles gave genus 8 and 6 at preview, and
+// the bent example's old plane curl through 270 degrees genus 2 or 3).
 TEST(CreatureMesh, EveryAnemoneExampleIsGenusZeroAtEveryPreset) {
   for (const char* name : {"stomphia_coccinea_72.yaml", "stomphia_coccinea_64.yaml", "stomphia_coccinea_bent.yaml"}) {
     const CompiledSpec spec = load_example(name);
@@ -104,11 +123,7 @@ TEST(CreatureMesh, EveryAnemoneExampleIsGenusZeroAtEveryPreset) {
       const long genus = (2 * long(c.components) - c.euler_characteristic) / 2;
       std::cout << name << " " << preset_name(q) << ": " << c.components << " component(s), genus " << genus << "\n";
       EXPECT_EQ(c.components, 1u) << name << " " << preset_name(q);
-      // Not yet the bent one: its 270 degree curl closes a loop of the column with the
-      // body alone (genus 1 before the tentacles, on main as here).
-      if (std::string(name) != "stomphia_coccinea_bent.yaml") {
-        EXPECT_EQ(genus, 0) << name << " " << preset_name(q);
-      }
+      EXPECT_EQ(genus, 0) << name << " " << preset_name(q);
     }
   }
 }
