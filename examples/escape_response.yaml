@@ -47,13 +47,14 @@ timeline:
     - pointer: /scene/1/transform/rotate/1
       interpolation: smooth
       keys: [{time: 0, value: 185}, {time: 1, value: 180}, {time: 3, value: 170}]
-    # Initial response: the tentacles contract, followed at once by the column.
+    # Initial response: the tentacles contract to a third of their length, followed at once
+    # by the column.
     - pointer: /scene/0/tentacles/length
       interpolation: smooth
-      keys: [{time: 1, value: 1.1}, {time: 1.75, value: 0.6}, {time: 2.5, value: 0.6}, {time: 3.5, value: 1.3}, {time: 7, value: 1.3}, {time: 8.5, value: 1.1}]
+      keys: [{time: 1, value: 1.1}, {time: 1.75, value: 0.35}, {time: 2.5, value: 0.35}, {time: 3.5, value: 1.3}, {time: 7, value: 1.3}, {time: 8.5, value: 1.1}]
     - pointer: /scene/0/tentacles/inner_length
       interpolation: smooth
-      keys: [{time: 1, value: 1.4}, {time: 1.75, value: 0.7}, {time: 2.5, value: 0.7}, {time: 3.5, value: 1.6}, {time: 7, value: 1.6}, {time: 8.5, value: 1.4}]
+      keys: [{time: 1, value: 1.4}, {time: 1.75, value: 0.45}, {time: 2.5, value: 0.45}, {time: 3.5, value: 1.6}, {time: 7, value: 1.6}, {time: 8.5, value: 1.4}]
     - pointer: /scene/0/tentacles/base_radius
       interpolation: smooth
       keys: [{time: 1, value: 0.1}, {time: 1.75, value: 0.07}, {time: 2.5, value: 0.07}, {time: 3.5, value: 0.1}]

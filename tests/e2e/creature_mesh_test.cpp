@@ -200,6 +200,32 @@ TEST(CreatureMesh, ThinTentacleTipsSurviveThePreviewPreset) {
   EXPECT_EQ(tips.present, tips.total);
 }
 
+// The initial response of section 4: the tentacles contract to a third of their length
+// (the escape response's anemone at 1.75 s, before its column follows). Their free halves
+// still lie in the disk's field as they leave it, which a fixed field limit refused (main:
+// "tentacle 0 (cycle 4) cannot be placed: it would touch the body"); they mesh to one
+// sphere-like piece with every tip.
+TEST(CreatureMesh, ContractedTentaclesMeshToOnePieceWithEveryTip) {
+  LoadedSpec s = load_spec_text(
+      "version: 1\nseed: 4\nmesh: {quality: preview}\nscene:\n  - kind: stomphia_coccinea\n    name: contracted\n"
+      "    tentacles: {length: 0.35, inner_length: 0.45, base_radius: 0.07, margin_bend: 150, inner_bend: 110}\n",
+      "contracted.yaml");
+  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
+  ASSERT_TRUE(s.spec);
+  for (const Feature& f : s.spec->features) {
+    if (f.kind != "tentacle_base") continue;
+    EXPECT_LE(f.length, 0.45 * (1 + 0.12) + 1e-9);  // inner_length, irregularity
+  }
+  const auto meshes = mesh_all(*s.spec);
+  const Mesh& mesh = meshes[0].result.mesh;
+  const TopologyCheck c = check_topology(mesh.positions.size(), mesh.triangles, true);
+  EXPECT_EQ(c.components, 1u);
+  EXPECT_EQ(c.euler_characteristic, 2);
+  const Coverage tips = feature_coverage(mesh, s.spec->features, "contracted", "tentacle_tip");
+  EXPECT_EQ(tips.total, 72u);
+  EXPECT_EQ(tips.present, tips.total);
+}
+
 TEST(CreatureMesh, StarIsOnePieceWithEveryArmAndPaletteColours) {
   const CompiledSpec spec = load_example("dermasterias_imbricata.yaml");
   const auto meshes = mesh_all(spec);

@@ -344,9 +344,14 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
   auto obstacle = [&](std::size_t self, const std::vector<AxisSample>& mine) -> std::string {
     const vec3 tip = mine.back().p;
     if (std::hypot(tip.x, tip.z) < clear_r) return "its tip would enter the tentacle-free centre";
-    // The free part of a tentacle never touches the body (it would close a handle).
+    // The free part of a tentacle never touches the body (it would close a handle). A short
+    // one's may still lie in the field of the body it leaves: there it touches only by
+    // coming nearer the body than the straight tentacle, or nearer than its last sample.
+    const std::vector<AxisSample> straight = sample_axis(all[self], all[self].place, make_bend(all[self], 0));
     for (std::size_t i = mine.size() / 2; i < mine.size(); ++i)
-      if (body_field(mine[i].p).value > 0.12) return "it would touch the body";
+      if (const double f = body_field(mine[i].p).value;
+          f > 0.12 && (f > body_field(straight[i].p).value || f >= body_field(mine[i - 1].p).value))
+        return "it would touch the body";
     for (std::size_t k = 0; k < all.size(); ++k)
       if (k != self && all[k].placed && touch(mine, all[k].axis)) return "it would touch another tentacle";
     return {};
