@@ -137,29 +137,22 @@ TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
     ASSERT_TRUE(meshes[0].result.status.ok()) << meshes[0].result.status.message;
     const Coverage tips = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "tentacle_tip");
     EXPECT_EQ(tips.present, tips.total) << preset_name(q);
-    // The final preset's promise: no vertex or face centre further than 0.1% of the
-    // diagonal from the surface (upper bounds, found along the gradient).
-    // The tentacles' union and the mouth's difference leave C0 creases, where the distance
-    // bound's search (along the gradient, then the axes) can find no crossing within its
-    // cap from a vertex that lies on the surface (|F - T| < 0.002): the report's maximum
-    // is then the cap. So the promise is held vertex by vertex, with those few apart.
+    // The final preset's promise, vertex by vertex: none further than 0.1% of the diagonal
+    // from the surface (upper bounds: the distance to a surface point found along the
+    // gradient, or, at the C0 creases of the tentacles' union and the mouth's difference,
+    // where the gradient turns away, along the 26 directions to a cube's faces, edges and
+    // corners; with the gradient's crossing alone, 6 vertices there reported 1.5% to 3.6%).
     if (q == QualityPreset::final) {
       const Mesh& mesh = meshes[0].result.mesh;
       const FlatField field(spec.tree, spec.items[0].root);
       const double diagonal = mesh.bounds().diagonal(), cap = 0.05 * diagonal;
-      std::size_t far = 0, far_off_surface = 0;
-      for (const vec3& p : mesh.positions) {
-        if (surface_distance_bound([&](vec3 x) { return field.sample(x); }, [&](vec3 x) { return field.value(x); }, p, cap) <=
-            1e-3 * diagonal)
-          continue;
-        ++far;
-        if (std::abs(field.value(p) - kIso) > 0.01) ++far_off_surface;
-      }
-      std::cout << far << " of " << mesh.positions.size() << " vertices without a bound within 0.1% of the diagonal ("
-                << far_off_surface << " of them off the surface), report's maximum "
+      double worst = 0;
+      for (const vec3& p : mesh.positions)
+        worst = std::max(worst, surface_distance_bound([&](vec3 x) { return field.sample(x); },
+                                                       [&](vec3 x) { return field.value(x); }, p, cap));
+      std::cout << "largest vertex distance bound " << worst / diagonal << " of the diagonal, report's maximum (faces too) "
                 << meshes[0].result.report.fidelity.max_relative() << "\n";
-      EXPECT_LE(far, 12u);
-      EXPECT_EQ(far_off_surface, 0u);
+      EXPECT_LE(worst, 1e-3 * diagonal);
     }
     // The progress bar's estimate of the work stays within a factor of two of it.
     const MeshReport& r = meshes[0].result.report;

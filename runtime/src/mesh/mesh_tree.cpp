@@ -140,19 +140,26 @@ double surface_distance_bound(const std::function<FieldSample(vec3)>& field, con
     return hi;
   };
   const double g = glm::length(s.gradient);
-  // Towards the surface: F falls outwards, so down the gradient from inside, up it from outside.
+  double best = cap;
+  // Towards the surface: F falls outwards, so down the gradient from inside, up it from
+  // outside. A crossing near the first-order guess is the answer.
   if (g > 1e-12) {
     const vec3 dir = (f0 > 0 ? -s.gradient : s.gradient) / g;
-    if (auto t = crossing_along(dir, std::max(std::abs(f0) / g, 1e-9 * cap))) return *t;
-  }
-  // A flat spot or a crease that turns the gradient away: the nearest crossing on the axes.
-  double best = cap;
-  for (int axis = 0; axis < 3; ++axis)
-    for (double sign : {-1.0, 1.0}) {
-      vec3 dir(0.0);
-      dir[axis] = sign;
-      if (auto t = crossing_along(dir, 1e-3 * cap)) best = std::min(best, *t);
+    const double guess = std::max(std::abs(f0) / g, 1e-9 * cap);
+    if (auto t = crossing_along(dir, guess)) {
+      if (*t <= 2 * guess) return *t;
+      best = *t;
     }
+  }
+  // A flat spot, or a crease that turns the gradient away from the surface: the nearest
+  // crossing along the 26 directions to a cube's faces, edges and corners too. At the
+  // crown's creases the gradient met the surface only 0.13 to 0.32 cm away, a diagonal
+  // within 0.0004.
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x != 0 || y != 0 || z != 0)
+          if (auto t = crossing_along(glm::normalize(vec3(x, y, z)), 1e-3 * cap)) best = std::min(best, *t);
   return best;
 }
 

@@ -52,7 +52,8 @@ struct MeshOptions {
 };
 
 // An upper bound on the distance from p to the surface F = T: the distance to a surface
-// point found along the gradient (or, where that finds none, along an axis), capped at
+// point found along the gradient (or, where that finds none near its first-order guess,
+// the nearest along the 26 directions to a cube's faces, edges and corners), capped at
 // `cap`. The first-order |F - T| / |grad F| is no bound at all at the creases of CSG.
 // `value` is F alone, for the steps that need no gradient.
 double surface_distance_bound(const std::function<FieldSample(vec3)>& field, const std::function<double(vec3)>& value,
