@@ -40,12 +40,14 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
   const NodeId place = spec.items[0].root;
   const NodeId curl = t.node(place).children[0];
   ASSERT_TRUE(std::holds_alternative<Bend>(t.node(curl).data));
-  EXPECT_NEAR(std::abs(std::get<Bend>(t.node(curl).data).angle()), 270 * kPi / 180, 1e-9);
   // Below the curl: turn_out, turn (a bend), turn_in, then the anemone's sum.
   const NodeId turn_out = t.node(curl).children[0];
   const NodeId turn = t.node(turn_out).children[0];
   const NodeId turn_in = t.node(turn).children[0];
   ASSERT_TRUE(std::holds_alternative<Bend>(t.node(turn).data));
+  // Figure 8's 270 degrees: a 180 degree curl over the top, then 90 aside.
+  EXPECT_NEAR(std::abs(std::get<Bend>(t.node(curl).data).angle()), 180 * kPi / 180, 1e-9);
+  EXPECT_NEAR(std::abs(std::get<Bend>(t.node(turn).data).angle()), 90 * kPi / 180, 1e-9);
   const NodeId body = t.node(t.node(turn_in).children[0]).children[0];
   ASSERT_EQ(t.node(body).origin, "/scene/0/mouth");
   const FlatField body_field(t, body);
@@ -70,7 +72,7 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
     if (f.kind != "tentacle_tip") continue;
     ++tips;
     // The turned crown looks past the column: hardly a tip touches the body (a plain
-    // 270 degree curl pressed 21 of 72 into it).
+    // 270 degree curl of a 12 cm column pressed 21 of 72 into it).
     if (body_at(f.position) < kIso) ++free_tips;
     for (const vec3& v : mesh.positions)
       if (glm::length(v - f.position) <= 3 * f.radius) {
@@ -83,8 +85,25 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
   EXPECT_EQ(present, tips);
 }
 
-// Tentacles join the body, not each other, and never touch: the upright anemones are one
-// sphere-like piece at every preset (summed tentacles gave genus 8 and 6 at preview).
+// Why the bent example turns aside after a 180 degree curl instead of curling through 270
+// in one plane: the plane curl's end comes back onto the column it rose from and closes a
+// handle, even with a single tentacle and the tightest curl that never folds the column.
+TEST(CreatureMesh, PlaneCurlOf270DegreesClosesAHandle) {
+  LoadedSpec s = load_spec_text(
+      "version: 1\nmesh: {quality: draft}\nscene:\n  - kind: stomphia_coccinea\n    name: curl\n"
+      "    tentacles: {cycles: [1]}\n    body: {height: 14, column_radius: 0.7}\n    bend: {angle: 270}\n",
+      "curl.yaml");
+  ASSERT_TRUE(s.spec);
+  const auto meshes = mesh_all(*s.spec);
+  const Mesh& mesh = meshes[0].result.mesh;
+  const TopologyCheck c = check_topology(mesh.positions.size(), mesh.triangles, true);
+  EXPECT_EQ(c.components, 1u);
+  EXPECT_GE((2 * long(c.components) - c.euler_characteristic) / 2, 1);
+}
+
+// Tentacles join the body, not each other, and never touch: every anemone example is one
+// sphere-like piece at every preset (summed tentacles gave genus 8 and 6 at preview, and
+// the bent example's old plane curl through 270 degrees genus 2 or 3).
 TEST(CreatureMesh, EveryAnemoneExampleIsGenusZeroAtEveryPreset) {
   for (const char* name : {"stomphia_coccinea_72.yaml", "stomphia_coccinea_64.yaml", "stomphia_coccinea_bent.yaml"}) {
     const CompiledSpec spec = load_example(name);
@@ -100,11 +119,7 @@ TEST(CreatureMesh, EveryAnemoneExampleIsGenusZeroAtEveryPreset) {
       const long genus = (2 * long(c.components) - c.euler_characteristic) / 2;
       std::cout << name << " " << preset_name(q) << ": " << c.components << " component(s), genus " << genus << "\n";
       EXPECT_EQ(c.components, 1u) << name << " " << preset_name(q);
-      // Not yet the bent one: its 270 degree curl closes a loop of the column with the
-      // body alone (genus 1 before the tentacles, on main as here).
-      if (std::string(name) != "stomphia_coccinea_bent.yaml") {
-        EXPECT_EQ(genus, 0) << name << " " << preset_name(q);
-      }
+      EXPECT_EQ(genus, 0) << name << " " << preset_name(q);
     }
   }
 }
@@ -118,29 +133,22 @@ TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
     ASSERT_TRUE(meshes[0].result.status.ok()) << meshes[0].result.status.message;
     const Coverage tips = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "tentacle_tip");
     EXPECT_EQ(tips.present, tips.total) << preset_name(q);
-    // The final preset's promise: no vertex or face centre further than 0.1% of the
-    // diagonal from the surface (upper bounds, found along the gradient).
-    // The tentacles' union and the mouth's difference leave C0 creases, where the distance
-    // bound's search (along the gradient, then the axes) can find no crossing within its
-    // cap from a vertex that lies on the surface (|F - T| < 0.002): the report's maximum
-    // is then the cap. So the promise is held vertex by vertex, with those few apart.
+    // The final preset's promise, vertex by vertex: none further than 0.1% of the diagonal
+    // from the surface (upper bounds: the distance to a surface point found along the
+    // gradient, or, at the C0 creases of the tentacles' union and the mouth's difference,
+    // where the gradient turns away, along the 26 directions to a cube's faces, edges and
+    // corners; with the gradient's crossing alone, 6 vertices there reported 1.5% to 3.6%).
     if (q == QualityPreset::final) {
       const Mesh& mesh = meshes[0].result.mesh;
       const FlatField field(spec.tree, spec.items[0].root);
       const double diagonal = mesh.bounds().diagonal(), cap = 0.05 * diagonal;
-      std::size_t far = 0, far_off_surface = 0;
-      for (const vec3& p : mesh.positions) {
-        if (surface_distance_bound([&](vec3 x) { return field.sample(x); }, [&](vec3 x) { return field.value(x); }, p, cap) <=
-            1e-3 * diagonal)
-          continue;
-        ++far;
-        if (std::abs(field.value(p) - kIso) > 0.01) ++far_off_surface;
-      }
-      std::cout << far << " of " << mesh.positions.size() << " vertices without a bound within 0.1% of the diagonal ("
-                << far_off_surface << " of them off the surface), report's maximum "
+      double worst = 0;
+      for (const vec3& p : mesh.positions)
+        worst = std::max(worst, surface_distance_bound([&](vec3 x) { return field.sample(x); },
+                                                       [&](vec3 x) { return field.value(x); }, p, cap));
+      std::cout << "largest vertex distance bound " << worst / diagonal << " of the diagonal, report's maximum (faces too) "
                 << meshes[0].result.report.fidelity.max_relative() << "\n";
-      EXPECT_LE(far, 12u);
-      EXPECT_EQ(far_off_surface, 0u);
+      EXPECT_LE(worst, 1e-3 * diagonal);
     }
     // The progress bar's estimate of the work stays within a factor of two of it.
     const MeshReport& r = meshes[0].result.report;
@@ -177,6 +185,32 @@ TEST(CreatureMesh, ThinTentacleTipsSurviveThePreviewPreset) {
   ASSERT_TRUE(s.spec);
   const auto meshes = mesh_all(*s.spec);
   const Coverage tips = feature_coverage(meshes[0].result.mesh, s.spec->features, "thin", "tentacle_tip");
+  EXPECT_EQ(tips.total, 72u);
+  EXPECT_EQ(tips.present, tips.total);
+}
+
+// The initial response of section 4: the tentacles contract to a third of their length
+// (the escape response's anemone at 1.75 s, before its column follows). Their free halves
+// still lie in the disk's field as they leave it, which a fixed field limit refused (main:
+// "tentacle 0 (cycle 4) cannot be placed: it would touch the body"); they mesh to one
+// sphere-like piece with every tip.
+TEST(CreatureMesh, ContractedTentaclesMeshToOnePieceWithEveryTip) {
+  LoadedSpec s = load_spec_text(
+      "version: 1\nseed: 4\nmesh: {quality: preview}\nscene:\n  - kind: stomphia_coccinea\n    name: contracted\n"
+      "    tentacles: {length: 0.35, inner_length: 0.45, base_radius: 0.07, margin_bend: 150, inner_bend: 110}\n",
+      "contracted.yaml");
+  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
+  ASSERT_TRUE(s.spec);
+  for (const Feature& f : s.spec->features) {
+    if (f.kind != "tentacle_base") continue;
+    EXPECT_LE(f.length, 0.45 * (1 + 0.12) + 1e-9);  // inner_length, irregularity
+  }
+  const auto meshes = mesh_all(*s.spec);
+  const Mesh& mesh = meshes[0].result.mesh;
+  const TopologyCheck c = check_topology(mesh.positions.size(), mesh.triangles, true);
+  EXPECT_EQ(c.components, 1u);
+  EXPECT_EQ(c.euler_characteristic, 2);
+  const Coverage tips = feature_coverage(mesh, s.spec->features, "contracted", "tentacle_tip");
   EXPECT_EQ(tips.total, 72u);
   EXPECT_EQ(tips.present, tips.total);
 }
