@@ -1,30 +1,34 @@
 #include "reef/tree.hpp"
 
+#include <array>
+
 namespace reef {
 
 NodeKind kind_of(const NodeData& data) {
-  struct Visitor {
-#define REEF_X(name, type, id) \
-  NodeKind operator()(const type&) const { return NodeKind::k_##name; }
-    REEF_NODE_KINDS(REEF_X)
-#undef REEF_X
-    NodeKind operator()(const std::monostate&) const { return NodeKind::k_sum; }
-  };
-  return std::visit(Visitor{}, data);
+  return std::visit([](const auto& x) { return kind_of<std::decay_t<decltype(x)>>(); }, data);
 }
 
-std::string_view kind_name(NodeKind kind) {
+namespace {
+template <typename F>
+auto with_info(NodeKind kind, F&& f) -> decltype(f(Point::info)) {
   switch (kind) {
-#define REEF_X(name, type, id) \
-  case NodeKind::k_##name: return #name;
+#define REEF_X(name, type) \
+  case NodeKind::k_##name: return f(type::info);
     REEF_NODE_KINDS(REEF_X)
 #undef REEF_X
   }
-  return "unknown";
+  return f(KindInfo{"unknown", 0, KindRole::primitive});
 }
+}  // namespace
 
-bool is_primitive(NodeKind kind) { return static_cast<int>(kind) < 32; }
-bool is_warp(NodeKind kind) { return static_cast<int>(kind) >= 64; }
+std::string_view kind_name(NodeKind kind) {
+  return with_info(kind, [](const KindInfo& i) { return i.name; });
+}
+KindRole role_of(NodeKind kind) {
+  return with_info(kind, [](const KindInfo& i) { return i.role; });
+}
+bool is_primitive(NodeKind kind) { return role_of(kind) == KindRole::primitive; }
+bool is_warp(NodeKind kind) { return role_of(kind) == KindRole::warp; }
 
 NodeId Tree::add(Node node) {
   nodes_.push_back(std::move(node));
@@ -38,48 +42,35 @@ std::size_t Tree::primitive_count() const {
 }
 
 namespace {
-struct BoundsOf {
-  const Tree& tree;
-  const Node& node;
-  Box children_union() const {
-    Box b;
-    for (NodeId c : node.children) b.expand(tree.node(c).bounds);
-    return b;
-  }
-  Box first_child() const { return node.children.empty() ? Box{} : tree.node(node.children[0]).bounds; }
-  Box operator()(const Point& p) const { return bounds(p); }
-  Box operator()(const Segment& p) const { return bounds(p); }
-  Box operator()(const Cone& p) const { return bounds(p); }
-  Box operator()(const Circle& p) const { return bounds(p); }
-  Box operator()(const Disk& p) const { return bounds(p); }
-  Box operator()(const Cylinder& p) const { return bounds(p); }
-  Box operator()(const Sum&) const { return children_union(); }
-  Box operator()(const RicciBlend& r) const { return r.exponent < 0 ? children_common() : children_union(); }
-  Box operator()(const Union&) const { return children_union(); }
-  Box children_common() const {
-    if (node.children.empty()) return {};
-    Box b = tree.node(node.children[0]).bounds;
-    for (NodeId c : node.children) b = b.intersected(tree.node(c).bounds);
-    return b;
-  }
-  Box operator()(const Intersection&) const { return children_common(); }
-  Box operator()(const Difference&) const { return first_child(); }
-  Box operator()(const ControlledBlend&) const { return children_union(); }
-  // Contact only moves surfaces by less than the band: the union of supports holds them.
-  // Pressed alone, child 0 stays inside its own support: the bulge is too small to reach T.
-  Box operator()(const PreciseContact& x) const { return x.deform_first ? first_child() : children_union(); }
-  Box operator()(const Affine& w) const { return deform_bounds(w, first_child()); }
-  Box operator()(const Bend& w) const { return deform_bounds(w, first_child()); }
-  Box operator()(const Twist& w) const { return deform_bounds(w, first_child()); }
-  Box operator()(const Taper& w) const { return deform_bounds(w, first_child()); }
-  Box operator()(const std::monostate&) const { return {}; }
-};
+
+Box bounds_of(const Tree& tree, const Node& node) {
+  return std::visit([&](const auto& x) -> Box {
+    using T = std::decay_t<decltype(x)>;
+    if constexpr (PrimitiveKind<T>) {
+      return bounds(x);
+    } else if constexpr (CombinerKind<T>) {
+      constexpr std::size_t kInline = 16;
+      std::array<Box, kInline> small;
+      std::vector<Box> large;
+      Box* boxes = small.data();
+      if (node.children.size() > kInline) {
+        large.resize(node.children.size());
+        boxes = large.data();
+      }
+      for (std::size_t i = 0; i < node.children.size(); ++i) boxes[i] = tree.node(node.children[i]).bounds;
+      return combined_bounds(x, std::span<const Box>(boxes, node.children.size()));
+    } else {
+      return world_bounds(x, node.children.empty() ? Box{} : tree.node(node.children[0]).bounds);
+    }
+  }, node.data);
+}
 
 void finalise_node(Tree& tree, NodeId id) {
   for (NodeId c : tree.node(id).children) finalise_node(tree, c);
   Node& node = tree.node(id);
-  node.bounds = std::visit(BoundsOf{tree, node}, node.data);
+  node.bounds = bounds_of(tree, node);
 }
+
 }  // namespace
 
 void Tree::finalise() {

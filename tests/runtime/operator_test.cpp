@@ -9,14 +9,14 @@ namespace {
 
 TEST(Ricci, MatchesTheReferenceValues) {
   const std::vector<FieldSample> f{{0.3, vec3(0)}, {0.6, vec3(0)}};
-  EXPECT_NEAR(combine(RicciBlend{2.0}, f).value, 0.670820, 1e-6);
-  EXPECT_NEAR(combine(RicciBlend{16.0}, f).value, 0.600, 1e-3);
-  EXPECT_NEAR(combine(RicciBlend{1.0}, f).value, combine(Sum{}, f).value, 1e-12);
+  EXPECT_NEAR(combine<FieldSample>(RicciBlend{2.0}, f).field.value, 0.670820, 1e-6);
+  EXPECT_NEAR(combine<FieldSample>(RicciBlend{16.0}, f).field.value, 0.600, 1e-3);
+  EXPECT_NEAR(combine<FieldSample>(RicciBlend{1.0}, f).field.value, combine<FieldSample>(Sum{}, f).field.value, 1e-12);
 }
 
 TEST(Ricci, GradientFollowsTheChainRule) {
   const std::vector<FieldSample> f{{0.3, vec3(1, 0, 0)}, {0.6, vec3(0, 2, 0)}};
-  const FieldSample r = combine(RicciBlend{3.0}, f);
+  const FieldSample r = combine<FieldSample>(RicciBlend{3.0}, f).field;
   const double F = r.value;
   // grad F = F^(1-n) sum f_i^(n-1) grad f_i
   const vec3 expect = std::pow(F, -2.0) * (0.09 * vec3(1, 0, 0) + 0.36 * vec3(0, 2, 0));
@@ -27,11 +27,11 @@ TEST(Ricci, ANegativeExponentIsASmoothIntersection) {
   // (0.3^-8 + 0.6^-8)^(-1/8) = 0.3 (1 + 2^-8)^(-1/8): just under the smaller field, and
   // the min as n -> -inf; zero wherever a child is zero.
   const std::vector<FieldSample> f{{0.3, vec3(0)}, {0.6, vec3(0)}};
-  EXPECT_NEAR(combine(RicciBlend{-8.0}, f).value, 0.3 * std::pow(1.0 + std::pow(2.0, -8.0), -1.0 / 8.0), 1e-12);
-  EXPECT_NEAR(combine(RicciBlend{-200.0}, f).value, 0.3, 1e-4);
+  EXPECT_NEAR(combine<FieldSample>(RicciBlend{-8.0}, f).field.value, 0.3 * std::pow(1.0 + std::pow(2.0, -8.0), -1.0 / 8.0), 1e-12);
+  EXPECT_NEAR(combine<FieldSample>(RicciBlend{-200.0}, f).field.value, 0.3, 1e-4);
   const std::vector<FieldSample> outside{{0.0, vec3(0)}, {0.9, vec3(1, 0, 0)}};
-  EXPECT_EQ(combine(RicciBlend{-8.0}, outside).value, 0.0);
-  EXPECT_EQ(combine(RicciBlend{2.0}, outside).value, 0.9);
+  EXPECT_EQ(combine<FieldSample>(RicciBlend{-8.0}, outside).field.value, 0.0);
+  EXPECT_EQ(combine<FieldSample>(RicciBlend{2.0}, outside).field.value, 0.9);
   // In a tree: the children's common box, and the flat field (the mesher's) agrees.
   Tree tree;
   Node a, b, r;
@@ -65,22 +65,22 @@ TEST(Ricci, ANegativeExponentIsASmoothIntersection) {
 
 TEST(Csg, UnionIntersectionAndDifferenceSelectTheRightChild) {
   const std::vector<FieldSample> f{{0.3, vec3(1, 0, 0)}, {0.7, vec3(0, 1, 0)}};
-  EXPECT_EQ(combine(Union{}, f).child, 1u);
-  EXPECT_EQ(combine(Intersection{}, f).child, 0u);
-  const Selected d = combine(Difference{}, f);
-  EXPECT_NEAR(d.sample.value, 0.3, 1e-12);  // min(0.3, 1 - 0.7)
+  EXPECT_EQ(combine<FieldSample>(Union{}, f).winner, 1u);
+  EXPECT_EQ(combine<FieldSample>(Intersection{}, f).winner, 0u);
+  const Combined<FieldSample> d = combine<FieldSample>(Difference{}, f);
+  EXPECT_NEAR(d.field.value, 0.3, 1e-12);  // min(0.3, 1 - 0.7)
   const std::vector<FieldSample> g{{0.8, vec3(1, 0, 0)}, {0.9, vec3(0, 1, 0)}};
-  const Selected e = combine(Difference{}, g);
-  EXPECT_EQ(e.child, 1u);
-  EXPECT_NEAR(e.sample.value, 0.1, 1e-12);
-  EXPECT_EQ(e.sample.gradient, vec3(0, -1, 0));
+  const Combined<FieldSample> e = combine<FieldSample>(Difference{}, g);
+  EXPECT_EQ(e.winner, 1u);
+  EXPECT_NEAR(e.field.value, 0.1, 1e-12);
+  EXPECT_EQ(e.field.gradient, vec3(0, -1, 0));
 }
 
 TEST(Csg, DifferenceClampsASubtrahendAboveOne) {
   const std::vector<FieldSample> f{{0.9, vec3(0)}, {1.7, vec3(0, 1, 0)}};
-  const Selected d = combine(Difference{}, f);
-  EXPECT_GE(d.sample.value, 0.0);
-  EXPECT_EQ(d.sample.value, 0.0);
+  const Combined<FieldSample> d = combine<FieldSample>(Difference{}, f);
+  EXPECT_GE(d.field.value, 0.0);
+  EXPECT_EQ(d.field.value, 0.0);
 }
 
 Tree two_spheres(NodeData op) {
@@ -244,10 +244,10 @@ TEST(ControlledBlend, NoJumpAtZero) {
   const ControlledBlend line = graph({{0, 1}, {1, 2}}, 3);
   std::vector<FieldSample> zero{{0.4, vec3(0)}, {0.0, vec3(0)}, {0.4, vec3(0)}};
   std::vector<FieldSample> tiny{{0.4, vec3(0)}, {1e-9, vec3(0)}, {0.4, vec3(0)}};
-  EXPECT_NEAR(combine(line, zero).sample.value, 0.4, 1e-15);
-  EXPECT_NEAR(combine(line, tiny).sample.value, 0.4 + 1e-9, 1e-15);
+  EXPECT_NEAR(combine<FieldSample>(line, zero).field.value, 0.4, 1e-15);
+  EXPECT_NEAR(combine<FieldSample>(line, tiny).field.value, 0.4 + 1e-9, 1e-15);
   const std::vector<double> v{0.4, 1e-9, 0.4};
-  EXPECT_NEAR(combine_values(line, v), 0.4 + 1e-9, 1e-15);
+  EXPECT_NEAR(combine<double>(line, v).field, 0.4 + 1e-9, 1e-15);
 }
 
 TEST(ControlledBlend, EveryEdgeIsTheSumAndNoEdgeIsTheUnion) {

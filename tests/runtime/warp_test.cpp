@@ -11,7 +11,7 @@ void expect_inverse(const W& w, const Box& rest, double tol = 1e-9) {
   Pcg32 rng(5);
   for (int i = 0; i < 2000; ++i) {
     const vec3 p = test::random_point(rng, rest);
-    const vec3 back = warp(w, deform(w, p)).point;
+    const vec3 back = to_rest(w, to_world(w, p)).point;
     ASSERT_NEAR(glm::length(back - p), 0.0, tol) << p.x << "," << p.y << "," << p.z;
   }
 }
@@ -37,8 +37,8 @@ TEST(Warp, BendOf270DegreesTurnsTheAxisThreeQuarters) {
   const Bend b{1.5 * kPi / 2.0, 0.0, 0.0, 2.0};
   EXPECT_NEAR(b.angle(), 1.5 * kPi, 1e-12);
   // The axis leaves the range pointing along the bend's direction after 270 degrees.
-  const vec3 end = deform(b, {0, 2, 0});
-  const vec3 past = deform(b, {0, 2.1, 0});
+  const vec3 end = to_world(b, {0, 2, 0});
+  const vec3 past = to_world(b, {0, 2.1, 0});
   const vec3 dir = glm::normalize(past - end);
   EXPECT_NEAR(dir.y, std::cos(1.5 * kPi), 1e-9);
   EXPECT_NEAR(dir.z, std::sin(1.5 * kPi), 1e-9);
@@ -87,10 +87,10 @@ TEST(Warp, GradientsGoThroughTheJacobian) {
 
 template <typename W>
 void expect_bounds_hold(const W& w, const Box& rest) {
-  const Box b = deform_bounds(w, rest);
+  const Box b = world_bounds(w, rest);
   Pcg32 rng(13);
   for (int i = 0; i < 5000; ++i) {
-    const vec3 q = deform(w, test::random_point(rng, rest));
+    const vec3 q = to_world(w, test::random_point(rng, rest));
     ASSERT_TRUE(b.grown(1e-9).contains(q)) << q.x << "," << q.y << "," << q.z;
   }
 }
@@ -112,7 +112,7 @@ TEST(Warp, WarpedFieldIsZeroOutsideItsBounds) {
     const vec3 p = test::random_point(rng, box.grown(2.0));
     if (box.contains(p)) continue;
     // Through the warp but without the root's cull: the child must give zero too.
-    const vec3 q = warp(std::get<Bend>(t.node(t.root()).data), p).point;
+    const vec3 q = to_rest(std::get<Bend>(t.node(t.root()).data), p).point;
     ASSERT_EQ(evaluate(t, child, q).value, 0.0);
   }
 }

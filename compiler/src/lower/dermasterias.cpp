@@ -47,10 +47,10 @@ struct ArmFrame {
   Bend tip, side;
   double length = 0, base_radius = 0, tip_radius = 0, lift_start = 0, tip_lift = 0, bend = 0, angle = 0;
   vec3 to_world(vec3 p) const {
-    p = deform(flatten, p);
-    p = deform(tip, p);
-    p = deform(side_out, deform(side, deform(side_in, p)));
-    return deform(place, p);
+    p = reef::to_world(flatten, p);
+    p = reef::to_world(tip, p);
+    p = reef::to_world(side_out, reef::to_world(side, reef::to_world(side_in, p)));
+    return reef::to_world(place, p);
   }
 };
 

@@ -280,7 +280,7 @@ NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
     // Features were placed in the node's own space: move them with it.
     for (std::size_t i = features_before; i < cx.features.size(); ++i) {
       Feature& f = cx.features[i];
-      f.position = deform(affine, f.position);
+      f.position = to_world(affine, f.position);
       f.direction = glm::normalize(mat3(affine.forward) * f.direction);
     }
     wrap.data = affine;

@@ -588,7 +588,7 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
     relabel(cx, nodes, child_ptr, pointer_append(copy_ptr, "child"));
     const Affine frame = Affine::from_matrix(placements[k].frame);
     for (std::size_t f = features; f < cx.features.size(); ++f) {
-      cx.features[f].position = deform(frame, cx.features[f].position);
+      cx.features[f].position = to_world(frame, cx.features[f].position);
       cx.features[f].direction = glm::normalize(mat3(frame.forward) * cx.features[f].direction);
     }
     copies.push_back(add_node(cx.tree, frame, {id}, copy_ptr));

@@ -325,7 +325,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
       const double y = t.sink + (t.total_len - t.sink) * i / k;
       const double rad = y <= t.joint ? t.r0 + (t.r_joint - t.r0) * (y - t.sink) / (t.joint - t.sink)
                                       : t.r_joint + (t.rt - t.r_joint) * (y - t.joint) / (t.total_len - t.joint);
-      out.push_back({deform(place, deform(b, vec3{0, y, 0})), rad});
+      out.push_back({to_world(place, to_world(b, vec3{0, y, 0})), rad});
     }
     return out;
   };
@@ -442,10 +442,10 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     cx.features.push_back(base);
     // One base radius above the disk surface, on the axis: where neighbours must be apart.
     cx.features.push_back({cx.item_name, "tentacle_collar", t.pl.cycle,
-                           deform(t.place, deform(t.bend, vec3{0, t.sink + t.r0, 0})), t.n, t.r0, t.length});
-    const vec3 tip_local = deform(t.bend, vec3{0, t.total_len, 0});
-    const vec3 tip_dir = glm::normalize(tip_local - deform(t.bend, vec3{0, t.total_len - 1e-3, 0}));
-    cx.features.push_back({cx.item_name, "tentacle_tip", t.pl.cycle, deform(t.place, tip_local),
+                           to_world(t.place, to_world(t.bend, vec3{0, t.sink + t.r0, 0})), t.n, t.r0, t.length});
+    const vec3 tip_local = to_world(t.bend, vec3{0, t.total_len, 0});
+    const vec3 tip_dir = glm::normalize(tip_local - to_world(t.bend, vec3{0, t.total_len - 1e-3, 0}));
+    cx.features.push_back({cx.item_name, "tentacle_tip", t.pl.cycle, to_world(t.place, tip_local),
                            glm::normalize(mat3(t.place.forward) * tip_dir), t.rt, t.length});
   }
   // Tentacles join the body, not each other: sum(body, union(tentacles)) is
@@ -494,7 +494,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     creature = add_node(tree, back, {creature}, pointer_append(gp, "turn_in"));
     creature = add_node(tree, turn, {creature}, pointer_append(gp, "turn"));
     creature = add_node(tree, aside, {creature}, pointer_append(gp, "turn_out"));
-    const auto turned = [&](vec3 p) { return deform(aside, deform(turn, deform(back, p))); };
+    const auto turned = [&](vec3 p) { return to_world(aside, to_world(turn, to_world(back, p))); };
     // The curl below must stay clear of the turned crown: it ends a crown's reach under it.
     double reach = disk_r;
     for (const Feature& f : cx.features)
@@ -528,7 +528,7 @@ NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& pt
     if (no_range) return creature;
     const Bend whole{rate, lo, lo, hi};
     creature = add_node(tree, whole, {creature}, gp);
-    move_features([&](vec3 p) { return deform(whole, p); });
+    move_features([&](vec3 p) { return to_world(whole, p); });
   }
   return creature;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // The BlobTree: primitives at the leaves, blends, CSG and warps above them.
+#include <concepts>
 #include <cstdint>
+#include <span>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,6 +18,7 @@
 #include "reef/field/disk.hpp"
 #include "reef/field/point.hpp"
 #include "reef/field/segment.hpp"
+#include "reef/kind.hpp"
 #include "reef/ops/controlled_blend.hpp"
 #include "reef/ops/csg.hpp"
 #include "reef/ops/precise_contact.hpp"
@@ -28,41 +31,104 @@
 
 namespace reef {
 
-// Every node kind with a fixed number, so saved trees keep their meaning as kinds are
-// added: never renumber, only append.
-#define REEF_NODE_KINDS(X)      \
-  X(point, Point, 1)            \
-  X(segment, Segment, 2)        \
-  X(cone, Cone, 3)              \
-  X(circle, Circle, 4)          \
-  X(disk, Disk, 5)              \
-  X(cylinder, Cylinder, 6)      \
-  X(sum, Sum, 32)               \
-  X(ricci_blend, RicciBlend, 33) \
-  X(union, Union, 34)           \
-  X(intersection, Intersection, 35) \
-  X(difference, Difference, 36) \
-  X(controlled_blend, ControlledBlend, 37) \
-  X(precise_contact, PreciseContact, 38) \
-  X(affine, Affine, 64)         \
-  X(bend, Bend, 65)             \
-  X(twist, Twist, 66)           \
-  X(taper, Taper, 67)
+// Every node kind: each type says its name, fixed id and role itself (its `info`), and
+// the concepts below check that it has every piece the tree, the evaluators, the sizing
+// and the dump need. A new kind is one line here.
+#define REEF_NODE_KINDS(X)       \
+  X(point, Point)                \
+  X(segment, Segment)            \
+  X(cone, Cone)                  \
+  X(circle, Circle)              \
+  X(disk, Disk)                  \
+  X(cylinder, Cylinder)          \
+  X(sum, Sum)                    \
+  X(ricci_blend, RicciBlend)     \
+  X(union, Union)                \
+  X(intersection, Intersection)  \
+  X(difference, Difference)      \
+  X(controlled_blend, ControlledBlend) \
+  X(precise_contact, PreciseContact)   \
+  X(affine, Affine)              \
+  X(bend, Bend)                  \
+  X(twist, Twist)                \
+  X(taper, Taper)
+
+template <typename T>
+concept PrimitiveKind = T::info.role == KindRole::primitive &&
+    requires(const T& x, vec3 p, std::vector<SizingPiece>& pieces, ParamWriter& w) {
+      { sample(x, p) } -> std::same_as<FieldSample>;
+      { value(x, p) } -> std::same_as<double>;
+      { bounds(x) } -> std::same_as<Box>;
+      sizing_hint(x, pieces);
+      write_params(x, w);
+    };
+
+// A combiner's arithmetic takes its children as a span, or (a streaming combiner) one at
+// a time, which lets the flat evaluator skip the children its grid culls.
+template <typename T>
+concept CombinerKind = T::info.role == KindRole::combiner &&
+    requires(const T& x, std::span<const FieldSample> s, std::span<const double> v, std::span<const Box> b,
+             std::size_t i, ParamWriter& w) {
+      { combine<FieldSample>(x, s) } -> std::same_as<Combined<FieldSample>>;
+      { combine<double>(x, v) } -> std::same_as<Combined<double>>;
+      { combined_bounds(x, b) } -> std::same_as<Box>;
+      { child_sizing(x, i) } -> std::same_as<ChildSizing>;
+      write_params(x, w);
+    };
+template <typename T>
+concept StreamingCombinerKind = CombinerKind<T> && requires(const T& x, std::span<const double> v) {
+  { combine<double>(x, each_of(v)) } -> std::same_as<Combined<double>>;
+};
+
+template <typename T>
+concept WarpKind = T::info.role == KindRole::warp &&
+    requires(const T& x, vec3 p, const Box& b, ParamWriter& w, double (*child)(vec3)) {
+      { to_rest(x, p) } -> std::same_as<WarpedPoint>;
+      { to_world(x, p) } -> std::same_as<vec3>;
+      { field_through<double>(x, p, child) } -> std::same_as<double>;
+      { world_bounds(x, b) } -> std::same_as<Box>;
+      { length_scale(x) } -> std::same_as<double>;
+      write_params(x, w);
+    };
+
+template <typename T>
+concept NodeKindType = PrimitiveKind<T> || CombinerKind<T> || WarpKind<T>;
+
+#define REEF_X(kind, type)                                                                      \
+  static_assert(NodeKindType<type>, #type " lacks a piece of a node kind (see reef/tree.hpp)"); \
+  static_assert(type::info.name == #kind, #type "'s info.name differs from its entry in REEF_NODE_KINDS");
+REEF_NODE_KINDS(REEF_X)
+#undef REEF_X
 
 enum class NodeKind : std::uint16_t {
-#define REEF_X(name, type, id) k_##name = id,
+#define REEF_X(name, type) k_##name = type::info.id,
   REEF_NODE_KINDS(REEF_X)
 #undef REEF_X
 };
 
-using NodeData = std::variant<
-#define REEF_X(name, type, id) type,
-    REEF_NODE_KINDS(REEF_X)
-#undef REEF_X
-    std::monostate>;
+namespace detail {
+// The variant of every type but the last (the list's macro leaves a trailing comma).
+template <typename Done, typename... Rest>
+struct AllButLast;
+template <typename... Done, typename Last>
+struct AllButLast<std::variant<Done...>, Last> {
+  using type = std::variant<Done...>;
+};
+template <typename... Done, typename Head, typename Next, typename... Rest>
+struct AllButLast<std::variant<Done...>, Head, Next, Rest...> : AllButLast<std::variant<Done..., Head>, Next, Rest...> {};
+}  // namespace detail
 
+using NodeData = detail::AllButLast<std::variant<>,
+#define REEF_X(name, type) type,
+                                    REEF_NODE_KINDS(REEF_X)
+#undef REEF_X
+                                        void>::type;
+
+template <typename T>
+constexpr NodeKind kind_of() { return static_cast<NodeKind>(T::info.id); }
 NodeKind kind_of(const NodeData& data);
 std::string_view kind_name(NodeKind kind);
+KindRole role_of(NodeKind kind);
 bool is_primitive(NodeKind kind);
 bool is_warp(NodeKind kind);
 

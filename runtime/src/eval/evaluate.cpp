@@ -23,55 +23,24 @@ void with_child_samples(const Tree& tree, const Node& node, vec3 p, F&& f) {
   }
 }
 
-FieldSample warped(const Tree& tree, const Node& node, const WarpedPoint& w) {
-  const FieldSample s = evaluate(tree, node.children[0], w.point);
-  return {s.value, glm::transpose(w.jacobian) * s.gradient};
+// The node's field from its kind's own arithmetic (the flat evaluator uses the same).
+template <typename T>
+FieldSample field_of(const Tree& tree, const Node& node, const T& x, vec3 p) {
+  if constexpr (PrimitiveKind<T>) {
+    return sample(x, p);
+  } else if constexpr (StreamingCombinerKind<T>) {
+    const auto children = [&](auto&& visit) {
+      for (std::size_t i = 0; i < node.children.size(); ++i) visit(evaluate(tree, node.children[i], p), i);
+    };
+    return combine<FieldSample>(x, children).field;
+  } else if constexpr (CombinerKind<T>) {
+    FieldSample out;
+    with_child_samples(tree, node, p, [&](std::span<const FieldSample> s) { out = combine<FieldSample>(x, s).field; });
+    return out;
+  } else {
+    return field_through<FieldSample>(x, p, [&](vec3 q) { return evaluate(tree, node.children[0], q); });
+  }
 }
-
-struct Eval {
-  const Tree& tree;
-  const Node& node;
-  vec3 p;
-  FieldSample operator()(const Point& x) const { return sample(x, p); }
-  FieldSample operator()(const Segment& x) const { return sample(x, p); }
-  FieldSample operator()(const Cone& x) const { return sample(x, p); }
-  FieldSample operator()(const Circle& x) const { return sample(x, p); }
-  FieldSample operator()(const Disk& x) const { return sample(x, p); }
-  FieldSample operator()(const Cylinder& x) const { return sample(x, p); }
-  template <typename Op>
-  FieldSample blend(const Op& op) const {
-    FieldSample out;
-    with_child_samples(tree, node, p, [&](std::span<const FieldSample> s) { out = combine(op, s); });
-    return out;
-  }
-  template <typename Op>
-  FieldSample select(const Op& op) const {
-    FieldSample out;
-    with_child_samples(tree, node, p, [&](std::span<const FieldSample> s) { out = combine(op, s).sample; });
-    return out;
-  }
-  FieldSample operator()(const Sum& x) const { return blend(x); }
-  FieldSample operator()(const RicciBlend& x) const { return blend(x); }
-  FieldSample operator()(const Union& x) const { return select(x); }
-  FieldSample operator()(const Intersection& x) const { return select(x); }
-  FieldSample operator()(const Difference& x) const { return select(x); }
-  FieldSample operator()(const ControlledBlend& x) const { return select(x); }
-  FieldSample operator()(const PreciseContact& x) const { return select(x); }
-  FieldSample operator()(const Affine& w) const { return warped(tree, node, warp(w, p)); }
-  FieldSample operator()(const Bend& w) const {
-    std::array<vec3, 4> rest;
-    const int count = bend_preimages(w, p, rest);
-    FieldSample best;
-    for (int i = 0; i < count; ++i) {
-      const FieldSample s = warped(tree, node, {rest[i], inverse_jacobian(w, rest[i])});
-      if (i == 0 || s.value > best.value) best = s;
-    }
-    return best;
-  }
-  FieldSample operator()(const Twist& w) const { return warped(tree, node, warp(w, p)); }
-  FieldSample operator()(const Taper& w) const { return warped(tree, node, warp(w, p)); }
-  FieldSample operator()(const std::monostate&) const { return {}; }
-};
 
 double axis_parameter(const NodeData& data, vec3 p) {
   auto t_on = [&](vec3 a, vec3 b) {
@@ -90,10 +59,7 @@ double axis_parameter(const NodeData& data, vec3 p) {
 vec3 unwarped(const Tree& tree, const Node& node, vec3 p) {
   vec3 q = p;
   std::visit([&](const auto& w) {
-    using W = std::decay_t<decltype(w)>;
-    if constexpr (std::is_same_v<W, Affine> || std::is_same_v<W, Bend> || std::is_same_v<W, Twist> ||
-                  std::is_same_v<W, Taper>)
-      q = warp(w, p).point;
+    if constexpr (WarpKind<std::decay_t<decltype(w)>>) q = to_rest(w, p).point;
   }, node.data);
   if (const auto* b = std::get_if<Bend>(&node.data)) {
     std::array<vec3, 4> rest;
@@ -140,17 +106,17 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
   auto pick = [&](std::size_t i) { return colour_of(tree, node.children[i], p); };
   switch (kind) {
-    case NodeKind::k_union: return pick(combine(Union{}, samples).child);
-    case NodeKind::k_intersection: return pick(combine(Intersection{}, samples).child);
-    case NodeKind::k_difference: return pick(combine(Difference{}, samples).child);
-    case NodeKind::k_precise_contact: return pick(combine(std::get<PreciseContact>(node.data), samples).child);
+    case NodeKind::k_union: return pick(combine<FieldSample>(Union{}, samples).winner);
+    case NodeKind::k_intersection: return pick(combine<FieldSample>(Intersection{}, samples).winner);
+    case NodeKind::k_difference: return pick(combine<FieldSample>(Difference{}, samples).winner);
+    case NodeKind::k_precise_contact: return pick(combine<FieldSample>(std::get<PreciseContact>(node.data), samples).winner);
     default: break;
   }
   if (kind == NodeKind::k_controlled_blend) {
     // The winning group's members, weighted by their fields: the rule that gives the value.
     const auto& op = std::get<ControlledBlend>(node.data);
     if (op.groups.empty()) return kDefaultColour;
-    const auto& members = op.groups[combine(op, samples).group];
+    const auto& members = op.groups[combine<FieldSample>(op, samples).winner];
     return weighted_colour(members, [&](std::size_t i) { return samples[i].value; }, pick, members.front());
   }
   std::vector<std::size_t> all(samples.size());
@@ -179,10 +145,10 @@ const Material* material_of(const Tree& tree, NodeId id, vec3 p) {
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
   auto pick = [&](std::size_t i) { return material_of(tree, node.children[i], p); };
   switch (kind) {
-    case NodeKind::k_union: return pick(combine(Union{}, samples).child);
-    case NodeKind::k_intersection: return pick(combine(Intersection{}, samples).child);
-    case NodeKind::k_difference: return pick(combine(Difference{}, samples).child);
-    case NodeKind::k_precise_contact: return pick(combine(std::get<PreciseContact>(node.data), samples).child);
+    case NodeKind::k_union: return pick(combine<FieldSample>(Union{}, samples).winner);
+    case NodeKind::k_intersection: return pick(combine<FieldSample>(Intersection{}, samples).winner);
+    case NodeKind::k_difference: return pick(combine<FieldSample>(Difference{}, samples).winner);
+    case NodeKind::k_precise_contact: return pick(combine<FieldSample>(std::get<PreciseContact>(node.data), samples).winner);
     default: break;
   }
   // Blends: the strongest child (of the winning group, for controlled blending).
@@ -190,7 +156,7 @@ const Material* material_of(const Tree& tree, NodeId id, vec3 p) {
   if (kind == NodeKind::k_controlled_blend) {
     const auto& op = std::get<ControlledBlend>(node.data);
     if (op.groups.empty()) return nullptr;
-    const auto& members = op.groups[combine(op, samples).group];
+    const auto& members = op.groups[combine<FieldSample>(op, samples).winner];
     strongest = members.front();
     for (std::size_t i : members)
       if (samples[i].value > samples[strongest].value) strongest = i;
@@ -206,7 +172,7 @@ const Material* material_of(const Tree& tree, NodeId id, vec3 p) {
 FieldSample evaluate(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   if (!node.bounds.contains(p)) return {};
-  return std::visit(Eval{tree, node, p}, node.data);
+  return std::visit([&](const auto& x) { return field_of(tree, node, x, p); }, node.data);
 }
 
 FieldSample evaluate(const Tree& tree, vec3 p) { return evaluate(tree, tree.root(), p); }

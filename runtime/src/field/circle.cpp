@@ -54,4 +54,15 @@ Box bounds(const Circle& prim) {
   return Box{prim.centre - ext, prim.centre + ext}.grown(prim.shape.support());
 }
 
+void sizing_hint(const Circle& prim, std::vector<SizingPiece>& out) {
+  skeletal_sizing(bounds(prim).grown(-prim.shape.support()), prim.shape, out);
+}
+
+void write_params(const Circle& prim, ParamWriter& out) {
+  out.vector("centre", prim.centre);
+  out.vector("normal", prim.normal);
+  out.number("ring_radius", prim.ring_radius);
+  write_shape(prim.shape, out);
+}
+
 }  // namespace reef

@@ -89,4 +89,27 @@ Box bounds(const Cone& prim) {
   return box;
 }
 
+// Pieces along the cone, each with its own radius, so a tip is fine and a base coarse.
+void sizing_hint(const Cone& prim, std::vector<SizingPiece>& out) {
+  const int pieces = 4;
+  for (int i = 0; i < pieces; ++i) {
+    const double t0 = double(i) / pieces, t1 = double(i + 1) / pieces;
+    const vec3 a = prim.a + t0 * (prim.b - prim.a), b = prim.a + t1 * (prim.b - prim.a);
+    const double ra = prim.radius_a + t0 * (prim.radius_b - prim.radius_a);
+    const double rb = prim.radius_a + t1 * (prim.radius_b - prim.radius_a);
+    Box box = Box::around(a, ra);
+    box.expand(Box::around(b, rb));
+    out.push_back({box, std::min(ra, rb)});
+  }
+}
+
+void write_params(const Cone& prim, ParamWriter& out) {
+  out.vector("a", prim.a);
+  out.vector("b", prim.b);
+  out.number("radius_a", prim.radius_a);
+  out.number("radius_b", prim.radius_b);
+  out.name("kernel", kernel_name(prim.kernel));
+  out.number("support", prim.effective_support());
+}
+
 }  // namespace reef

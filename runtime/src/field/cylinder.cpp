@@ -34,4 +34,16 @@ Box bounds(const Cylinder& prim) {
   return box.grown(prim.shape.support());
 }
 
+void sizing_hint(const Cylinder& prim, std::vector<SizingPiece>& out) {
+  skeletal_sizing(bounds(prim).grown(-prim.shape.support()), prim.shape, out);
+}
+
+void write_params(const Cylinder& prim, ParamWriter& out) {
+  out.vector("base", prim.base);
+  out.vector("axis", prim.axis);
+  out.number("skeleton_radius", prim.skeleton_radius);
+  out.number("height", prim.height);
+  write_shape(prim.shape, out);
+}
+
 }  // namespace reef

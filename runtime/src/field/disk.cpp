@@ -24,4 +24,15 @@ Box bounds(const Disk& prim) {
   return Box{prim.centre - ext, prim.centre + ext}.grown(prim.shape.support());
 }
 
+void sizing_hint(const Disk& prim, std::vector<SizingPiece>& out) {
+  skeletal_sizing(bounds(prim).grown(-prim.shape.support()), prim.shape, out);
+}
+
+void write_params(const Disk& prim, ParamWriter& out) {
+  out.vector("centre", prim.centre);
+  out.vector("normal", prim.normal);
+  out.number("disk_radius", prim.disk_radius);
+  write_shape(prim.shape, out);
+}
+
 }  // namespace reef

@@ -10,4 +10,14 @@ double value(const Point& prim, vec3 p) { return skeletal_value(prim.shape.kerne
 
 Box bounds(const Point& prim) { return Box::around(prim.centre, prim.shape.support()); }
 
+// A point is a bump's whole cap, not a tube: it needs about twice the resolution.
+void sizing_hint(const Point& prim, std::vector<SizingPiece>& out) {
+  out.push_back({Box::around(prim.centre, prim.shape.radius), prim.shape.radius * 0.55});
+}
+
+void write_params(const Point& prim, ParamWriter& out) {
+  out.vector("centre", prim.centre);
+  write_shape(prim.shape, out);
+}
+
 }  // namespace reef

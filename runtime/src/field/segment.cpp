@@ -26,4 +26,17 @@ Box bounds(const Segment& prim) {
   return box.grown(prim.shape.support());
 }
 
+void sizing_hint(const Segment& prim, std::vector<SizingPiece>& out) {
+  Box b;
+  b.expand(prim.a);
+  b.expand(prim.b);
+  skeletal_sizing(b, prim.shape, out);
+}
+
+void write_params(const Segment& prim, ParamWriter& out) {
+  out.vector("a", prim.a);
+  out.vector("b", prim.b);
+  write_shape(prim.shape, out);
+}
+
 }  // namespace reef

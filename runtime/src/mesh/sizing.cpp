@@ -15,13 +15,13 @@ struct Piece {
 
 using Chain = std::vector<const NodeData*>;  // warps from the root down
 
-Box to_world(Box b, const Chain& chain) {
+Box world_box(Box b, const Chain& chain) {
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     std::visit([&](const auto& w) {
       using W = std::decay_t<decltype(w)>;
       if constexpr (std::is_same_v<W, Affine> || std::is_same_v<W, Bend> || std::is_same_v<W, Twist> ||
                     std::is_same_v<W, Taper>)
-        b = deform_bounds(w, b);
+        b = world_bounds(w, b);
     }, **it);
   }
   return b;
@@ -44,13 +44,13 @@ void collect(const Tree& tree, NodeId id, Chain& chain, bool cut, std::vector<Pi
   const Node& n = tree.node(id);
   const double scale = shrink(chain);
   auto skeletal = [&](const Box& skeleton_box, const SkeletalShape& shape) {
-    out.push_back({to_world(skeleton_box.grown(shape.radius), chain), shape.radius * scale, cut});
+    out.push_back({world_box(skeleton_box.grown(shape.radius), chain), shape.radius * scale, cut});
   };
   if (const auto* p = std::get_if<Point>(&n.data)) {
     // A point is a bump's whole cap, not a tube: it needs about twice the resolution.
     SkeletalShape finer = p->shape;
     finer.radius *= 0.55;
-    out.push_back({to_world(Box::around(p->centre, p->shape.radius), chain), finer.radius * scale, cut});
+    out.push_back({world_box(Box::around(p->centre, p->shape.radius), chain), finer.radius * scale, cut});
   }
   else if (const auto* s = std::get_if<Segment>(&n.data)) {
     Box b;
@@ -69,7 +69,7 @@ void collect(const Tree& tree, NodeId id, Chain& chain, bool cut, std::vector<Pi
       const double ra = k->radius_a + t0 * (k->radius_b - k->radius_a), rb = k->radius_a + t1 * (k->radius_b - k->radius_a);
       Box box = Box::around(a, ra);
       box.expand(Box::around(b, rb));
-      out.push_back({to_world(box, chain), std::min(ra, rb) * scale, cut});
+      out.push_back({world_box(box, chain), std::min(ra, rb) * scale, cut});
     }
   }
   const bool warp = is_warp(kind_of(n.data));
@@ -81,7 +81,7 @@ void collect(const Tree& tree, NodeId id, Chain& chain, bool cut, std::vector<Pi
       // A partner shapes this item only where it presses on it.
       std::vector<Piece> partner;
       collect(tree, n.children[i], chain, cut, partner);
-      const Box own = to_world(tree.node(n.children[0]).bounds, chain);
+      const Box own = world_box(tree.node(n.children[0]).bounds, chain);
       for (const Piece& p : partner)
         if (!p.box.intersected(own).empty()) out.push_back(p);
       continue;

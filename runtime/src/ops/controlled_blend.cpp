@@ -72,27 +72,25 @@ bool ControlledBlend::prepare(std::size_t children) {
   return !search.overflow;
 }
 
-ControlledResult combine(const ControlledBlend& op, std::span<const FieldSample> children) {
-  ControlledResult best{{}, 0};
+template <FieldValue S>
+Combined<S> combine(const ControlledBlend& op, std::span<const S> children) {
+  Combined<S> best;  // an empty graph has no children: 0
   for (std::size_t g = 0; g < op.groups.size(); ++g) {
-    FieldSample s;
-    for (std::uint32_t i : op.groups[g]) {
-      s.value += children[i].value;
-      s.gradient += children[i].gradient;
-    }
-    if (g == 0 || s.value > best.sample.value) best = {s, g};
+    S s{};
+    for (std::uint32_t i : op.groups[g]) add_to(s, children[i]);
+    if (g == 0 || value_of(s) > value_of(best.field)) best = {s, g};
   }
   return best;
 }
 
-double combine_values(const ControlledBlend& op, std::span<const double> children) {
-  double best = 0.0;  // every field is >= 0, and an empty graph has no children
-  for (const auto& group : op.groups) {
-    double s = 0.0;
-    for (std::uint32_t i : group) s += children[i];
-    best = std::max(best, s);
-  }
-  return best;
+template Combined<double> combine(const ControlledBlend&, std::span<const double>);
+template Combined<FieldSample> combine(const ControlledBlend&, std::span<const FieldSample>);
+
+Box combined_bounds(const ControlledBlend&, std::span<const Box> children) { return union_of(children); }
+ChildSizing child_sizing(const ControlledBlend&, std::size_t) { return ChildSizing::whole; }
+void write_params(const ControlledBlend& op, ParamWriter& out) {
+  out.index_pairs("edges", op.edges);
+  out.index_lists("groups", op.groups);
 }
 
 }  // namespace reef

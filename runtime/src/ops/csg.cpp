@@ -2,30 +2,16 @@
 
 namespace reef {
 
-Selected combine(const Union&, std::span<const FieldSample> children) {
-  Selected best{children.empty() ? FieldSample{} : children[0], 0};
-  for (std::size_t i = 1; i < children.size(); ++i)
-    if (children[i].value > best.sample.value) best = {children[i], i};
-  return best;
-}
+Box combined_bounds(const Union&, std::span<const Box> children) { return union_of(children); }
+Box combined_bounds(const Intersection&, std::span<const Box> children) { return common_of(children); }
+Box combined_bounds(const Difference&, std::span<const Box> children) { return first_of(children); }
 
-Selected combine(const Intersection&, std::span<const FieldSample> children) {
-  Selected best{children.empty() ? FieldSample{} : children[0], 0};
-  for (std::size_t i = 1; i < children.size(); ++i)
-    if (children[i].value < best.sample.value) best = {children[i], i};
-  return best;
-}
+ChildSizing child_sizing(const Union&, std::size_t) { return ChildSizing::whole; }
+ChildSizing child_sizing(const Intersection&, std::size_t) { return ChildSizing::whole; }
+ChildSizing child_sizing(const Difference&, std::size_t child) { return child > 0 ? ChildSizing::cut : ChildSizing::whole; }
 
-Selected combine(const Difference&, std::span<const FieldSample> children) {
-  if (children.empty()) return {{}, 0};
-  Selected best{children[0], 0};
-  for (std::size_t i = 1; i < children.size(); ++i) {
-    const FieldSample& b = children[i];
-    const bool clamped = b.value >= 2.0 * kIso;
-    const FieldSample cut{2.0 * kIso - std::min(b.value, 2.0 * kIso), clamped ? vec3(0.0) : -b.gradient};
-    if (cut.value < best.sample.value) best = {cut, i};
-  }
-  return best;
-}
+void write_params(const Union&, ParamWriter&) {}
+void write_params(const Intersection&, ParamWriter&) {}
+void write_params(const Difference&, ParamWriter&) {}
 
 }  // namespace reef

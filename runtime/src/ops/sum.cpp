@@ -2,15 +2,10 @@
 
 namespace reef {
 
-FieldSample combine(const Sum&, std::span<const FieldSample> children) {
-  FieldSample out;
-  for (const FieldSample& c : children) {
-    out.value += c.value;
-    out.gradient += c.gradient;
-  }
-  return out;
-}
-
 double attribute_weight(const Sum&, const FieldSample& child) { return child.value; }
+
+Box combined_bounds(const Sum&, std::span<const Box> children) { return union_of(children); }
+ChildSizing child_sizing(const Sum&, std::size_t) { return ChildSizing::whole; }
+void write_params(const Sum&, ParamWriter&) {}
 
 }  // namespace reef

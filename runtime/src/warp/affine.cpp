@@ -1,6 +1,7 @@
 #include "reef/warp/affine.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 namespace reef {
 
@@ -16,16 +17,10 @@ Affine Affine::compose(vec3 translate, vec3 rotate_degrees_xyz, vec3 scale) {
   return from_matrix(m);
 }
 
-WarpedPoint warp(const Affine& w, vec3 p) {
-  return {vec3(w.inverse * glm::dvec4(p, 1.0)), mat3(w.inverse)};
-}
-
-vec3 deform(const Affine& w, vec3 p) { return vec3(w.forward * glm::dvec4(p, 1.0)); }
-
-Box deform_bounds(const Affine& w, const Box& child) {
+Box world_bounds(const Affine& w, const Box& child) {
   if (child.empty()) return child;
   Box out;
-  for (const vec3& c : child.corners()) out.expand(deform(w, c));
+  for (const vec3& c : child.corners()) out.expand(to_world(w, c));
   return out;
 }
 
@@ -36,5 +31,14 @@ double jacobian_bound(const Affine& w) {
   for (int c = 0; c < 3; ++c) s += glm::dot(j[c], j[c]);
   return std::sqrt(s);
 }
+
+double length_scale(const Affine& w) {
+  const mat3 m(w.forward);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 3; ++c) smallest = std::min(smallest, glm::length(m[c]));
+  return smallest;
+}
+
+void write_params(const Affine& w, ParamWriter& out) { out.matrix_rows("matrix", w.forward); }
 
 }  // namespace reef

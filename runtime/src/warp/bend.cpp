@@ -7,7 +7,7 @@
 namespace reef {
 
 
-vec3 deform(const Bend& w, vec3 p) {
+vec3 to_world(const Bend& w, vec3 p) {
   if (w.rate == 0.0) return p;
   const double k = w.rate;
   const double yh = std::clamp(p.y, w.range_min, w.range_max);
@@ -17,7 +17,7 @@ vec3 deform(const Bend& w, vec3 p) {
   return {p.x, -s * (p.z - 1.0 / k) + w.centre + c * d, c * (p.z - 1.0 / k) + 1.0 / k + s * d};
 }
 
-WarpedPoint warp(const Bend& w, vec3 p) {
+WarpedPoint to_rest(const Bend& w, vec3 p) {
   const vec3 rest = unbend(w, p);
   return {rest, inverse_jacobian(w, rest)};
 }
@@ -82,7 +82,7 @@ vec3 unbend(const Bend& w, vec3 p) {
   return rest;
 }
 
-Box deform_bounds(const Bend& w, const Box& child) {
+Box world_bounds(const Bend& w, const Box& child) {
   if (child.empty() || w.rate == 0.0) return child;
   Box out;
   const double k = w.rate;
@@ -90,7 +90,7 @@ Box deform_bounds(const Bend& w, const Box& child) {
   auto rigid_part = [&](double y0, double y1) {
     if (y0 > y1) return;
     const Box part{{child.lo.x, y0, child.lo.z}, {child.hi.x, y1, child.hi.z}};
-    for (const vec3& c : part.corners()) out.expand(deform(w, c));
+    for (const vec3& c : part.corners()) out.expand(to_world(w, c));
   };
   rigid_part(child.lo.y, std::min(child.hi.y, w.range_min));
   rigid_part(std::max(child.lo.y, w.range_max), child.hi.y);
@@ -176,6 +176,16 @@ int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3,
   }
   if (!on_arc && !outward[0] && !outward[1]) emit(unbend(w, p));
   return n;
+}
+
+// 1: the sizing follows only affine scales, as a bend stretches lengths unevenly.
+double length_scale(const Bend&) { return 1.0; }
+
+void write_params(const Bend& w, ParamWriter& out) {
+  out.number("rate", w.rate);
+  out.number("centre", w.centre);
+  const double range[] = {w.range_min, w.range_max};
+  out.numbers("range", range);
 }
 
 }  // namespace reef

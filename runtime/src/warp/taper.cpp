@@ -2,12 +2,12 @@
 
 namespace reef {
 
-vec3 deform(const Taper& w, vec3 p) {
+vec3 to_world(const Taper& w, vec3 p) {
   const double s = w.scale_at(p.y);
   return {p.x * s, p.y, p.z * s};
 }
 
-WarpedPoint warp(const Taper& w, vec3 p) {
+WarpedPoint to_rest(const Taper& w, vec3 p) {
   const double s = w.scale_at(p.y);
   const vec3 q{p.x / s, p.y, p.z / s};
   mat3 j(1.0);  // column-major: j[col][row]
@@ -18,12 +18,17 @@ WarpedPoint warp(const Taper& w, vec3 p) {
   return {q, j};
 }
 
-Box deform_bounds(const Taper& w, const Box& child) {
+Box world_bounds(const Taper& w, const Box& child) {
   if (child.empty()) return child;
   // x * s(y) is bilinear in (x, y): its extremes over a box lie at the corners.
   Box out;
-  for (const vec3& c : child.corners()) out.expand(deform(w, c));
+  for (const vec3& c : child.corners()) out.expand(to_world(w, c));
   return out;
 }
+
+// 1: the sizing follows only affine scales, as a taper stretches lengths unevenly.
+double length_scale(const Taper&) { return 1.0; }
+
+void write_params(const Taper& w, ParamWriter& out) { out.number("rate", w.rate); }
 
 }  // namespace reef

@@ -4,13 +4,13 @@
 
 namespace reef {
 
-vec3 deform(const Twist& w, vec3 p) {
+vec3 to_world(const Twist& w, vec3 p) {
   const double t = w.rate * p.y;
   const double c = std::cos(t), s = std::sin(t);
   return {c * p.x - s * p.z, p.y, s * p.x + c * p.z};
 }
 
-WarpedPoint warp(const Twist& w, vec3 p) {
+WarpedPoint to_rest(const Twist& w, vec3 p) {
   const double t = w.rate * p.y;
   const double c = std::cos(t), s = std::sin(t);
   const vec3 q{c * p.x + s * p.z, p.y, -s * p.x + c * p.z};
@@ -24,7 +24,7 @@ WarpedPoint warp(const Twist& w, vec3 p) {
   return {q, j};
 }
 
-Box deform_bounds(const Twist& w, const Box& child) {
+Box world_bounds(const Twist& w, const Box& child) {
   if (child.empty() || w.rate == 0.0) return child;
   // Any rotation about y keeps a point within the cylinder through the farthest corner.
   double r2 = 0.0;
@@ -32,5 +32,10 @@ Box deform_bounds(const Twist& w, const Box& child) {
   const double r = std::sqrt(r2);
   return {{-r, child.lo.y, -r}, {r, child.hi.y, r}};
 }
+
+// 1: the sizing follows only affine scales, as a twist stretches lengths unevenly.
+double length_scale(const Twist&) { return 1.0; }
+
+void write_params(const Twist& w, ParamWriter& out) { out.number("rate", w.rate); }
 
 }  // namespace reef

@@ -3,11 +3,18 @@
 // kind, a switch instead of a visit, and a uniform grid on every wide blend so a query
 // only looks at the children whose support reaches its cell.
 #include <cstdint>
+#include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "reef/tree.hpp"
 
 namespace reef {
+
+// What the flat walk keeps of a kind: the kind itself unless a prepared form is faster.
+template <typename T>
+const T& kept(const T& x) { return x; }
+inline PreparedBend kept(const Bend& x) { return prepare(x); }
 
 struct FlatFieldSettings {
   bool cull = true;           // skip subtrees whose bounds do not hold the point
@@ -42,15 +49,38 @@ class FlatField {
     std::vector<std::uint32_t> items;  // child slots (0 .. child_count - 1)
   };
 
+  // A kind's parameters as the walk keeps them (a bend with its ends worked out).
+  template <typename T>
+  using Kept = std::decay_t<decltype(kept(std::declval<const T&>()))>;
+  template <typename V>
+  struct KeptArrays;
+  template <typename... T>
+  struct KeptArrays<std::variant<T...>> {
+    using type = std::tuple<std::vector<Kept<T>>...>;
+  };
+  template <typename T>
+  const Kept<T>& param(const FlatNode& n) const { return std::get<std::vector<Kept<T>>>(params_)[n.param]; }
+
   std::uint32_t flatten(const Tree& tree, NodeId id);
   void build_grid(std::uint32_t node);
   // Whether the subtree can be non-zero in the region, looking through its affine maps:
   // a turned child's world box is loose, and a grid cell it cannot reach skips it.
   bool reaches(std::uint32_t node, const Box& region) const;
-  FieldSample eval(std::uint32_t node, vec3 p) const;
-  // The same walk without gradients: no vectors carried, no directions normalised.
-  double eval_value(std::uint32_t node, vec3 p) const;  // p inside the node's bounds
-  [[gnu::noinline]] double neighbourhood_value(const FlatNode& n, vec3 p) const;
+  // The walk, for F alone (double: no vectors carried, no directions normalised) or F with
+  // its gradient (FieldSample); p inside the node's bounds when culling.
+  template <FieldValue S>
+  S eval(std::uint32_t node, vec3 p) const;
+  template <FieldValue S, typename T>
+  S eval_as(const FlatNode& n, vec3 p) const;
+  template <FieldValue S>
+  S child(std::uint32_t node, vec3 p) const;  // culled here, before the call
+  // The children one at a time (a grid's cell only), for a streaming combiner.
+  template <FieldValue S>
+  auto stream(const FlatNode& n, vec3 p) const;
+  // Every child's field in a buffer, for the combiners that need them all at once; apart
+  // from the walk, so its buffer does not weigh on every call's frame.
+  template <FieldValue S, typename Op>
+  [[gnu::noinline]] S gathered(const Op& op, const FlatNode& n, vec3 p) const;
   template <typename F>
   void for_slots(const FlatNode& n, vec3 p, F&& f) const;
 
@@ -58,20 +88,7 @@ class FlatField {
   std::vector<FlatNode> nodes_;
   std::vector<std::uint32_t> children_;
   std::vector<Grid> grids_;
-  std::vector<Point> points_;
-  std::vector<Segment> segments_;
-  std::vector<Cone> cones_;
-  std::vector<Circle> circles_;
-  std::vector<Disk> disks_;
-  std::vector<Cylinder> cylinders_;
-  std::vector<RicciBlend> riccis_;
-  std::vector<ControlledBlend> controlled_;
-  std::vector<PreciseContact> contacts_;
-  std::vector<Affine> affines_;
-  std::vector<Bend> bends_;
-  std::vector<BendEnds> bend_ends_;
-  std::vector<Twist> twists_;
-  std::vector<Taper> tapers_;
+  KeptArrays<NodeData>::type params_;
 };
 
 }  // namespace reef

@@ -1,5 +1,6 @@
 #pragma once
 #include "reef/field/kernel.hpp"
+#include "reef/kind.hpp"
 #include "reef/math.hpp"
 
 namespace reef {
@@ -8,6 +9,7 @@ namespace reef {
 // signed distance to the hull of two end spheres, so the blend band has the same width
 // along the whole length (a scaled kernel would shrink it towards the thin end).
 struct Cone {
+  static constexpr KindInfo info{"cone", 3, KindRole::primitive};
   vec3 a{0.0};
   vec3 b{0.0, 1.0, 0.0};
   double radius_a = 0.2;  // surface radius at a
@@ -27,5 +29,7 @@ Distance round_cone_distance(const Cone& prim, vec3 p);
 FieldSample sample(const Cone& prim, vec3 p);
 double value(const Cone& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Cone& prim);
+void sizing_hint(const Cone& prim, std::vector<SizingPiece>& out);
+void write_params(const Cone& prim, ParamWriter& out);
 
 }  // namespace reef

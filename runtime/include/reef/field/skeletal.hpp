@@ -1,6 +1,7 @@
 #pragma once
 // The field of a skeleton: F = K(d^2 / R^2) with d the distance to its closest point.
 #include "reef/field/kernel.hpp"
+#include "reef/kind.hpp"
 #include "reef/math.hpp"
 
 namespace reef {
@@ -16,5 +17,9 @@ struct SkeletalShape {
 FieldSample skeletal_sample(Kernel kernel, double support, vec3 p, vec3 q);
 // The same field without its gradient.
 double skeletal_value(Kernel kernel, double support, vec3 p, vec3 q);
+// The dump's `shape` object.
+void write_shape(const SkeletalShape& shape, ParamWriter& out);
+// One sizing piece: the skeleton's box grown to the surface.
+void skeletal_sizing(const Box& skeleton, const SkeletalShape& shape, std::vector<SizingPiece>& out);
 
 }  // namespace reef

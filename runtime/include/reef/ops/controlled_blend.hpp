@@ -4,7 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "reef/math.hpp"
+#include "reef/kind.hpp"
+#include "reef/ops/combined.hpp"
 
 namespace reef {
 
@@ -14,6 +15,7 @@ namespace reef {
 // A-B-C, max(A + B, B + C), so A and C never add. A maximum of continuous sums is
 // continuous; a graph with every edge is the plain sum, one with none the union.
 struct ControlledBlend {
+  static constexpr KindInfo info{"controlled_blend", 37, KindRole::combiner};
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // undirected child index pairs
   // The maximal cliques, each sorted, in a canonical order (filled by prepare()).
   std::vector<std::vector<std::uint32_t>> groups;
@@ -23,13 +25,12 @@ struct ControlledBlend {
   static constexpr std::size_t kMaxGroups = 4096;
 };
 
-struct ControlledResult {
-  FieldSample sample;
-  std::size_t group;  // the index in groups of the group whose sum won
-};
+// The winner is the index in groups of the group whose sum won. For double and FieldSample.
+template <FieldValue S>
+Combined<S> combine(const ControlledBlend& op, std::span<const S> children);
 
-ControlledResult combine(const ControlledBlend& op, std::span<const FieldSample> children);
-// The value of combine() from the children's values alone.
-double combine_values(const ControlledBlend& op, std::span<const double> children);
+Box combined_bounds(const ControlledBlend& op, std::span<const Box> children);
+ChildSizing child_sizing(const ControlledBlend& op, std::size_t child);
+void write_params(const ControlledBlend& op, ParamWriter& out);
 
 }  // namespace reef

@@ -1,26 +1,75 @@
 #pragma once
-#include <cstddef>
-#include <span>
+#include <algorithm>
 
-#include "reef/math.hpp"
+#include "reef/kind.hpp"
+#include "reef/ops/combined.hpp"
 
 namespace reef {
 
 // CSG on fields: union = max, intersection = min, difference A \ B = min(f_A, 2T - f_B).
-struct Union {};
-struct Intersection {};
-struct Difference {};
-
-// The result and the index of the child that produced it (its attributes are used).
-struct Selected {
-  FieldSample sample;
-  std::size_t child;
+// Each selects one child, whose attributes hold where it wins.
+struct Union {
+  static constexpr KindInfo info{"union", 34, KindRole::combiner};
+};
+struct Intersection {
+  static constexpr KindInfo info{"intersection", 35, KindRole::combiner};
+};
+struct Difference {
+  static constexpr KindInfo info{"difference", 36, KindRole::combiner};
 };
 
-Selected combine(const Union&, std::span<const FieldSample> children);
-Selected combine(const Intersection&, std::span<const FieldSample> children);
+// `children` calls its argument with each child's field and index (see each_of).
+template <FieldValue S, ChildStream<S> Children>
+Combined<S> combine(const Union&, Children&& children) {
+  Combined<S> best;  // every field is >= 0: no child, or only zeros, is 0
+  children([&](const S& c, std::size_t i) {
+    if (value_of(c) > value_of(best.field)) best = {c, i};
+  });
+  return best;
+}
+
+template <FieldValue S, ChildStream<S> Children>
+Combined<S> combine(const Intersection&, Children&& children) {
+  Combined<S> best;
+  children([&](const S& c, std::size_t i) {
+    if (i == 0 || value_of(c) < value_of(best.field)) best = {c, i};
+  });
+  return best;
+}
+
 // children[0] minus the union of the others; the subtrahend is clamped to [0, 2T] so
 // that a sum above 1 cannot push the result below 0.
-Selected combine(const Difference&, std::span<const FieldSample> children);
+template <FieldValue S, ChildStream<S> Children>
+Combined<S> combine(const Difference&, Children&& children) {
+  Combined<S> best;
+  children([&](const S& c, std::size_t i) {
+    if (i == 0) {
+      best = {c, 0};
+      return;
+    }
+    S cut{};
+    value_of(cut) = 2.0 * kIso - std::min(value_of(c), 2.0 * kIso);
+    if constexpr (kWithGradient<S>)
+      if (c.value < 2.0 * kIso) cut.gradient = -c.gradient;
+    if (value_of(cut) < value_of(best.field)) best = {cut, i};
+  });
+  return best;
+}
+
+template <FieldValue S, typename Op>
+  requires std::same_as<Op, Union> || std::same_as<Op, Intersection> || std::same_as<Op, Difference>
+Combined<S> combine(const Op& op, std::span<const S> children) {
+  return combine<S>(op, each_of(children));
+}
+
+Box combined_bounds(const Union& op, std::span<const Box> children);
+ChildSizing child_sizing(const Union& op, std::size_t child);
+void write_params(const Union& op, ParamWriter& out);
+Box combined_bounds(const Intersection& op, std::span<const Box> children);
+ChildSizing child_sizing(const Intersection& op, std::size_t child);
+void write_params(const Intersection& op, ParamWriter& out);
+Box combined_bounds(const Difference& op, std::span<const Box> children);
+ChildSizing child_sizing(const Difference& op, std::size_t child);
+void write_params(const Difference& op, ParamWriter& out);
 
 }  // namespace reef

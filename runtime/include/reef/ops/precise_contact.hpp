@@ -1,7 +1,8 @@
 #pragma once
 #include <span>
 
-#include "reef/math.hpp"
+#include "reef/kind.hpp"
+#include "reef/ops/combined.hpp"
 
 namespace reef {
 
@@ -11,15 +12,11 @@ namespace reef {
 // in the band T - w < f_j < T around it g is a bulge w x (1 - x)^2, x = (T - f_j) / w,
 // which meets the compression with the same slope (C1) and fades to 0 with zero slope.
 struct PreciseContact {
+  static constexpr KindInfo info{"precise_contact", 38, KindRole::combiner};
   double band = 0.2;  // w: the propagation band's width, in field units (0 < w <= T)
   // Only child 0, deformed by the others: one scene item pressed by its partners, so
   // that each item keeps its own mesh (a spec's top-level `contact`).
   bool deform_first = false;
-};
-
-struct ContactResult {
-  FieldSample sample;
-  std::size_t child;  // the deformed child that holds the point
 };
 
 // g and dg/df_j for the other object's field value a.
@@ -29,8 +26,12 @@ struct ContactTerm {
 };
 ContactTerm contact_term(const PreciseContact& op, double a);
 
-ContactResult combine(const PreciseContact& op, std::span<const FieldSample> children);
-// The value of combine() from the children's values alone.
-double combine_values(const PreciseContact& op, std::span<const double> children);
+// The winner is the deformed child that holds the point. For double and FieldSample.
+template <FieldValue S>
+Combined<S> combine(const PreciseContact& op, std::span<const S> children);
+
+Box combined_bounds(const PreciseContact& op, std::span<const Box> children);
+ChildSizing child_sizing(const PreciseContact& op, std::size_t child);
+void write_params(const PreciseContact& op, ParamWriter& out);
 
 }  // namespace reef

@@ -5,6 +5,7 @@ namespace reef {
 
 // Moves its child by the matrix `forward` (translate, rotate, scale).
 struct Affine {
+  static constexpr KindInfo info{"affine", 64, KindRole::warp};
   mat4 forward{1.0};
   mat4 inverse{1.0};  // kept beside forward so evaluation never inverts
 
@@ -12,9 +13,13 @@ struct Affine {
   static Affine compose(vec3 translate, vec3 rotate_degrees_xyz, vec3 scale);
 };
 
-WarpedPoint warp(const Affine& w, vec3 p);
-vec3 deform(const Affine& w, vec3 p);  // forward map, the inverse of warp
-Box deform_bounds(const Affine& w, const Box& child);
+// Inline: the field walk asks it for every point, and mostly only for its point.
+inline WarpedPoint to_rest(const Affine& w, vec3 p) { return {vec3(w.inverse * glm::dvec4(p, 1.0)), mat3(w.inverse)}; }
+inline vec3 to_world(const Affine& w, vec3 p) { return vec3(w.forward * glm::dvec4(p, 1.0)); }
+Box world_bounds(const Affine& w, const Box& child);
+// The least factor by which to_world scales lengths (for the mesher's sizing).
+double length_scale(const Affine& w);
+void write_params(const Affine& w, ParamWriter& out);
 double jacobian_bound(const Affine& w);
 
 }  // namespace reef

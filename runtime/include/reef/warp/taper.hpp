@@ -5,12 +5,16 @@ namespace reef {
 
 // Taper along y: the visible cross-section is scaled by s(y) = 1 + rate * y, s > 0.
 struct Taper {
+  static constexpr KindInfo info{"taper", 67, KindRole::warp};
   double rate = 0.0;
   double scale_at(double y) const { return 1.0 + rate * y; }
 };
 
-WarpedPoint warp(const Taper& w, vec3 p);
-vec3 deform(const Taper& w, vec3 p);
-Box deform_bounds(const Taper& w, const Box& child);
+WarpedPoint to_rest(const Taper& w, vec3 p);
+vec3 to_world(const Taper& w, vec3 p);
+Box world_bounds(const Taper& w, const Box& child);
+// The least factor by which to_world scales lengths (for the mesher's sizing).
+double length_scale(const Taper& w);
+void write_params(const Taper& w, ParamWriter& out);
 
 }  // namespace reef

@@ -5,11 +5,15 @@ namespace reef {
 
 // Twist about the y axis: the shape turns by rate * y radians.
 struct Twist {
+  static constexpr KindInfo info{"twist", 66, KindRole::warp};
   double rate = 0.0;
 };
 
-WarpedPoint warp(const Twist& w, vec3 p);
-vec3 deform(const Twist& w, vec3 p);
-Box deform_bounds(const Twist& w, const Box& child);
+WarpedPoint to_rest(const Twist& w, vec3 p);
+vec3 to_world(const Twist& w, vec3 p);
+Box world_bounds(const Twist& w, const Box& child);
+// The least factor by which to_world scales lengths (for the mesher's sizing).
+double length_scale(const Twist& w);
+void write_params(const Twist& w, ParamWriter& out);
 
 }  // namespace reef

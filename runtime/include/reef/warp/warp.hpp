@@ -1,13 +1,32 @@
 #pragma once
+#include <concepts>
+
+#include "reef/kind.hpp"
 #include "reef/math.hpp"
+#include "reef/ops/combined.hpp"
 
 namespace reef {
 
-// A warp maps a query point p to the point W(p) at which its child is evaluated, with
-// the Jacobian J = dW/dp so that grad(F o W) = J^T grad F.
+// A warp moves its child from rest space (where the child is defined) to world space.
+// to_world(w, q) is that map; to_rest(w, p) its inverse, the point at which the child is
+// evaluated for a query p, with the Jacobian J = d(to_rest)/dp so that
+// grad(F o to_rest) = J^T grad F.
 struct WarpedPoint {
   vec3 point;
   mat3 jacobian;
 };
+
+// The child's field seen through a warp with one rest point per query: child(q) gives the
+// child's field at rest point q. `keep` (the child's bounds) is for warps that cull by it.
+template <FieldValue S, typename W, typename Child>
+  requires requires(const W& w, vec3 p) {
+    { to_rest(w, p) } -> std::same_as<WarpedPoint>;
+  }
+S field_through(const W& w, vec3 p, Child&& child, const Box* /*keep*/ = nullptr) {
+  const WarpedPoint r = to_rest(w, p);
+  S s = child(r.point);
+  if constexpr (kWithGradient<S>) s.gradient = glm::transpose(r.jacobian) * s.gradient;
+  return s;
+}
 
 }  // namespace reef
