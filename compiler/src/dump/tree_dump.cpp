@@ -10,10 +10,6 @@ using nlohmann::json;
 
 json vec(vec3 v) { return json::array({v.x, v.y, v.z}); }
 
-json shape(const SkeletalShape& s) {
-  return {{"kernel", std::string(kernel_name(s.kernel))}, {"radius", s.radius}, {"support", s.support()}};
-}
-
 json colour_json(const Colour& c) { return colour_to_hex(c); }
 
 json pattern_json(const Pattern& p) {
@@ -37,53 +33,46 @@ json material_json(const Material& m) {
   return j;
 }
 
-json matrix(const mat4& m) {
-  json rows = json::array();
-  for (int r = 0; r < 3; ++r) rows.push_back(json::array({m[0][r], m[1][r], m[2][r], m[3][r]}));
-  return rows;
-}
+// Each kind says which parameters its dump has (write_params, beside its code); this
+// only says how each type of value is written.
+class JsonParams final : public ParamWriter {
+ public:
+  JsonParams() : stack_{&root_} {}
+  json take() { return std::move(root_); }
+  void number(std::string_view key, double v) override { at(key) = v; }
+  void flag(std::string_view key, bool v) override { at(key) = v; }
+  void vector(std::string_view key, vec3 v) override { at(key) = vec(v); }
+  void numbers(std::string_view key, std::span<const double> v) override { at(key) = std::vector<double>(v.begin(), v.end()); }
+  void name(std::string_view key, std::string_view v) override { at(key) = std::string(v); }
+  void matrix_rows(std::string_view key, const mat4& m) override {
+    json rows = json::array();
+    for (int r = 0; r < 3; ++r) rows.push_back(json::array({m[0][r], m[1][r], m[2][r], m[3][r]}));
+    at(key) = rows;
+  }
+  void index_pairs(std::string_view key, std::span<const std::pair<std::uint32_t, std::uint32_t>> v) override {
+    json pairs = json::array();
+    for (const auto& [a, b] : v) pairs.push_back(json::array({a, b}));
+    at(key) = pairs;
+  }
+  void index_lists(std::string_view key, std::span<const std::vector<std::uint32_t>> v) override {
+    json lists = json::array();
+    for (const auto& l : v) lists.push_back(l);
+    at(key) = lists;
+  }
+  void begin_object(std::string_view key) override { stack_.push_back(&(at(key) = json::object())); }
+  void end_object() override { stack_.pop_back(); }
 
-struct Params {
-  json operator()(const Point& x) const { return {{"centre", vec(x.centre)}, {"shape", shape(x.shape)}}; }
-  json operator()(const Segment& x) const { return {{"a", vec(x.a)}, {"b", vec(x.b)}, {"shape", shape(x.shape)}}; }
-  json operator()(const Cone& x) const {
-    return {{"a", vec(x.a)}, {"b", vec(x.b)}, {"radius_a", x.radius_a}, {"radius_b", x.radius_b},
-            {"kernel", std::string(kernel_name(x.kernel))}, {"support", x.effective_support()}};
-  }
-  json operator()(const Circle& x) const {
-    return {{"centre", vec(x.centre)}, {"normal", vec(x.normal)}, {"ring_radius", x.ring_radius}, {"shape", shape(x.shape)}};
-  }
-  json operator()(const Disk& x) const {
-    return {{"centre", vec(x.centre)}, {"normal", vec(x.normal)}, {"disk_radius", x.disk_radius}, {"shape", shape(x.shape)}};
-  }
-  json operator()(const Cylinder& x) const {
-    return {{"base", vec(x.base)}, {"axis", vec(x.axis)}, {"skeleton_radius", x.skeleton_radius}, {"height", x.height},
-            {"shape", shape(x.shape)}};
-  }
-  json operator()(const Sum&) const { return json::object(); }
-  json operator()(const RicciBlend& x) const { return {{"exponent", x.exponent}}; }
-  json operator()(const Union&) const { return json::object(); }
-  json operator()(const Intersection&) const { return json::object(); }
-  json operator()(const Difference&) const { return json::object(); }
-  json operator()(const ControlledBlend& x) const {
-    json edges = json::array();
-    for (const auto& [a, b] : x.edges) edges.push_back(json::array({a, b}));
-    json groups = json::array();
-    for (const auto& g : x.groups) groups.push_back(g);
-    return {{"edges", edges}, {"groups", groups}};
-  }
-  json operator()(const PreciseContact& x) const {
-    if (!x.deform_first) return {{"band", x.band}};
-    return {{"band", x.band}, {"deform_first", true}};
-  }
-  json operator()(const Affine& x) const { return {{"matrix", matrix(x.forward)}}; }
-  json operator()(const Bend& x) const {
-    return {{"rate", x.rate}, {"centre", x.centre}, {"range", json::array({x.range_min, x.range_max})}};
-  }
-  json operator()(const Twist& x) const { return {{"rate", x.rate}}; }
-  json operator()(const Taper& x) const { return {{"rate", x.rate}}; }
-  json operator()(const std::monostate&) const { return json::object(); }
+ private:
+  json& at(std::string_view key) { return (*stack_.back())[std::string(key)]; }
+  json root_ = json::object();
+  std::vector<json*> stack_;
 };
+
+json params_json(const NodeData& data) {
+  JsonParams out;
+  std::visit([&](const auto& x) { write_params(x, out); }, data);
+  return out.take();
+}
 
 // Ids name the scene item, not its place in the scene list, so adding, removing or moving
 // another item leaves them alone; "from" keeps the exact spec pointer for tracing.
@@ -106,7 +95,7 @@ json node_json(const Tree& tree, NodeId id, const IdScheme& ids) {
   j["from"] = n.origin;
   j["kind"] = std::string(kind_name(kind));
   j["kind_id"] = static_cast<int>(kind);
-  j["params"] = std::visit(Params{}, n.data);
+  j["params"] = params_json(n.data);
   if (!n.name.empty()) j["name"] = n.name;
   if (n.colour) j["colour"] = colour_json(*n.colour);
   if (n.pattern) j["pattern"] = pattern_json(*n.pattern);

@@ -37,6 +37,11 @@ inline Box common_of(std::span<const Box> children) {
 }
 inline Box first_of(std::span<const Box> children) { return children.empty() ? Box{} : children[0]; }
 
+// Whose attributes (colour, material) hold under a combiner: the child its combine
+// selects, every child weighted by attribute_weight, or the members of the winning group
+// weighted by their fields.
+enum class AttributeRule : std::uint8_t { winner, weighted, winning_group };
+
 // Where a primitive needs fine triangles: a box in the primitive's own space and the
 // surface radius there. A primitive gives one or more.
 struct SizingPiece {

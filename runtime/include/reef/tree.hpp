@@ -73,8 +73,11 @@ concept CombinerKind = T::info.role == KindRole::combiner &&
       { combine<double>(x, v) } -> std::same_as<Combined<double>>;
       { combined_bounds(x, b) } -> std::same_as<Box>;
       { child_sizing(x, i) } -> std::same_as<ChildSizing>;
+      { T::attributes } -> std::convertible_to<AttributeRule>;
       write_params(x, w);
-    };
+    } && (T::attributes != AttributeRule::weighted || requires(const T& x, const FieldSample& s) {
+      { attribute_weight(x, s) } -> std::same_as<double>;
+    });
 template <typename T>
 concept StreamingCombinerKind = CombinerKind<T> && requires(const T& x, std::span<const double> v) {
   { combine<double>(x, each_of(v)) } -> std::same_as<Combined<double>>;

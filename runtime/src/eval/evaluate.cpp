@@ -92,6 +92,40 @@ Colour weighted_colour(const Children& children, Weight w, Pick pick, std::size_
   return {acc.r / total, acc.g / total, acc.b / total};
 }
 
+// The children whose attributes hold at p under a combiner (its AttributeRule), as
+// f(members, weight, fallback); f is not called where none can (a graph without groups).
+template <typename F>
+void with_holders(const NodeData& data, std::span<const FieldSample> samples, F&& f) {
+  std::visit([&](const auto& op) {
+    using T = std::decay_t<decltype(op)>;
+    if constexpr (CombinerKind<T>) {
+      if constexpr (T::attributes == AttributeRule::winner) {
+        const std::size_t winner = combine<FieldSample>(op, samples).winner;
+        f(std::span<const std::size_t>(&winner, 1), [](std::size_t) { return 1.0; }, winner);
+      } else if constexpr (T::attributes == AttributeRule::weighted) {
+        std::vector<std::size_t> all(samples.size());
+        std::size_t strongest = 0;
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+          all[i] = i;
+          if (samples[i].value > samples[strongest].value) strongest = i;
+        }
+        f(std::span<const std::size_t>(all), [&](std::size_t i) { return attribute_weight(op, samples[i]); }, strongest);
+      } else {
+        if (op.groups.empty()) return;
+        const auto& members = op.groups[combine<FieldSample>(op, samples).winner];
+        std::vector<std::size_t> held(members.begin(), members.end());
+        f(std::span<const std::size_t>(held), [&](std::size_t i) { return samples[i].value; }, held.front());
+      }
+    }
+  }, data);
+}
+
+std::vector<FieldSample> child_samples(const Tree& tree, const Node& node, vec3 p) {
+  std::vector<FieldSample> samples(node.children.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
+  return samples;
+}
+
 Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   const NodeKind kind = kind_of(node.data);
@@ -102,69 +136,32 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   if (node.colour) return *node.colour;
   if (node.children.empty()) return kDefaultColour;
   if (is_warp(kind)) return colour_of(tree, node.children[0], unwarped(tree, node, p));
-  std::vector<FieldSample> samples(node.children.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
+  const std::vector<FieldSample> samples = child_samples(tree, node, p);
   auto pick = [&](std::size_t i) { return colour_of(tree, node.children[i], p); };
-  switch (kind) {
-    case NodeKind::k_union: return pick(combine<FieldSample>(Union{}, samples).winner);
-    case NodeKind::k_intersection: return pick(combine<FieldSample>(Intersection{}, samples).winner);
-    case NodeKind::k_difference: return pick(combine<FieldSample>(Difference{}, samples).winner);
-    case NodeKind::k_precise_contact: return pick(combine<FieldSample>(std::get<PreciseContact>(node.data), samples).winner);
-    default: break;
-  }
-  if (kind == NodeKind::k_controlled_blend) {
-    // The winning group's members, weighted by their fields: the rule that gives the value.
-    const auto& op = std::get<ControlledBlend>(node.data);
-    if (op.groups.empty()) return kDefaultColour;
-    const auto& members = op.groups[combine<FieldSample>(op, samples).winner];
-    return weighted_colour(members, [&](std::size_t i) { return samples[i].value; }, pick, members.front());
-  }
-  std::vector<std::size_t> all(samples.size());
-  std::size_t strongest = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    all[i] = i;
-    if (samples[i].value > samples[strongest].value) strongest = i;
-  }
-  const auto weight = [&](std::size_t i) {
-    return kind == NodeKind::k_ricci_blend ? attribute_weight(std::get<RicciBlend>(node.data), samples[i])
-                                           : attribute_weight(Sum{}, samples[i]);
-  };
-  return weighted_colour(all, weight, pick, strongest);
+  Colour out = kDefaultColour;
+  with_holders(node.data, samples, [&](std::span<const std::size_t> members, auto weight, std::size_t fallback) {
+    out = weighted_colour(members, weight, pick, fallback);
+  });
+  return out;
 }
 
-
 // The material tag that holds at p: the first tagged node on the way down, through the
-// child that colours p (for blends, the one with the largest field). Null: untagged.
+// child that colours p (of several, the one with the largest field). Null: untagged.
 const Material* material_of(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   if (node.material) return &*node.material;
   const NodeKind kind = kind_of(node.data);
   if (is_primitive(kind) || node.children.empty()) return nullptr;
   if (is_warp(kind)) return material_of(tree, node.children[0], unwarped(tree, node, p));
-  std::vector<FieldSample> samples(node.children.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
-  auto pick = [&](std::size_t i) { return material_of(tree, node.children[i], p); };
-  switch (kind) {
-    case NodeKind::k_union: return pick(combine<FieldSample>(Union{}, samples).winner);
-    case NodeKind::k_intersection: return pick(combine<FieldSample>(Intersection{}, samples).winner);
-    case NodeKind::k_difference: return pick(combine<FieldSample>(Difference{}, samples).winner);
-    case NodeKind::k_precise_contact: return pick(combine<FieldSample>(std::get<PreciseContact>(node.data), samples).winner);
-    default: break;
-  }
-  // Blends: the strongest child (of the winning group, for controlled blending).
-  std::size_t strongest = 0;
-  if (kind == NodeKind::k_controlled_blend) {
-    const auto& op = std::get<ControlledBlend>(node.data);
-    if (op.groups.empty()) return nullptr;
-    const auto& members = op.groups[combine<FieldSample>(op, samples).winner];
-    strongest = members.front();
+  const std::vector<FieldSample> samples = child_samples(tree, node, p);
+  const Material* out = nullptr;
+  with_holders(node.data, samples, [&](std::span<const std::size_t> members, auto, std::size_t) {
+    std::size_t strongest = members.front();
     for (std::size_t i : members)
       if (samples[i].value > samples[strongest].value) strongest = i;
-    return pick(strongest);
-  }
-  for (std::size_t i = 1; i < samples.size(); ++i)
-    if (samples[i].value > samples[strongest].value) strongest = i;
-  return pick(strongest);
+    out = material_of(tree, node.children[strongest], p);
+  });
+  return out;
 }
 
 }  // namespace

@@ -18,77 +18,50 @@ using Chain = std::vector<const NodeData*>;  // warps from the root down
 Box world_box(Box b, const Chain& chain) {
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     std::visit([&](const auto& w) {
-      using W = std::decay_t<decltype(w)>;
-      if constexpr (std::is_same_v<W, Affine> || std::is_same_v<W, Bend> || std::is_same_v<W, Twist> ||
-                    std::is_same_v<W, Taper>)
-        b = world_bounds(w, b);
+      if constexpr (WarpKind<std::decay_t<decltype(w)>>) b = world_bounds(w, b);
     }, **it);
   }
   return b;
 }
 
-// How much the warps above shrink lengths at most (affine scales; the rest keep lengths).
+// How much the warps above shrink lengths at most.
 double shrink(const Chain& chain) {
   double s = 1.0;
   for (const NodeData* d : chain)
-    if (const auto* a = std::get_if<Affine>(d)) {
-      const mat3 m(a->forward);
-      double smallest = std::numeric_limits<double>::infinity();
-      for (int c = 0; c < 3; ++c) smallest = std::min(smallest, glm::length(m[c]));
-      s *= smallest;
-    }
+    std::visit([&](const auto& w) {
+      if constexpr (WarpKind<std::decay_t<decltype(w)>>) s *= length_scale(w);
+    }, *d);
   return s;
 }
 
 void collect(const Tree& tree, NodeId id, Chain& chain, bool cut, std::vector<Piece>& out) {
   const Node& n = tree.node(id);
-  const double scale = shrink(chain);
-  auto skeletal = [&](const Box& skeleton_box, const SkeletalShape& shape) {
-    out.push_back({world_box(skeleton_box.grown(shape.radius), chain), shape.radius * scale, cut});
-  };
-  if (const auto* p = std::get_if<Point>(&n.data)) {
-    // A point is a bump's whole cap, not a tube: it needs about twice the resolution.
-    SkeletalShape finer = p->shape;
-    finer.radius *= 0.55;
-    out.push_back({world_box(Box::around(p->centre, p->shape.radius), chain), finer.radius * scale, cut});
-  }
-  else if (const auto* s = std::get_if<Segment>(&n.data)) {
-    Box b;
-    b.expand(s->a);
-    b.expand(s->b);
-    skeletal(b, s->shape);
-  } else if (const auto* c = std::get_if<Circle>(&n.data)) skeletal(bounds(*c).grown(-c->shape.support()), c->shape);
-  else if (const auto* d = std::get_if<Disk>(&n.data)) skeletal(bounds(*d).grown(-d->shape.support()), d->shape);
-  else if (const auto* y = std::get_if<Cylinder>(&n.data)) skeletal(bounds(*y).grown(-y->shape.support()), y->shape);
-  else if (const auto* k = std::get_if<Cone>(&n.data)) {
-    // Pieces along the cone, each with its own radius, so a tip is fine and a base coarse.
-    const int pieces = 4;
-    for (int i = 0; i < pieces; ++i) {
-      const double t0 = double(i) / pieces, t1 = double(i + 1) / pieces;
-      const vec3 a = k->a + t0 * (k->b - k->a), b = k->a + t1 * (k->b - k->a);
-      const double ra = k->radius_a + t0 * (k->radius_b - k->radius_a), rb = k->radius_a + t1 * (k->radius_b - k->radius_a);
-      Box box = Box::around(a, ra);
-      box.expand(Box::around(b, rb));
-      out.push_back({world_box(box, chain), std::min(ra, rb) * scale, cut});
+  std::visit([&](const auto& x) {
+    using T = std::decay_t<decltype(x)>;
+    if constexpr (PrimitiveKind<T>) {
+      const double scale = shrink(chain);
+      std::vector<SizingPiece> pieces;
+      sizing_hint(x, pieces);
+      for (const SizingPiece& p : pieces) out.push_back({world_box(p.box, chain), p.radius * scale, cut});
+    } else if constexpr (CombinerKind<T>) {
+      for (std::size_t i = 0; i < n.children.size(); ++i) {
+        const ChildSizing role = child_sizing(x, i);
+        if (role == ChildSizing::pressing) {
+          std::vector<Piece> partner;
+          collect(tree, n.children[i], chain, cut, partner);
+          const Box own = world_box(tree.node(n.children[0]).bounds, chain);
+          for (const Piece& p : partner)
+            if (!p.box.intersected(own).empty()) out.push_back(p);
+          continue;
+        }
+        collect(tree, n.children[i], chain, cut || role == ChildSizing::cut, out);
+      }
+    } else {
+      chain.push_back(&n.data);
+      for (NodeId c : n.children) collect(tree, c, chain, cut, out);
+      chain.pop_back();
     }
-  }
-  const bool warp = is_warp(kind_of(n.data));
-  if (warp) chain.push_back(&n.data);
-  const bool cuts = kind_of(n.data) == NodeKind::k_difference;
-  const auto* contact = std::get_if<PreciseContact>(&n.data);
-  for (std::size_t i = 0; i < n.children.size(); ++i) {
-    if (contact && contact->deform_first && i > 0) {
-      // A partner shapes this item only where it presses on it.
-      std::vector<Piece> partner;
-      collect(tree, n.children[i], chain, cut, partner);
-      const Box own = world_box(tree.node(n.children[0]).bounds, chain);
-      for (const Piece& p : partner)
-        if (!p.box.intersected(own).empty()) out.push_back(p);
-      continue;
-    }
-    collect(tree, n.children[i], chain, cut || (cuts && i > 0), out);
-  }
-  if (warp) chain.pop_back();
+  }, n.data);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ namespace reef {
 // continuous; a graph with every edge is the plain sum, one with none the union.
 struct ControlledBlend {
   static constexpr KindInfo info{"controlled_blend", 37, KindRole::combiner};
+  static constexpr AttributeRule attributes = AttributeRule::winning_group;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // undirected child index pairs
   // The maximal cliques, each sorted, in a canonical order (filled by prepare()).
   std::vector<std::vector<std::uint32_t>> groups;

@@ -10,12 +10,15 @@ namespace reef {
 // Each selects one child, whose attributes hold where it wins.
 struct Union {
   static constexpr KindInfo info{"union", 34, KindRole::combiner};
+  static constexpr AttributeRule attributes = AttributeRule::winner;
 };
 struct Intersection {
   static constexpr KindInfo info{"intersection", 35, KindRole::combiner};
+  static constexpr AttributeRule attributes = AttributeRule::winner;
 };
 struct Difference {
   static constexpr KindInfo info{"difference", 36, KindRole::combiner};
+  static constexpr AttributeRule attributes = AttributeRule::winner;
 };
 
 // `children` calls its argument with each child's field and index (see each_of).

@@ -13,6 +13,7 @@ namespace reef {
 // which meets the compression with the same slope (C1) and fades to 0 with zero slope.
 struct PreciseContact {
   static constexpr KindInfo info{"precise_contact", 38, KindRole::combiner};
+  static constexpr AttributeRule attributes = AttributeRule::winner;
   double band = 0.2;  // w: the propagation band's width, in field units (0 < w <= T)
   // Only child 0, deformed by the others: one scene item pressed by its partners, so
   // that each item keeps its own mesh (a spec's top-level `contact`).

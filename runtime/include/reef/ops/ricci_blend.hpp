@@ -11,6 +11,7 @@ namespace reef {
 // 0 wherever a child is 0, and the bounds are the children's common box.
 struct RicciBlend {
   static constexpr KindInfo info{"ricci_blend", 33, KindRole::combiner};
+  static constexpr AttributeRule attributes = AttributeRule::weighted;
   double exponent = 2.0;
 };
 

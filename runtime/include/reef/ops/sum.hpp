@@ -7,6 +7,7 @@ namespace reef {
 // F = sum f_i: the classic blend, which bulges where children meet.
 struct Sum {
   static constexpr KindInfo info{"sum", 32, KindRole::combiner};
+  static constexpr AttributeRule attributes = AttributeRule::weighted;
 };
 
 // `children` calls its argument with each child's field and index (see each_of).
