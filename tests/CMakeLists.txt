@@ -16,7 +16,7 @@ function(reef_test name)
 endfunction()
 
 reef_test(reef_runtime_tests
-  runtime/kernel_test.cpp runtime/primitive_test.cpp runtime/operator_test.cpp runtime/warp_test.cpp
+  runtime/kernel_test.cpp runtime/kind_test.cpp runtime/primitive_test.cpp runtime/operator_test.cpp runtime/warp_test.cpp
   runtime/surface_search_test.cpp runtime/mesh_check_test.cpp runtime/mesher_test.cpp runtime/gltf_test.cpp
   runtime/render_test.cpp runtime/heap_test.cpp runtime/value_cache_test.cpp)
 reef_test(reef_compiler_tests
