@@ -23,55 +23,24 @@ void with_child_samples(const Tree& tree, const Node& node, vec3 p, F&& f) {
   }
 }
 
-FieldSample warped(const Tree& tree, const Node& node, const WarpedPoint& w) {
-  const FieldSample s = evaluate(tree, node.children[0], w.point);
-  return {s.value, glm::transpose(w.jacobian) * s.gradient};
+// The node's field from its kind's own arithmetic (the flat evaluator uses the same).
+template <typename T>
+FieldSample field_of(const Tree& tree, const Node& node, const T& x, vec3 p) {
+  if constexpr (PrimitiveKind<T>) {
+    return sample(x, p);
+  } else if constexpr (StreamingCombinerKind<T>) {
+    const auto children = [&](auto&& visit) {
+      for (std::size_t i = 0; i < node.children.size(); ++i) visit(evaluate(tree, node.children[i], p), i);
+    };
+    return combine<FieldSample>(x, children).field;
+  } else if constexpr (CombinerKind<T>) {
+    FieldSample out;
+    with_child_samples(tree, node, p, [&](std::span<const FieldSample> s) { out = combine<FieldSample>(x, s).field; });
+    return out;
+  } else {
+    return field_through<FieldSample>(x, p, [&](vec3 q) { return evaluate(tree, node.children[0], q); });
+  }
 }
-
-struct Eval {
-  const Tree& tree;
-  const Node& node;
-  vec3 p;
-  FieldSample operator()(const Point& x) const { return sample(x, p); }
-  FieldSample operator()(const Segment& x) const { return sample(x, p); }
-  FieldSample operator()(const Cone& x) const { return sample(x, p); }
-  FieldSample operator()(const Circle& x) const { return sample(x, p); }
-  FieldSample operator()(const Disk& x) const { return sample(x, p); }
-  FieldSample operator()(const Cylinder& x) const { return sample(x, p); }
-  template <typename Op>
-  FieldSample blend(const Op& op) const {
-    FieldSample out;
-    with_child_samples(tree, node, p, [&](std::span<const FieldSample> s) { out = combine(op, s); });
-    return out;
-  }
-  template <typename Op>
-  FieldSample select(const Op& op) const {
-    FieldSample out;
-    with_child_samples(tree, node, p, [&](std::span<const FieldSample> s) { out = combine(op, s).sample; });
-    return out;
-  }
-  FieldSample operator()(const Sum& x) const { return blend(x); }
-  FieldSample operator()(const RicciBlend& x) const { return blend(x); }
-  FieldSample operator()(const Union& x) const { return select(x); }
-  FieldSample operator()(const Intersection& x) const { return select(x); }
-  FieldSample operator()(const Difference& x) const { return select(x); }
-  FieldSample operator()(const ControlledBlend& x) const { return select(x); }
-  FieldSample operator()(const PreciseContact& x) const { return select(x); }
-  FieldSample operator()(const Affine& w) const { return warped(tree, node, warp(w, p)); }
-  FieldSample operator()(const Bend& w) const {
-    std::array<vec3, 4> rest;
-    const int count = bend_preimages(w, p, rest);
-    FieldSample best;
-    for (int i = 0; i < count; ++i) {
-      const FieldSample s = warped(tree, node, {rest[i], inverse_jacobian(w, rest[i])});
-      if (i == 0 || s.value > best.value) best = s;
-    }
-    return best;
-  }
-  FieldSample operator()(const Twist& w) const { return warped(tree, node, warp(w, p)); }
-  FieldSample operator()(const Taper& w) const { return warped(tree, node, warp(w, p)); }
-  FieldSample operator()(const std::monostate&) const { return {}; }
-};
 
 double axis_parameter(const NodeData& data, vec3 p) {
   auto t_on = [&](vec3 a, vec3 b) {
@@ -90,10 +59,7 @@ double axis_parameter(const NodeData& data, vec3 p) {
 vec3 unwarped(const Tree& tree, const Node& node, vec3 p) {
   vec3 q = p;
   std::visit([&](const auto& w) {
-    using W = std::decay_t<decltype(w)>;
-    if constexpr (std::is_same_v<W, Affine> || std::is_same_v<W, Bend> || std::is_same_v<W, Twist> ||
-                  std::is_same_v<W, Taper>)
-      q = warp(w, p).point;
+    if constexpr (WarpKind<std::decay_t<decltype(w)>>) q = to_rest(w, p).point;
   }, node.data);
   if (const auto* b = std::get_if<Bend>(&node.data)) {
     std::array<vec3, 4> rest;
@@ -126,6 +92,40 @@ Colour weighted_colour(const Children& children, Weight w, Pick pick, std::size_
   return {acc.r / total, acc.g / total, acc.b / total};
 }
 
+// The children whose attributes hold at p under a combiner (its AttributeRule), as
+// f(members, weight, fallback); f is not called where none can (a graph without groups).
+template <typename F>
+void with_holders(const NodeData& data, std::span<const FieldSample> samples, F&& f) {
+  std::visit([&](const auto& op) {
+    using T = std::decay_t<decltype(op)>;
+    if constexpr (CombinerKind<T>) {
+      if constexpr (T::attributes == AttributeRule::winner) {
+        const std::size_t winner = combine<FieldSample>(op, samples).winner;
+        f(std::span<const std::size_t>(&winner, 1), [](std::size_t) { return 1.0; }, winner);
+      } else if constexpr (T::attributes == AttributeRule::weighted) {
+        std::vector<std::size_t> all(samples.size());
+        std::size_t strongest = 0;
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+          all[i] = i;
+          if (samples[i].value > samples[strongest].value) strongest = i;
+        }
+        f(std::span<const std::size_t>(all), [&](std::size_t i) { return attribute_weight(op, samples[i]); }, strongest);
+      } else {
+        if (op.groups.empty()) return;
+        const auto& members = op.groups[combine<FieldSample>(op, samples).winner];
+        std::vector<std::size_t> held(members.begin(), members.end());
+        f(std::span<const std::size_t>(held), [&](std::size_t i) { return samples[i].value; }, held.front());
+      }
+    }
+  }, data);
+}
+
+std::vector<FieldSample> child_samples(const Tree& tree, const Node& node, vec3 p) {
+  std::vector<FieldSample> samples(node.children.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
+  return samples;
+}
+
 Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   const NodeKind kind = kind_of(node.data);
@@ -136,69 +136,32 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   if (node.colour) return *node.colour;
   if (node.children.empty()) return kDefaultColour;
   if (is_warp(kind)) return colour_of(tree, node.children[0], unwarped(tree, node, p));
-  std::vector<FieldSample> samples(node.children.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
+  const std::vector<FieldSample> samples = child_samples(tree, node, p);
   auto pick = [&](std::size_t i) { return colour_of(tree, node.children[i], p); };
-  switch (kind) {
-    case NodeKind::k_union: return pick(combine(Union{}, samples).child);
-    case NodeKind::k_intersection: return pick(combine(Intersection{}, samples).child);
-    case NodeKind::k_difference: return pick(combine(Difference{}, samples).child);
-    case NodeKind::k_precise_contact: return pick(combine(std::get<PreciseContact>(node.data), samples).child);
-    default: break;
-  }
-  if (kind == NodeKind::k_controlled_blend) {
-    // The winning group's members, weighted by their fields: the rule that gives the value.
-    const auto& op = std::get<ControlledBlend>(node.data);
-    if (op.groups.empty()) return kDefaultColour;
-    const auto& members = op.groups[combine(op, samples).group];
-    return weighted_colour(members, [&](std::size_t i) { return samples[i].value; }, pick, members.front());
-  }
-  std::vector<std::size_t> all(samples.size());
-  std::size_t strongest = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    all[i] = i;
-    if (samples[i].value > samples[strongest].value) strongest = i;
-  }
-  const auto weight = [&](std::size_t i) {
-    return kind == NodeKind::k_ricci_blend ? attribute_weight(std::get<RicciBlend>(node.data), samples[i])
-                                           : attribute_weight(Sum{}, samples[i]);
-  };
-  return weighted_colour(all, weight, pick, strongest);
+  Colour out = kDefaultColour;
+  with_holders(node.data, samples, [&](std::span<const std::size_t> members, auto weight, std::size_t fallback) {
+    out = weighted_colour(members, weight, pick, fallback);
+  });
+  return out;
 }
 
-
 // The material tag that holds at p: the first tagged node on the way down, through the
-// child that colours p (for blends, the one with the largest field). Null: untagged.
+// child that colours p (of several, the one with the largest field). Null: untagged.
 const Material* material_of(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   if (node.material) return &*node.material;
   const NodeKind kind = kind_of(node.data);
   if (is_primitive(kind) || node.children.empty()) return nullptr;
   if (is_warp(kind)) return material_of(tree, node.children[0], unwarped(tree, node, p));
-  std::vector<FieldSample> samples(node.children.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = evaluate(tree, node.children[i], p);
-  auto pick = [&](std::size_t i) { return material_of(tree, node.children[i], p); };
-  switch (kind) {
-    case NodeKind::k_union: return pick(combine(Union{}, samples).child);
-    case NodeKind::k_intersection: return pick(combine(Intersection{}, samples).child);
-    case NodeKind::k_difference: return pick(combine(Difference{}, samples).child);
-    case NodeKind::k_precise_contact: return pick(combine(std::get<PreciseContact>(node.data), samples).child);
-    default: break;
-  }
-  // Blends: the strongest child (of the winning group, for controlled blending).
-  std::size_t strongest = 0;
-  if (kind == NodeKind::k_controlled_blend) {
-    const auto& op = std::get<ControlledBlend>(node.data);
-    if (op.groups.empty()) return nullptr;
-    const auto& members = op.groups[combine(op, samples).group];
-    strongest = members.front();
+  const std::vector<FieldSample> samples = child_samples(tree, node, p);
+  const Material* out = nullptr;
+  with_holders(node.data, samples, [&](std::span<const std::size_t> members, auto, std::size_t) {
+    std::size_t strongest = members.front();
     for (std::size_t i : members)
       if (samples[i].value > samples[strongest].value) strongest = i;
-    return pick(strongest);
-  }
-  for (std::size_t i = 1; i < samples.size(); ++i)
-    if (samples[i].value > samples[strongest].value) strongest = i;
-  return pick(strongest);
+    out = material_of(tree, node.children[strongest], p);
+  });
+  return out;
 }
 
 }  // namespace
@@ -206,7 +169,7 @@ const Material* material_of(const Tree& tree, NodeId id, vec3 p) {
 FieldSample evaluate(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   if (!node.bounds.contains(p)) return {};
-  return std::visit(Eval{tree, node, p}, node.data);
+  return std::visit([&](const auto& x) { return field_of(tree, node, x, p); }, node.data);
 }
 
 FieldSample evaluate(const Tree& tree, vec3 p) { return evaluate(tree, tree.root(), p); }
