@@ -5,11 +5,13 @@ file(READ ${REEF_SCHEMA_FILE} REEF_SCHEMA_TEXT)
 configure_file(src/check/schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
 configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp @ONLY)
 
+# A creature is a folder under creatures/: its sources join the library without a line here.
+file(GLOB REEF_CREATURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/creatures/*/*.cpp)
 add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
   src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
-  src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/stomphia.cpp src/lower/dermasterias.cpp src/lower/pattern.cpp
-  creatures/registry.cpp
+  src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/dermasterias.cpp src/lower/pattern.cpp
+  creatures/registry.cpp ${REEF_CREATURE_SOURCES}
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
   src/timeline/timeline.cpp src/timeline/frames.cpp src/timeline/cli.cpp

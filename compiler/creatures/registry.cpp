@@ -3,7 +3,7 @@
 #include <array>
 
 #include "reef/compiler/lower/dermasterias.hpp"
-#include "reef/compiler/lower/stomphia.hpp"
+#include "stomphia_coccinea/stomphia_coccinea.hpp"
 
 namespace reef::compiler {
 

@@ -7,7 +7,9 @@
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
 #include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include "support/helpers.hpp"
 
 namespace reef::compiler {
@@ -267,6 +269,50 @@ TEST(Stomphia, TooBigABendIsASemanticError) {
   EXPECT_FALSE(s.spec);
   ASSERT_FALSE(s.diagnostics.list().empty());
   EXPECT_EQ(s.diagnostics.list()[0].pointer, "/scene/0/bend/angle");
+}
+
+TEST(Stomphia, DefaultsComeFromTheSchema) {
+  // The anemone has no defaults of its own: what it builds with no keys given is what the
+  // schema's defaults say.
+  std::ifstream in(test::source_dir() + "/schema/reef.schema.json");
+  const nlohmann::json schema = nlohmann::json::parse(in);
+  const auto& props = schema["definitions"]["stomphia_coccinea"]["properties"];
+  auto def = [&](const char* group, const char* key) { return props[group]["properties"][key]["default"]; };
+  auto colour = [&](const char* key) { return def("colours", key).get<std::string>(); };
+  const CompiledSpec c = compile_text(kDefault);
+  const Tree& t = c.tree;
+  const Node& base = t.node(find_origin(t, "/scene/0/body/parts/base"));
+  const Node& column = t.node(find_origin(t, "/scene/0/body/parts/column"));
+  const Node& disk = t.node(find_origin(t, "/scene/0/body/parts/disk"));
+  EXPECT_EQ(colour_to_hex(std::get<Mottle>(*base.pattern).base), colour("column"));
+  EXPECT_EQ(colour_to_hex(std::get<Mottle>(*column.pattern).blotch), colour("column_patch"));
+  EXPECT_EQ(colour_to_hex(std::get<Mottle>(*disk.pattern).base), colour("disk"));
+  EXPECT_EQ(colour_to_hex(std::get<Mottle>(*disk.pattern).blotch), colour("disk_patch"));
+  EXPECT_EQ(colour_to_hex(*t.node(find_origin(t, "/scene/0/mouth/slit")).colour), colour("mouth"));
+  const auto& bands = std::get<Bands>(*t.node(find_origin(t, "/scene/0/tentacles/tentacle/0/main")).pattern);
+  EXPECT_EQ(colour_to_hex(bands.base), colour("tentacle"));
+  EXPECT_EQ(colour_to_hex(bands.bands.at(0).colour), colour("spot"));
+  EXPECT_EQ(colour_to_hex(bands.bands.at(1).colour), colour("ring"));
+  const auto& b = std::get<Circle>(base.data);
+  EXPECT_DOUBLE_EQ(b.ring_radius + b.shape.radius, def("body", "base_radius").get<double>());
+  const auto& col = std::get<Cylinder>(column.data);
+  EXPECT_DOUBLE_EQ(col.skeleton_radius + col.shape.radius, def("body", "column_radius").get<double>());
+  EXPECT_DOUBLE_EQ(col.height + 2 * col.shape.radius, def("body", "height").get<double>());
+  const auto& d = std::get<Circle>(disk.data);
+  EXPECT_DOUBLE_EQ(d.ring_radius + d.shape.radius, def("body", "disk_radius").get<double>());
+  const auto mouth = of_kind(c, "mouth");
+  ASSERT_EQ(mouth.size(), 1u);
+  EXPECT_DOUBLE_EQ(mouth[0].length, def("mouth", "length").get<double>());
+  EXPECT_DOUBLE_EQ(mouth[0].depth, def("mouth", "depth").get<double>());
+  EXPECT_DOUBLE_EQ(2 * mouth[0].radius, def("mouth", "width").get<double>());
+  std::map<int, int> per_cycle;
+  for (const Feature& f : of_kind(c, "tentacle_base")) ++per_cycle[f.group];
+  const auto cycles = def("tentacles", "cycles").get<std::vector<int>>();
+  ASSERT_EQ(per_cycle.size(), cycles.size());
+  for (std::size_t k = 0; k < cycles.size(); ++k) EXPECT_EQ(per_cycle[static_cast<int>(k)], cycles[k]) << k;
+  // Unbent by default: no bend node over the creature.
+  EXPECT_EQ(def("bend", "angle").get<double>(), 0.0);
+  for (NodeId i = 0; i < t.size(); ++i) EXPECT_NE(t.node(i).origin, "/scene/0/bend");
 }
 
 }  // namespace
