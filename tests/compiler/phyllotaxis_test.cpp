@@ -11,8 +11,8 @@ PhyllotaxisSettings anemone(std::vector<int> cycles) {
   PhyllotaxisSettings s;
   s.cycles = cycles;
   for (std::size_t i = 0; i < cycles.size(); ++i) s.radii.push_back(0.1 * (1.1 - 0.25 * double(i) / double(cycles.size() - 1)));
-  s.start_radius = 1.46;
-  s.min_radius = 0.47;
+  s.start = 1.46;
+  s.end = 0.47;
   s.epsilon = 0.002;
   s.irregularity = 0.12;
   s.seed = 42;
@@ -55,7 +55,7 @@ TEST(Phyllotaxis, AnglesFollowTheDivergenceUnlessMoved) {
   // The outermost cycle fills first, from theta_0 = 0 at r = D.
   EXPECT_EQ(r.placements.front().cycle, 3);
   EXPECT_EQ(r.placements.front().angle_degrees, 0.0);
-  EXPECT_NEAR(r.placements.front().ring_radius, s.start_radius, s.irregularity * s.radii[3]);
+  EXPECT_NEAR(r.placements.front().ring_radius, s.start, s.irregularity * s.radii[3]);
 }
 
 TEST(Phyllotaxis, InnerCyclesLieInside) {
@@ -71,7 +71,9 @@ TEST(Phyllotaxis, InnerCyclesLieInside) {
 TEST(Phyllotaxis, TooManyOrgansIsAClearError) {
   const PhyllotaxisResult r = place_phyllotaxis(anemone({6, 12, 18, 36, 200}));
   EXPECT_FALSE(r.error.empty());
-  EXPECT_NE(r.error.find("do not fit"), std::string::npos);
+  EXPECT_EQ(r.failure, PhyllotaxisResult::Failure::cycle_short);
+  EXPECT_EQ(r.short_cycle, 4);
+  EXPECT_NE(r.error.find("cycle 5 still needs"), std::string::npos) << r.error;
 }
 
 }  // namespace

@@ -29,8 +29,10 @@ PhyllotaxisSettings crown_settings(const Spec& s, std::uint64_t seed) {
     for (int c = 0; c < nc; ++c) ps.radii.push_back(t.base_radius * (1.1 - 0.25 * (nc > 1 ? double(c) / (nc - 1) : 1.0)));
   }
   ps.divergence_degrees = t.divergence;
-  ps.start_radius = s.body.disk_radius - (t.emergent ? ps.radii.front() : ps.radii.back());
-  ps.min_radius = std::max(t.clear_radius + t.base_radius, s.mouth.length / 2 + s.mouth.width);
+  // On the disk plane from its rim inward (the curve's u is the radius), down to the
+  // tentacle-free centre.
+  ps.start = s.body.disk_radius - (t.emergent ? ps.radii.front() : ps.radii.back());
+  ps.end = std::max(t.clear_radius + t.base_radius, s.mouth.length / 2 + s.mouth.width);
   ps.epsilon = 0.02 * t.base_radius;
   ps.spacing = t.spacing;
   ps.irregularity = t.position_irregularity;
@@ -289,9 +291,12 @@ std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s,
                                                 const BodyShape& shape, const Body& body, std::uint64_t seed) {
   const TentacleSpec& ts = s.tentacles;
   const PhyllotaxisResult placed = place_phyllotaxis(crown_settings(s, seed));
-  if (!placed.error.empty()) {
+  if (placed.failure != PhyllotaxisResult::Failure::none) {
+    const std::string why = placed.failure == PhyllotaxisResult::Failure::none_fit
+                                ? "not one tentacle fits on the disk"
+                                : "the tentacles do not fit on the disk: " + placed.error;
     report(cx, src, "tentacles", ts.emergent ? "mode" : "cycles",
-           placed.error + "; use fewer or thinner tentacles, a smaller spacing or a larger disk");
+           why + "; use fewer or thinner tentacles, a smaller spacing or a larger disk");
     return std::nullopt;
   }
   const int n_cycles = static_cast<int>(placed.counts.size());

@@ -252,42 +252,9 @@ Scatter scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg3
   return out;
 }
 
-// A generating curve in the (radius, height) plane, walked by arc length.
-struct Profile {
-  std::vector<glm::dvec2> points;
-  std::vector<double> at;  // arc length at each point
-  double length() const { return at.empty() ? 0.0 : at.back(); }
-  std::size_t piece(double s) const {
-    std::size_t i = 1;
-    while (i + 1 < points.size() && at[i] < s) ++i;
-    return i;
-  }
-  glm::dvec2 point(double s) const {
-    const std::size_t i = piece(s);
-    const double len = at[i] - at[i - 1];
-    const double t = len > 0 ? std::clamp((s - at[i - 1]) / len, 0.0, 1.0) : 0.0;
-    return points[i - 1] + t * (points[i] - points[i - 1]);
-  }
-  glm::dvec2 tangent(double s) const {
-    const std::size_t i = piece(s);
-    const glm::dvec2 d = points[i] - points[i - 1];
-    return glm::length(d) > 0 ? d / glm::length(d) : glm::dvec2(1, 0);
-  }
-};
-
-Profile profile_of(std::vector<glm::dvec2> points) {
-  Profile p;
-  for (const glm::dvec2& q : points) {
-    if (!p.points.empty() && glm::length(q - p.points.back()) == 0.0) continue;
-    p.at.push_back(p.points.empty() ? 0.0 : p.at.back() + glm::length(q - p.points.back()));
-    p.points.push_back(q);
-  }
-  return p;
-}
-
 // The meridian of a node's surface about the vertical line through its box's centre, from
 // the bottom up: the outermost crossing along rays fanned from that centre.
-std::optional<Profile> meridian_of(const Tree& tree, NodeId id, vec3& centre) {
+std::optional<RevolutionCurve> meridian_of(const Tree& tree, NodeId id, vec3& centre) {
   const Box box = tree.node(id).bounds;
   centre = 0.5 * (box.lo + box.hi);
   const double reach = glm::length(box.size());
@@ -312,123 +279,7 @@ std::optional<Profile> meridian_of(const Tree& tree, NodeId id, vec3& centre) {
     const vec3 q = centre + inside * d;
     points.push_back({q.x - centre.x, q.y - centre.y});
   }
-  return profile_of(points);
-}
-
-struct PhylloCopy {
-  vec3 position, normal, back;
-  int cycle = 0;
-  double scale = 1.0;
-};
-
-struct PhylloResult {
-  std::vector<PhylloCopy> copies;
-  std::vector<int> counts;  // how many each cycle holds
-  std::string error;
-};
-
-struct PhylloSettings {
-  std::vector<int> cycles;  // empty: fill
-  std::vector<double> cycle_scale;
-  double size = 1, divergence = 137.5, epsilon = 0.1, irregularity = 0, start = 0, end = 1;
-  std::size_t limit = 10000;
-};
-
-// Section 5.1's placement, on a surface of revolution: theta_n = n x divergence on the
-// current ring; a collision searches the rest of the ring, and a full ring moves on along
-// the curve by a diameter, then by epsilon.
-PhylloResult place_on_revolution(const Profile& curve, const PhylloSettings& ps, Pcg32& rng) {
-  PhylloResult out;
-  const bool fill = ps.cycles.empty();
-  double largest = 1.0;
-  for (double x : ps.cycle_scale) largest = std::max(largest, x);
-  const double cell = 2 * ps.size * largest;
-  std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
-  auto key = [&](vec3 p) {
-    return std::array<long, 3>{std::lround(std::floor(p.x / cell)), std::lround(std::floor(p.y / cell)), std::lround(std::floor(p.z / cell))};
-  };
-  std::vector<double> radii;
-  auto collides = [&](vec3 p, double r) {
-    const auto k = key(p);
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz) {
-          const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-          if (it == grid.end()) continue;
-          for (std::size_t j : it->second)
-            if (glm::length(out.copies[j].position - p) < radii[j] + r - 1e-12) return true;
-        }
-    return false;
-  };
-  const double s_end = ps.end * curve.length();
-  double s = ps.start * curve.length();
-  int n = 0;
-  std::size_t steps = 0;  // moves along the curve: tiny copies on a long curve must not run for ever
-  const int cycles = fill ? std::numeric_limits<int>::max() : static_cast<int>(ps.cycles.size());
-  for (int cycle = 0; cycle < cycles; ++cycle) {
-    const double scale = ps.cycle_scale.empty() ? 1.0 : ps.cycle_scale[std::min<std::size_t>(cycle, ps.cycle_scale.size() - 1)];
-    const double r = ps.size * scale;
-    const double weight = cycles > 1 && !fill ? double(cycle) / (cycles - 1) : std::min(1.0, cycle / 4.0);
-    if (++steps > 1000000) {
-      out.error = "the copies are too small for the curve: a million rings did not end the placement";
-      return out;
-    }
-    int placed = 0;
-    bool stepped = fill && cycle > 0;  // a filled cycle already moved on by a diameter
-    for (;;) {
-      if (!fill && placed == ps.cycles[cycle]) break;
-      if (s > s_end + 1e-12 || out.copies.size() >= ps.limit) {
-        if (out.copies.size() >= ps.limit)
-          out.error = "the pattern places more than " + std::to_string(ps.limit) + " copies, the primitive limit";
-        else if (!fill)
-          out.error = "cycle " + std::to_string(cycle + 1) + " still needs " + std::to_string(ps.cycles[cycle] - placed) +
-                      " more copies, and the curve has no more room";
-        if (placed > 0 || !fill) out.counts.push_back(placed);
-        return out;
-      }
-      const double spiral = std::fmod(n * ps.divergence, 360.0);
-      const double along = std::clamp(s + ps.irregularity * (0.35 + 0.65 * weight) * r * (rng.uniform() - 0.5), 0.0, curve.length());
-      const glm::dvec2 q = curve.point(along), t = curve.tangent(along);
-      auto at = [&](double deg) {
-        const double a = deg * kPi / 180.0;
-        return vec3(q.x * std::cos(a), q.y, q.x * std::sin(a));
-      };
-      double angle = spiral;
-      vec3 p = at(angle);
-      if (collides(p, r)) {
-        bool found = false;
-        // A ring narrower than a copy lies inside the copy already there: nothing to search.
-        for (double step = 0.5; step < 360.0 && !found && q.x >= r; step += 0.5) {
-          const double a = std::fmod(spiral + step, 360.0);
-          if (!collides(at(a), r)) angle = a, p = at(a), found = true;
-        }
-        if (!found) {
-          if (fill && placed > 0 && !stepped) break;  // a full ring ends a cycle: the counts emerge
-          s += stepped ? ps.epsilon * r : 2 * r;
-          stepped = true;
-          if (++steps > 1000000) {
-            out.error = "the copies are too small for the curve: a million steps along it did not end the placement";
-            return out;
-          }
-          continue;
-        }
-      }
-      const double a = angle * kPi / 180.0;
-      const vec3 tangent{t.x * std::cos(a), t.y, t.x * std::sin(a)};
-      const vec3 normal{t.y * std::cos(a), -t.x, t.y * std::sin(a)};
-      grid[key(p)].push_back(out.copies.size());
-      radii.push_back(r);
-      out.copies.push_back({p, glm::normalize(normal), -glm::normalize(tangent), cycle, scale});
-      stepped = false;
-      ++placed;
-      ++n;
-    }
-    out.counts.push_back(placed);
-    // The next cycle starts a diameter further on.
-    if (fill) s += 2 * r;
-    else if (cycle + 1 < cycles) s += r + ps.size * (ps.cycle_scale.empty() ? 1.0 : ps.cycle_scale[std::min<std::size_t>(cycle + 1, ps.cycle_scale.size() - 1)]);
-  }
-  return out;
+  return RevolutionCurve::polyline(points);
 }
 
 std::uint64_t pointer_salt(const std::string& ptr) {
@@ -445,71 +296,99 @@ void relabel(LowerContext& cx, std::size_t first_node, const std::string& from, 
   }
 }
 
-std::vector<Spot> phyllotaxis_placements(LowerContext& cx, const Value& v, const std::string& ptr,
-                                              std::optional<NodeId>& base, Pcg32& rng) {
-  PhylloSettings ps;
-  const Value& cycles = member(v, "cycles");
-  for (const Value& c : cycles.items) ps.cycles.push_back(static_cast<int>(c.number));
-  ps.cycle_scale = numbers(v, "cycle_scale");
-  ps.size = number(v, "size");
+// The cycles' sizes and the settings of the one phyllotaxis (the anemone's crown's), read
+// from the pattern node; cycles go in the order listed, from the curve's first point on.
+PhyllotaxisSettings phyllotaxis_settings(const LowerContext& cx, const Value& v, Pcg32& rng) {
+  PhyllotaxisSettings ps;
+  ps.last_listed_first = false;
+  for (const Value& c : member(v, "cycles").items) ps.cycles.push_back(static_cast<int>(c.number));
+  ps.emergent = ps.cycles.empty();  // cycles: fill
+  const double size = number(v, "size");
+  for (double x : numbers(v, "cycle_scale")) ps.radii.push_back(size * x);
+  if (ps.radii.empty()) ps.radii.push_back(size);
   const Value& divergence = member(v, "divergence_angle");
-  ps.divergence = divergence.is_number() ? divergence.number : kGoldenAngleDegrees;
-  ps.epsilon = number(v, "epsilon", 0.1);
+  ps.divergence_degrees = divergence.is_number() ? divergence.number : kGoldenAngleDegrees;
+  ps.epsilon = number(v, "epsilon") * size;
   ps.irregularity = number(v, "irregularity");
-  const std::vector<double> span = numbers(v, "span");
-  ps.start = span[0];
-  ps.end = span[1];
+  ps.noise_scale = 6 * size;  // neighbours a few copies apart move together
+  ps.seed = rng.next_u32();
   ps.limit = cx.limits.max_primitives;
+  return ps;
+}
+
+// The generating curve: the profile given, or the meridian of the `on` node's surface.
+std::optional<RevolutionCurve> phyllotaxis_curve(LowerContext& cx, const Value& v, const std::string& ptr,
+                                                 std::optional<NodeId>& base, vec3& centre) {
   auto error = [&](const std::string& key, const std::string& message) {
     cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
   };
-  if (!(ps.start < ps.end) || ps.start < 0 || ps.end > 1) {
-    error("span", "expected 0 <= start < end <= 1");
-    return {};
-  }
-  Profile curve;
-  vec3 centre(0.0);
   if (has(v, "profile")) {
     std::vector<glm::dvec2> points;
     for (const Value& q : member(v, "profile").items) points.push_back({q.items[0].number, q.items[1].number});
     for (const glm::dvec2& q : points)
       if (q.x < 0) {
         error("profile", "a generating curve's radius must not be negative, found " + format_number(q.x));
-        return {};
+        return std::nullopt;
       }
-    curve = profile_of(points);
-  } else {
-    base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
-    const auto meridian = meridian_of(cx.tree, *base, centre);
-    if (!meridian) {
-      error("on", "the node has no surface around the vertical line through its centre: expected a closed shape "
-                  "that holds its box's centre");
-      return {};
-    }
-    curve = *meridian;
+    return RevolutionCurve::polyline(points);
   }
-  if (curve.length() <= 0) {
+  base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
+  auto meridian = meridian_of(cx.tree, *base, centre);
+  if (!meridian)
+    error("on", "the node has no surface around the vertical line through its centre: expected a closed shape "
+                "that holds its box's centre");
+  return meridian;
+}
+
+std::vector<Spot> phyllotaxis_placements(LowerContext& cx, const Value& v, const std::string& ptr,
+                                         std::optional<NodeId>& base, Pcg32& rng) {
+  PhyllotaxisSettings ps = phyllotaxis_settings(cx, v, rng);
+  const double size = number(v, "size");
+  const std::vector<double> scale = numbers(v, "cycle_scale");
+  auto error = [&](const std::string& key, const std::string& message) {
+    cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
+  };
+  const std::vector<double> span = numbers(v, "span");
+  if (!(span[0] < span[1]) || span[0] < 0 || span[1] > 1) {
+    error("span", "expected 0 <= start < end <= 1");
+    return {};
+  }
+  vec3 centre(0.0);
+  const auto curve = phyllotaxis_curve(cx, v, ptr, base, centre);
+  if (!curve) return {};
+  if (curve->length() <= 0) {
     error(has(v, "profile") ? "profile" : "on", "the generating curve has no length");
     return {};
   }
-  const PhylloResult placed = place_on_revolution(curve, ps, rng);
-  if (!placed.error.empty()) {
-    error("cycles", placed.error + " (found size " + format_number(ps.size) + " on a curve " + format_number(curve.length()) +
-                        " long): expected fewer or smaller copies");
+  ps.curve = *curve;
+  ps.start = span[0] * curve->length();
+  ps.end = span[1] * curve->length();
+  const PhyllotaxisResult placed = place_phyllotaxis(ps);
+  using Failure = PhyllotaxisResult::Failure;
+  if (placed.failure != Failure::none) {
+    const std::string found = " (found size " + format_number(size) + " on a curve " + format_number(curve->length()) + " long)";
+    if (placed.failure == Failure::limit)
+      error("cycles", "the pattern places " + placed.error + ", past the primitive limit: expected fewer copies");
+    else if (placed.failure == Failure::cycle_short)
+      error("cycles", placed.error + " copies, and the curve has no more room" + found + ": expected fewer or smaller copies");
+    else
+      error("cycles", "the copies do not fit on the curve: " + placed.error + found + ": expected smaller copies or a longer span");
     return {};
   }
   const FieldFunction field = [&cx, &base](vec3 p) { return evaluate(cx.tree, *base, p); };
   SurfaceSearchSettings ss;
-  ss.step = 0.25 * ps.size;
+  ss.step = 0.25 * size;
+  const bool orient = member(v, "orient").boolean;
   std::vector<Spot> out;
-  for (const PhylloCopy& c : placed.copies) {
-    vec3 at = centre + c.position, normal = c.normal;
+  for (const Placement& c : placed.placements) {
+    vec3 at = centre + vec3(c.x, c.y, c.z), normal = glm::normalize(c.normal);
     if (base)
       if (const auto hit = find_surface(field, at, ss)) at = hit->point, normal = hit->normal;
-    const vec3 x = glm::normalize(c.back - glm::dot(c.back, normal) * normal);
+    const vec3 back = -glm::normalize(c.tangent);
+    const vec3 x = glm::normalize(back - glm::dot(back, normal) * normal);
     const mat3 turn(x, normal, glm::cross(x, normal));
-    const bool orient = member(v, "orient").boolean;
-    out.push_back({place(at, (orient ? turn : mat3(1.0)) * c.scale), at, normal, 0.0, c.cycle});
+    const double k = scale.empty() ? 1.0 : scale[std::min<std::size_t>(c.cycle, scale.size() - 1)];
+    out.push_back({place(at, (orient ? turn : mat3(1.0)) * k), at, normal, 0.0, c.cycle});
   }
   return out;
 }
