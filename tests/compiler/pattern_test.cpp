@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <set>
 
@@ -302,6 +303,74 @@ TEST(PhyllotaxisPattern, ACycleThatCannotFitIsAnError) {
   EXPECT_NE(list.front().message.find("cycle 1 still needs"), std::string::npos) << list.front().message;
   EXPECT_EQ(errors_of("version: 1\nscene:\n  - {kind: phyllotaxis, size: 1, child: {kind: point, radius: 0.2}}\n").front().pointer,
             "/scene/0");
+}
+
+double radial(const Feature& f) { return std::hypot(f.position.x, f.position.z); }
+
+TEST(PhyllotaxisPattern, IrregularityMovesCopiesOffTheirPhyllotacticPlaces) {
+  const auto even = copies(compile_text(disk_crown(2, "[30, 20, 12, 6]")));
+  const auto noisy = copies(compile_text(disk_crown(2, "[30, 20, 12, 6]", "    irregularity: 0.8\n")));
+  ASSERT_EQ(even.size(), noisy.size());
+  int moved = 0;
+  double largest = 0;
+  for (std::size_t i = 0; i < even.size(); ++i) {
+    const double d = glm::length(even[i].position - noisy[i].position);
+    moved += d > 1e-3;
+    largest = std::max(largest, d);
+  }
+  std::cout << "irregularity 0.8: " << moved << " of " << even.size() << " copies moved, at most " << largest << "\n";
+  EXPECT_GT(moved, static_cast<int>(even.size()) / 2);
+  // Irregular, and still never closer than their sizes.
+  for (std::size_t i = 0; i < noisy.size(); ++i)
+    for (std::size_t j = i + 1; j < noisy.size(); ++j)
+      EXPECT_GE(glm::length(noisy[i].position - noisy[j].position), 0.3 - 1e-9) << i << " " << j;
+  // Without it, the rings are exact circles: each cycle at one radius.
+  std::map<int, std::set<long>> rings;
+  for (const Feature& f : even) rings[f.group].insert(std::lround(1e6 * radial(f)));
+  std::map<int, std::set<long>> noisy_rings;
+  for (const Feature& f : noisy) noisy_rings[f.group].insert(std::lround(1e6 * radial(f)));
+  EXPECT_EQ(rings[0].size(), 1u);
+  EXPECT_GT(noisy_rings[0].size(), 10u);
+}
+
+TEST(PhyllotaxisPattern, SpanLimitsWherePlacementGoesOnTheCurve) {
+  // The curve runs from radius 2 inward to 0.3, 1.7 long.
+  const auto whole = copies(compile_text(disk_crown(2, "fill")));
+  const auto outer = copies(compile_text(disk_crown(2, "fill", "    span: [0, 0.5]\n")));
+  const auto inner = copies(compile_text(disk_crown(2, "fill", "    span: [0.4, 1]\n")));
+  double whole_min = 9, outer_min = 9, inner_max = 0;
+  for (const Feature& f : whole) whole_min = std::min(whole_min, radial(f));
+  for (const Feature& f : outer) outer_min = std::min(outer_min, radial(f));
+  for (const Feature& f : inner) inner_max = std::max(inner_max, radial(f));
+  std::cout << "span: whole " << whole.size() << " copies down to r " << whole_min << ", [0, 0.5] " << outer.size()
+            << " down to " << outer_min << ", [0.4, 1] " << inner.size() << " up to " << inner_max << "\n";
+  // No copy reaches past the span's end (0.85 along: radius 1.15), the first ring sits at its start.
+  EXPECT_GE(outer_min, 2 - 0.85 + 0.15 - 1e-9);
+  EXPECT_LT(whole_min, outer_min - 0.3);
+  EXPECT_LT(outer.size(), whole.size());
+  EXPECT_NEAR(inner_max, 2 - 0.4 * 1.7, 1e-9);
+  EXPECT_LT(inner.size(), whole.size());
+}
+
+TEST(PhyllotaxisPattern, EpsilonIsTheStepAlongTheCurveOnceADiameterStepStillCollides) {
+  // A flat top, then a corner and a vertical side: the ring a diameter past the corner
+  // still collides with the last ring on the top, and epsilon decides how far on it goes.
+  auto fill = [](double epsilon) {
+    return copies(compile_text("version: 1\nseed: 5\nscene:\n  - kind: phyllotaxis\n    profile: [[2, 1], [1, 1], [1, -1]]\n"
+                               "    cycles: fill\n    size: 0.15\n    epsilon: " + format_number(epsilon) +
+                               "\n    child: {kind: point, radius: 0.1}\n"));
+  };
+  const auto fine = fill(0.05), coarse = fill(2);
+  int moved = 0;
+  for (std::size_t i = 0; i < std::min(fine.size(), coarse.size()); ++i)
+    moved += glm::length(fine[i].position - coarse[i].position) > 1e-6;
+  std::cout << "epsilon 0.05: " << fine.size() << " copies, epsilon 2: " << coarse.size() << ", " << moved << " placed elsewhere\n";
+  EXPECT_GT(fine.size(), coarse.size());  // small steps waste less of the curve
+  EXPECT_GT(moved, 10);
+  for (const auto* placed : {&fine, &coarse})
+    for (std::size_t i = 0; i < placed->size(); ++i)
+      for (std::size_t j = i + 1; j < placed->size(); ++j)
+        ASSERT_GE(glm::length((*placed)[i].position - (*placed)[j].position), 0.3 - 1e-9) << i << " " << j;
 }
 
 }  // namespace
