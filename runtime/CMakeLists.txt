@@ -85,7 +85,7 @@ install(TARGETS reef_runtime EXPORT ReefTargets
 # each kind's header), installed whole so that a new kind needs no line here. Every other
 # header under include/ is for the build only; tests/consumer compiles each installed one.
 set(REEF_RUNTIME_PUBLIC_HEADERS
-  reef/math.hpp reef/status.hpp reef/tree.hpp
+  reef/math.hpp reef/status.hpp reef/tree.hpp reef/kind.hpp
   reef/attr/colour.hpp reef/attr/material.hpp reef/attr/pattern.hpp
   reef/eval/evaluate.hpp
   reef/mesh/mesh.hpp reef/mesh/mesh_check.hpp reef/mesh/mesher.hpp reef/mesh/mesh_tree.hpp
