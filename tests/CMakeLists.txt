@@ -154,6 +154,14 @@ if(CHROMIUM_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/node_modules
             ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb ${CHROMIUM_EXECUTABLE})
   set_tests_properties(e2e.model_viewer.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft TIMEOUT 600)
 endif()
+# And in Blender (Debian's, headless), through its own glTF importer.
+find_program(BLENDER_EXECUTABLE blender)
+if(BLENDER_EXECUTABLE)
+  add_test(NAME e2e.blender.escape_response.draft
+    COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
+            --python ${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_play.py -- ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb)
+  set_tests_properties(e2e.blender.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft)
+endif()
 add_test(NAME e2e.timeline.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_timeline_tests> --gtest_filter=Timeline.EveryFrame*)
 add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}

@@ -9,7 +9,8 @@ cd "$(dirname "$0")/.."
 packages=(cmake make g++ pkg-config ccache
   nlohmann-json3-dev libglm-dev libcgal-dev libtinygltf-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev libgmp-dev libmpfr-dev libboost-dev
-  libstb-dev libcli11-dev libjs-three chromium libgif-dev)
+  libstb-dev libcli11-dev libjs-three chromium libgif-dev
+  blender python3-numpy)  # Blender opens the animated .glb in a test
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 
@@ -26,7 +27,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 tools_missing=0
-for m in gltf-validator ajv ajv-formats yaml @microsoft/sarif-multitool-linux; do
+for m in gltf-validator ajv ajv-formats yaml @microsoft/sarif-multitool-linux @google/model-viewer; do
   [ -d "tests/tools/node_modules/$m" ] || tools_missing=1
 done
 if [ "$tools_missing" -eq 1 ]; then
