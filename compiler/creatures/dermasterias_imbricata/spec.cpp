@@ -10,16 +10,6 @@ namespace reef::compiler::dermasterias {
 
 namespace {
 
-// The validator fills every default the schema gives before a spec is lowered, so the
-// star reads its values from the schema alone: a key it cannot find is a bug, never a
-// second default that could drift from the schema's.
-const Value& filled(const Value& v, std::string_view key) {
-  const Value& m = member(v, key);
-  if (m.type == Value::Type::null)
-    throw std::logic_error("dermasterias_imbricata: '" + std::string(key) + "' has no schema default");
-  return m;
-}
-
 Varying read_varying(const Value& v, std::string_view key, const std::string& ptr) {
   Varying out;
   out.source = &filled(v, key);

@@ -9,14 +9,6 @@ namespace reef::compiler::stomphia {
 
 namespace {
 
-// The validator fills every default the schema gives before a spec is lowered: a key
-// missing here is a bug, never a place for a second default that could drift.
-const Value& filled(const Value& v, std::string_view key) {
-  const Value& m = member(v, key);
-  if (m.type == Value::Type::null)
-    throw std::logic_error("stomphia_coccinea: '" + std::string(key) + "' has no schema default");
-  return m;
-}
 double need(const Value& v, std::string_view key) { return filled(v, key).number; }
 Colour need_colour(const Value& v, std::string_view key) {
   const auto c = colour_from_hex(filled(v, key).text);

@@ -1,6 +1,14 @@
 #include "reef/compiler/lower/access.hpp"
 
+#include <stdexcept>
+
 namespace reef::compiler {
+
+const Value& filled(const Value& v, std::string_view key) {
+  const Value& m = member(v, key);
+  if (m.type == Value::Type::null) throw std::logic_error("'" + std::string(key) + "' has no schema default");
+  return m;
+}
 
 const Value& member(const Value& v, std::string_view key) {
   static const Value null_value;

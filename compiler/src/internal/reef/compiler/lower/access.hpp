@@ -15,6 +15,10 @@ double number(const Value& v, std::string_view key, double fallback = 0.0);
 std::string text(const Value& v, std::string_view key, std::string fallback = {});
 vec3 vector3(const Value& v, std::string_view key, vec3 fallback = vec3(0.0));
 std::vector<double> numbers(const Value& v, std::string_view key);
+// The validator fills every default the schema gives before a spec is lowered, so a
+// generator reads its values from the schema alone: a key missing here is a bug (a
+// logic_error), never a place for a second default that could drift from the schema's.
+const Value& filled(const Value& v, std::string_view key);
 
 }  // namespace reef::compiler
 
