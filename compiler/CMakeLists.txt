@@ -15,7 +15,7 @@ target_include_directories(reef_compiler_internal INTERFACE ${CMAKE_CURRENT_SOUR
 
 add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
-  src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
+  src/check/schema.cpp src/check/describe.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
   src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/surface_scatter.cpp
   creatures/registry.cpp ${REEF_CREATURE_SOURCES}
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp

@@ -80,8 +80,8 @@ TEST(Excerpt, SemanticErrorOfTheLoweringUnderlinesTheValue) {
 
 TEST(Excerpt, QuotedScalarsAndJsonKeysAreUnderlinedWithTheirQuotes) {
   EXPECT_EQ(first_printed("type_radius_quoted.yaml", false),
-            "type_radius_quoted.yaml:6:13: error: /scene/0/radius: found the string '1.5', expected a number above 0 up "
-            "to 1000 [type-mismatch]\n"
+            "type_radius_quoted.yaml:6:13: error: /scene/0/radius: found the string '1.5', expected a number more than 0 "
+            "and at most 1000 [type-mismatch]\n"
             "  6 |     radius: \"1.5\"\n"
             "    |             ^~~~~\n");
   EXPECT_EQ(first_printed("duplicate_key.json", false),

@@ -111,7 +111,7 @@ TEST(Docs, ReferenceCoversTheSchema) {
     }
   }
   // Ranges, enums and the number-or-range forms read as such.
-  EXPECT_NE(md.find("number > 0, ≤ 1000"), std::string::npos);
+  EXPECT_NE(md.find("a number more than 0 and at most 1000"), std::string::npos);
   EXPECT_NE(md.find("one of `wyvill`, `soft_objects`"), std::string::npos);
   EXPECT_NE(md.find("or {min, max}"), std::string::npos);
   EXPECT_NE(md.find("array of 3 numbers"), std::string::npos);

@@ -1,5 +1,7 @@
 #include "reef/compiler/check/schema.hpp"
 
+#include "reef/compiler/check/describe.hpp"
+
 #include <cmath>
 #include <map>
 #include <regex>
@@ -96,11 +98,6 @@ std::string describe(const Value& v) {
   return "a value";
 }
 
-std::string json_text(const json& j) {
-  if (j.is_string()) return "'" + j.get<std::string>() + "'";
-  return j.dump();
-}
-
 bool equals(const Value& v, const json& j) {
   if (j.is_string()) return v.type == Value::Type::string && v.text == j.get<std::string>();
   if (j.is_number()) return v.is_number() && v.number == j.get<double>();
@@ -109,52 +106,18 @@ bool equals(const Value& v, const json& j) {
   return false;
 }
 
-// What a schema expects, in a few words, for messages.
-std::string expectation(const json& schema);
+// What a schema expects, in a few words, for messages: the reference's words, without markup.
+std::string expectation(const json& schema) { return SchemaDescriber<json>(schema_json()).describe(schema); }
+
+std::string bound(const char* keyword, const json& s) { return SchemaDescriber<json>::bound(keyword, s[keyword]); }
 
 // An array schema of one length only (vec3: exactly 3 numbers).
 bool fixed_length(const json& s) {
   return s.contains("minItems") && s.contains("maxItems") && s["minItems"] == s["maxItems"];
 }
 
-// "3 numbers", "1 integer", "2 items": n items of an array schema, named by their type.
-std::string item_count(const json& s, std::size_t n) {
-  std::string type;
-  if (s.contains("items") && s["items"].is_object() && s["items"].contains("type") && s["items"]["type"].is_string())
-    type = s["items"]["type"].get<std::string>();
-  if (type == "number") return count_of(n, "number", "numbers");
-  if (type == "integer") return count_of(n, "integer", "integers");
-  if (type == "string") return count_of(n, "string", "strings");
-  return count_of(n, "item", "items");
-}
-
-std::string expectation(const json& raw) {
-  const json& s = resolve_ref(raw);
-  if (s.contains("const")) return json_text(s["const"]);
-  if (s.contains("enum")) {
-    std::string out = "one of ";
-    for (std::size_t i = 0; i < s["enum"].size(); ++i) out += (i ? ", " : "") + json_text(s["enum"][i]);
-    return out;
-  }
-  if (s.contains("oneOf")) {
-    std::string out;
-    for (std::size_t i = 0; i < s["oneOf"].size(); ++i) out += (i ? " or " : "") + expectation(s["oneOf"][i]);
-    return out;
-  }
-  std::string out = s.contains("type") ? s["type"].get<std::string>() : "value";
-  if (out == "array") {
-    out = fixed_length(s) ? "an array of " + item_count(s, s["minItems"].get<std::size_t>()) : "an array";
-  } else if (out == "number" || out == "integer") {
-    out = out == "number" ? "a number" : "an integer";
-    if (s.contains("exclusiveMinimum")) out += " above " + format_number(s["exclusiveMinimum"].get<double>());
-    else if (s.contains("minimum")) out += " from " + format_number(s["minimum"].get<double>());
-    if (s.contains("exclusiveMaximum")) out += " below " + format_number(s["exclusiveMaximum"].get<double>());
-    else if (s.contains("maximum")) out += " up to " + format_number(s["maximum"].get<double>());
-  } else if (out == "object") out = "an object";
-  else if (out == "boolean") out = "true or false";
-  else if (out == "string") out = s.contains("pattern") ? "a string matching " + s["pattern"].get<std::string>() : "a string";
-  return out;
-}
+// "3 numbers", "2 items": n items of an array schema, named by their type.
+std::string item_count(const json& s, std::size_t n) { return SchemaDescriber<json>(schema_json()).item_count(s, n); }
 
 class Checker {
  public:
@@ -163,7 +126,7 @@ class Checker {
   bool check(const json& raw, Value& v, const std::string& ptr) {
     const json& s = resolve_ref(raw);
     if (s.contains("const") && !equals(v, s["const"]))
-      return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + json_text(s["const"]));
+      return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(raw));
     if (s.contains("enum")) {
       bool any = false;
       for (const json& e : s["enum"]) any = any || equals(v, e);
@@ -171,15 +134,15 @@ class Checker {
         std::vector<std::string> names;
         for (const json& e : s["enum"]) if (e.is_string()) names.push_back(e.get<std::string>());
         const std::string guess = v.type == Value::Type::string ? closest_match(v.text, names) : "";
-        return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s),
+        return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(raw),
                     guess.empty() ? "" : "did you mean '" + guess + "'?");
       }
     }
     if (s.contains("type") && !type_matches(v, s["type"].get<std::string>()))
-      return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s));
+      return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(raw));
     bool ok = true;
     if (v.is_number()) ok = check_number(s, v, ptr) && ok;
-    if (v.type == Value::Type::string) ok = check_string(s, v, ptr) && ok;
+    if (v.type == Value::Type::string) ok = check_string(s, raw, v, ptr) && ok;
     if (v.type == Value::Type::sequence) ok = check_array(s, v, ptr) && ok;
     if (v.type == Value::Type::mapping) ok = check_object(s, v, ptr) && ok;
     if (s.contains("allOf"))
@@ -188,7 +151,7 @@ class Checker {
       Checker quiet(nullptr, false);
       if (quiet.check(s["if"], v, ptr) && s.contains("then")) ok = check(s["then"], v, ptr) && ok;
     }
-    if (s.contains("oneOf")) ok = check_one_of(s, v, ptr) && ok;
+    if (s.contains("oneOf")) ok = check_one_of(s, raw, v, ptr) && ok;
     return ok;
   }
 
@@ -204,18 +167,16 @@ class Checker {
     auto range_fail = [&](const std::string& what) {
       return fail(DiagnosticCode::out_of_range, v, ptr, "found " + describe(v) + ", expected " + what);
     };
-    if (s.contains("minimum") && x < s["minimum"].get<double>())
-      return range_fail("at least " + format_number(s["minimum"].get<double>()));
-    if (s.contains("maximum") && x > s["maximum"].get<double>())
-      return range_fail("at most " + format_number(s["maximum"].get<double>()));
+    if (s.contains("minimum") && x < s["minimum"].get<double>()) return range_fail(bound("minimum", s));
+    if (s.contains("maximum") && x > s["maximum"].get<double>()) return range_fail(bound("maximum", s));
     if (s.contains("exclusiveMinimum") && x <= s["exclusiveMinimum"].get<double>())
-      return range_fail("more than " + format_number(s["exclusiveMinimum"].get<double>()));
+      return range_fail(bound("exclusiveMinimum", s));
     if (s.contains("exclusiveMaximum") && x >= s["exclusiveMaximum"].get<double>())
-      return range_fail("less than " + format_number(s["exclusiveMaximum"].get<double>()));
+      return range_fail(bound("exclusiveMaximum", s));
     return true;
   }
 
-  bool check_string(const json& s, const Value& v, const std::string& ptr) {
+  bool check_string(const json& s, const json& raw, const Value& v, const std::string& ptr) {
     // Lengths count code points, as JSON Schema does.
     std::size_t length = 0;
     for (unsigned char c : v.text) length += (c & 0xc0) != 0x80 ? 1 : 0;
@@ -233,7 +194,7 @@ class Checker {
       auto it = cache.find(pattern);
       if (it == cache.end()) it = cache.emplace(pattern, std::regex(pattern, std::regex::ECMAScript)).first;
       if (!std::regex_search(v.text, it->second))
-        return fail(DiagnosticCode::bad_format, v, ptr, "found " + describe(v) + ", expected " + expectation(s));
+        return fail(DiagnosticCode::bad_format, v, ptr, "found " + describe(v) + ", expected " + expectation(raw));
     }
     return true;
   }
@@ -289,7 +250,7 @@ class Checker {
     return ok;
   }
 
-  bool check_one_of(const json& s, Value& v, const std::string& ptr) {
+  bool check_one_of(const json& s, const json& raw, Value& v, const std::string& ptr) {
     std::vector<std::size_t> matching;
     for (std::size_t i = 0; i < s["oneOf"].size(); ++i) {
       Checker quiet(nullptr, false);
@@ -315,13 +276,13 @@ class Checker {
         }
         if (!words.empty()) {
           const std::string guess = closest_match(v.text, words);
-          return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s),
+          return fail(DiagnosticCode::enum_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(raw),
                       guess.empty() ? "" : "did you mean '" + guess + "'?");
         }
       }
-      return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(s));
+      return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", expected " + expectation(raw));
     }
-    return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", which fits more than one form of " + expectation(s));
+    return fail(DiagnosticCode::type_mismatch, v, ptr, "found " + describe(v) + ", which fits more than one form of " + expectation(raw));
   }
 
   Diagnostics* out_;

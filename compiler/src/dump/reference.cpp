@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "reef/compiler/check/describe.hpp"
 #include "reef/compiler/check/schema.hpp"
 
 namespace reef::compiler {
@@ -30,22 +31,6 @@ std::string join(const std::vector<std::string>& parts, std::string_view sep) {
     out += parts[i];
   }
   return out;
-}
-
-// "a", "a or b", "a, b or c".
-std::string join_or(const std::vector<std::string>& parts) {
-  if (parts.size() <= 1) return join(parts, "");
-  return join(std::vector<std::string>(parts.begin(), parts.end() - 1), ", ") + " or " + parts.back();
-}
-
-// Shortest round-trip digits, never in exponent form (5e-05 reads as 0.00005).
-std::string number_text(const Json& v) {
-  if (v.is_number_unsigned()) return std::to_string(v.get<std::uint64_t>());
-  if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
-  char buf[512];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v.get<double>(), std::chars_format::fixed);
-  if (r.ec != std::errc()) return v.dump();
-  return std::string(buf, r.ptr);
 }
 
 // Whether a string must be quoted to read back as the same string in YAML flow style.
@@ -69,7 +54,7 @@ std::string flow(const Json& v) {
     const std::string s = v.get<std::string>();
     return needs_quotes(s) ? v.dump() : s;
   }
-  if (v.is_number()) return number_text(v);
+  if (v.is_number()) return schema_number(v);
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   if (v.is_null()) return "null";
   std::vector<std::string> parts;
@@ -125,7 +110,38 @@ std::string slug(const std::string& heading) {
 
 bool has_properties(const Json& s) { return s.is_object() && s.contains("properties") && s["properties"].is_object(); }
 
-std::string plural_noun(const std::string& type, bool plural) { return plural ? type + "s" : type; }
+// An object whose fields the reference still has to list, under a heading of its path.
+struct Pending {
+  std::string path;
+  const Json* schema;
+};
+
+std::string link_to(const std::map<std::string, std::string>& anchors, const std::string& text, const std::string& key) {
+  const auto it = anchors.find(key);
+  return "[" + text + "](#" + (it == anchors.end() ? std::string() : it->second) + ")";
+}
+
+// The describer's words with the reference's markup: values in code spans, definitions and
+// sub-objects linked to their sections (and the sub-objects queued for a table of their own).
+class Markdown : public SchemaDescriber<Json> {
+ public:
+  Markdown(const Json& root, const std::map<std::string, std::string>& anchors, std::vector<Pending>& pending)
+      : SchemaDescriber<Json>(root), anchors_(anchors), pending_(pending) {}
+
+ protected:
+  std::string literal(const Json& v) const override { return code(v.is_string() ? v.get<std::string>() : flow(v)); }
+  std::string name(const std::string& text, const std::string& definition) const override {
+    return link_to(anchors_, text, "def:" + definition);
+  }
+  std::string object(const Json& s, const std::string& path, const std::string& words) const override {
+    pending_.push_back({path, &s});
+    return words + ", see " + link_to(anchors_, code(path), "obj:" + path);
+  }
+
+ private:
+  const std::map<std::string, std::string>& anchors_;
+  std::vector<Pending>& pending_;
+};
 
 class Reference {
  public:
@@ -138,18 +154,13 @@ class Reference {
   const std::map<std::string, std::string>& anchors() const { return found_; }
 
  private:
-  struct Pending {
-    std::string path;
-    const Json* schema;
-  };
   using Keep = std::function<bool(const std::string&)>;
 
   void heading(int level, const std::string& text, const std::string& key);
   std::string link(const std::string& text, const std::string& key) const;
-  std::string describe(const Json& s, bool plural, const std::string& path, std::vector<Pending>& pending) const;
-  std::string describe_array(const Json& s, bool plural, const std::string& path, std::vector<Pending>& pending) const;
-  std::string describe_alternatives(const Json& alternatives, bool plural, const std::string& path,
-                                    std::vector<Pending>& pending) const;
+  std::string describe(const Json& s, const std::string& path, std::vector<Pending>& pending) const {
+    return Markdown(root_, anchors_, pending).describe(s, false, path);
+  }
   std::string description_of(const Json& s) const;
   std::string default_of(const Json& s, bool required) const;
   void fields_table(const Json& object, const std::string& path, const Keep& keep, std::vector<Pending>& pending);
@@ -176,8 +187,7 @@ void Reference::heading(int level, const std::string& text, const std::string& k
 }
 
 std::string Reference::link(const std::string& text, const std::string& key) const {
-  const auto it = anchors_.find(key);
-  return "[" + text + "](#" + (it == anchors_.end() ? std::string() : it->second) + ")";
+  return link_to(anchors_, text, key);
 }
 
 std::string Reference::description_of(const Json& s) const {
@@ -195,113 +205,6 @@ std::string Reference::default_of(const Json& s, bool required) const {
   return required ? "*required*" : "—";
 }
 
-std::string Reference::describe(const Json& s, bool plural, const std::string& path, std::vector<Pending>& pending) const {
-  if (!s.is_object()) return plural ? "values" : "any value";
-  if (s.contains("$ref")) {
-    const std::string ref = s["$ref"].get<std::string>();
-    const std::string name = ref.substr(ref.rfind('/') + 1);
-    if (!defs_.contains(name)) return code(ref);
-    const Json& def = defs_[name];
-    // Objects are links to their own section; simple shapes are spelt out, then linked.
-    if (has_properties(def) || def.contains("allOf") || def.value("type", "") == "object")
-      return link(plural ? name + "s" : name, "def:" + name);
-    std::vector<Pending> ignored;
-    return describe(def, plural, path, ignored) + " (" + link(name, "def:" + name) + ")";
-  }
-  if (s.contains("const")) return code(s["const"].is_string() ? s["const"].get<std::string>() : flow(s["const"]));
-  if (s.contains("oneOf")) return describe_alternatives(s["oneOf"], plural, path, pending);
-  if (s.contains("anyOf")) return describe_alternatives(s["anyOf"], plural, path, pending);
-  if (s.contains("enum")) {
-    std::vector<std::string> values;
-    for (const Json& v : s["enum"]) values.push_back(code(v.is_string() ? v.get<std::string>() : flow(v)));
-    return "one of " + join(values, ", ");
-  }
-  if (has_properties(s) && (!s.contains("type") || s["type"] == "object")) {
-    pending.push_back({path, &s});
-    return plural_noun("object", plural) + ", see " + link(code(path), "obj:" + path);
-  }
-  if (!s.contains("type")) return plural ? "values" : "any value";
-  if (s["type"].is_array()) {
-    std::vector<std::string> types;
-    for (const Json& t : s["type"]) types.push_back(plural_noun(t.get<std::string>(), plural));
-    return join_or(types);
-  }
-  const std::string type = s["type"].get<std::string>();
-  if (type == "number" || type == "integer") {
-    std::vector<std::string> bounds;
-    if (s.contains("minimum")) bounds.push_back("≥ " + number_text(s["minimum"]));
-    if (s.contains("exclusiveMinimum")) bounds.push_back("> " + number_text(s["exclusiveMinimum"]));
-    if (s.contains("maximum")) bounds.push_back("≤ " + number_text(s["maximum"]));
-    if (s.contains("exclusiveMaximum")) bounds.push_back("< " + number_text(s["exclusiveMaximum"]));
-    if (s.contains("multipleOf")) bounds.push_back("a multiple of " + number_text(s["multipleOf"]));
-    return plural_noun(type, plural) + (bounds.empty() ? "" : " " + join(bounds, ", "));
-  }
-  if (type == "string") {
-    std::vector<std::string> parts;
-    const bool has_min = s.contains("minLength"), has_max = s.contains("maxLength");
-    if (has_min && has_max)
-      parts.push_back("of " + number_text(s["minLength"]) + " to " + number_text(s["maxLength"]) + " characters");
-    else if (has_max) parts.push_back("of up to " + number_text(s["maxLength"]) + " characters");
-    else if (has_min) parts.push_back("of at least " + number_text(s["minLength"]) + " characters");
-    if (s.contains("pattern")) parts.push_back("matching " + code(s["pattern"].get<std::string>()));
-    return plural_noun(type, plural) + (parts.empty() ? "" : " " + join(parts, ", "));
-  }
-  if (type == "array") return describe_array(s, plural, path, pending);
-  return plural_noun(type, plural);
-}
-
-std::string Reference::describe_array(const Json& s, bool plural, const std::string& path,
-                                      std::vector<Pending>& pending) const {
-  const bool has_min = s.contains("minItems"), has_max = s.contains("maxItems");
-  const std::uint64_t lo = has_min ? s["minItems"].get<std::uint64_t>() : 0;
-  const std::uint64_t hi = has_max ? s["maxItems"].get<std::uint64_t>() : 0;
-  std::string count;
-  if (has_max && lo == hi) count = std::to_string(hi);
-  else if (has_max && lo > 0) count = std::to_string(lo) + " to " + std::to_string(hi);
-  else if (has_max) count = "up to " + std::to_string(hi);
-  else if (lo > 0) count = "at least " + std::to_string(lo);
-  const bool one = has_max ? hi == 1 : lo == 1;
-  const std::string items =
-      s.contains("items") ? describe(s["items"], !one, path + "[]", pending) : (one ? "value" : "values");
-  return std::string(plural ? "arrays of " : "array of ") + (count.empty() ? "" : count + " ") + items;
-}
-
-std::string Reference::describe_alternatives(const Json& alternatives, bool plural, const std::string& path,
-                                             std::vector<Pending>& pending) const {
-  std::vector<std::pair<std::string, std::string>> simple;  // (singular description, type) of the non-objects
-  for (const Json& alt : alternatives) {
-    std::vector<Pending> ignored;
-    if (!has_properties(alt)) simple.emplace_back(describe(alt, false, path, ignored), alt.value("type", "value"));
-  }
-  std::vector<std::string> parts;
-  for (const Json& alt : alternatives) {
-    if (!has_properties(alt)) {
-      parts.push_back(describe(alt, plural, path, pending));
-      continue;
-    }
-    std::vector<std::string> keys;
-    std::set<std::string> forms;
-    for (const auto& [k, prop] : alt["properties"].items()) {
-      keys.push_back(k);
-      std::vector<Pending> ignored;
-      forms.insert(describe(prop, false, path, ignored));
-    }
-    const std::string object = "{" + join(keys, ", ") + "}";
-    // {min, max} of the very numbers the plain form takes: say so rather than repeat them.
-    const std::pair<std::string, std::string>* same = nullptr;
-    if (forms.size() == 1)
-      for (const auto& sim : simple)
-        if (sim.first == *forms.begin()) same = &sim;
-    if (same) {
-      parts.push_back(object + " of such " + plural_noun(same->second, true));
-    } else {
-      pending.push_back({path, &alt});
-      parts.push_back(object + ", see " + link(code(path), "obj:" + path));
-    }
-  }
-  return join_or(parts);
-}
-
 void Reference::fields_table(const Json& object, const std::string& path, const Keep& keep,
                              std::vector<Pending>& pending) {
   std::set<std::string> required;
@@ -310,7 +213,7 @@ void Reference::fields_table(const Json& object, const std::string& path, const 
   out_ << "| Field | Type | Default | Description |\n|---|---|---|---|\n";
   for (const auto& [name, prop] : object["properties"].items()) {
     if (!keep(name)) continue;
-    out_ << "| " << code(name) << " | " << cell(describe(prop, false, path + "." + name, pending)) << " | "
+    out_ << "| " << code(name) << " | " << cell(describe(prop, path + "." + name, pending)) << " | "
          << cell(default_of(prop, required.count(name) > 0)) << " | " << cell(description_of(prop)) << " |\n";
   }
   out_ << "\n";
@@ -336,7 +239,7 @@ void Reference::top_level() {
   out_ << "| Key | Type | Default | Description |\n|---|---|---|---|\n";
   for (const auto& [key, prop] : props.items()) {
     std::vector<Pending> ignored;
-    const std::string type = has_properties(prop) ? "object" : describe(prop, false, key, ignored);
+    const std::string type = has_properties(prop) ? "an object" : describe(prop, key, ignored);
     out_ << "| " << link(code(key), "top:" + key) << " | " << cell(type) << " | "
          << cell(default_of(prop, required.count(key) > 0)) << " | " << cell(description_of(prop)) << " |\n";
   }
@@ -349,7 +252,7 @@ void Reference::top_level() {
       out_ << "- **Default:** " << default_of(prop, required.count(key) > 0) << "\n\n";
       fields_table(prop, key, [](const std::string&) { return true; }, pending);
     } else {
-      out_ << "- **Type:** " << describe(prop, false, key, pending) << "\n";
+      out_ << "- **Type:** " << describe(prop, key, pending) << "\n";
       out_ << "- **Default:** " << default_of(prop, required.count(key) > 0) << "\n\n";
     }
     sub_objects(pending, 4);
@@ -442,7 +345,7 @@ void Reference::common_types() {
     if (const std::string d = description_of(def); !d.empty()) out_ << paragraph(d) << "\n\n";
     std::vector<Pending> pending;
     if (has_properties(def)) fields_table(def, name, [](const std::string&) { return true; }, pending);
-    else out_ << "- **Type:** " << describe(def, false, name, pending) << "\n\n";
+    else out_ << "- **Type:** " << describe(def, name, pending) << "\n\n";
     sub_objects(pending, 4);
   }
 }
@@ -461,7 +364,8 @@ std::string Reference::render() {
           "`./build/reefc schema --markdown > schema/REFERENCE.md`.\n\n"
           "Every object takes only the keys listed: an unknown key is an error. In the tables, "
           "*required* marks a field that has no default and must be given, and — an optional field "
-          "without a default; bounds written ≥ and ≤ include the limit, > and < exclude it.\n\n";
+          "without a default. A Type is worded as the validator's messages word what they expected; "
+          "\"from a to b\" includes both limits.\n\n";
 
   out_ << "- " << link("Top-level keys", "sec:top") << "\n";
   if (defs_.contains("node")) {
