@@ -4,6 +4,7 @@
 
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/dump/reference.hpp"
@@ -35,47 +36,39 @@ std::string cell_in_reference(const std::string& heading, const std::string& fie
   return std::regex_replace(cell, std::regex("`([^`]*)`"), "'$1'");
 }
 
+struct Case {
+  const char* what;
+  std::string spec;          // a spec whose first diagnostic is about the node
+  std::string heading, field;  // where the reference words the same node
+  std::string words;         // what both say
+};
+
 const std::string point = "version: 1\nscene:\n  - kind: point\n    radius: 1\n";
 
-TEST(Describe, NumberWithExclusiveMinimum) {
-  const std::string words = expected_by_validator("version: 1\nscene:\n  - kind: point\n    radius: '1.5'\n");
-  EXPECT_EQ(words, "a number more than 0 and at most 1000");
-  EXPECT_EQ(words, cell_in_reference("### `point`", "radius"));
+const std::vector<Case>& cases() {
+  static const std::vector<Case> all = {
+      {"a number with an exclusive minimum", "version: 1\nscene:\n  - kind: point\n    radius: '1.5'\n", "### `point`",
+       "radius", "a number more than 0 and at most 1000"},
+      {"an integer range", point + "mesh: {max_triangles: lots}\n", "### `mesh`", "max_triangles",
+       "an integer from 100 to 50000000"},
+      {"an enum", point + "    kernel: wyvil\n", "### `point`", "kernel", "one of 'wyvill', 'soft_objects'"},
+      {"a vec3 $ref", point + "    transform: {translate: 5}\n", "### `transform`", "translate",
+       "an array of 3 numbers from -1000000 to 1000000 (vec3)"},
+      {"an array with minItems and maxItems", "version: 1\nscene:\n  - {kind: union, children: 5}\n", "### `union`",
+       "children", "an array of 1 to 10000 nodes"},
+      {"a oneOf", "version: 1\nscene:\n  - kind: stomphia_coccinea\n    tentacles: {divergence_angle: [1]}\n",
+       "#### `stomphia_coccinea.tentacles`", "divergence_angle", "a number more than 0 and less than 360 or 'golden'"},
+      {"a oneOf behind a $ref, named after its definition", "version: 1\nscene:\n  - {kind: point, radius: 1, pieces: all}\n",
+       "### `point`", "pieces", "an integer from 1 to 10000 or 'any' (pieces)"},
+  };
+  return all;
 }
 
-TEST(Describe, IntegerRange) {
-  const std::string words = expected_by_validator(point + "mesh: {max_triangles: lots}\n");
-  EXPECT_EQ(words, "an integer from 100 to 50000000");
-  EXPECT_EQ(words, cell_in_reference("### `mesh`", "max_triangles"));
-}
-
-TEST(Describe, Enum) {
-  const std::string words = expected_by_validator(point + "    kernel: wyvil\n");
-  EXPECT_EQ(words, "one of 'wyvill', 'soft_objects'");
-  EXPECT_EQ(words, cell_in_reference("### `point`", "kernel"));
-}
-
-TEST(Describe, Vec3Reference) {
-  const std::string words = expected_by_validator(point + "    transform: {translate: 5}\n");
-  EXPECT_EQ(words, "an array of 3 numbers from -1000000 to 1000000 (vec3)");
-  EXPECT_EQ(words, cell_in_reference("### `transform`", "translate"));
-}
-
-TEST(Describe, ArrayWithMinAndMaxItems) {
-  const std::string words = expected_by_validator("version: 1\nscene:\n  - {kind: union, children: 5}\n");
-  EXPECT_EQ(words, "an array of 1 to 10000 nodes");
-  EXPECT_EQ(words, cell_in_reference("### `union`", "children"));
-}
-
-TEST(Describe, OneOf) {
-  const std::string angle = expected_by_validator(
-      "version: 1\nscene:\n  - kind: stomphia_coccinea\n    tentacles: {divergence_angle: [1]}\n");
-  EXPECT_EQ(angle, "a number more than 0 and less than 360 or 'golden'");
-  EXPECT_EQ(angle, cell_in_reference("#### `stomphia_coccinea.tentacles`", "divergence_angle"));
-  // A oneOf behind a $ref: named after its definition in both.
-  const std::string pieces = expected_by_validator("version: 1\nscene:\n  - {kind: point, radius: 1, pieces: all}\n");
-  EXPECT_EQ(pieces, "an integer from 1 to 10000 or 'any' (pieces)");
-  EXPECT_EQ(pieces, cell_in_reference("### `point`", "pieces"));
+TEST(Describe, TheValidatorAndTheReferenceSayTheSame) {
+  for (const Case& c : cases()) {
+    EXPECT_EQ(expected_by_validator(c.spec), c.words) << c.what;
+    EXPECT_EQ(cell_in_reference(c.heading, c.field), c.words) << c.what;
+  }
 }
 
 }  // namespace

@@ -11,23 +11,14 @@
 #include "lower/surface_scatter.hpp"
 #include "reef/attr/random.hpp"
 #include "reef/eval/evaluate.hpp"
+#include "support/pattern_helpers.hpp"
 
 namespace reef::compiler {
 namespace {
 
-CompiledSpec compile_text(const std::string& text) {
-  LoadedSpec s = load_spec_text(text, "p.yaml");
-  for (const auto& d : s.diagnostics.list()) ADD_FAILURE() << format_diagnostic(d, DiagnosticFormat::text);
-  EXPECT_TRUE(s.spec);
-  return s.spec ? std::move(*s.spec) : CompiledSpec{};
-}
-
-std::vector<Feature> copies(const CompiledSpec& c) {
-  std::vector<Feature> out;
-  for (const Feature& f : c.features)
-    if (f.kind == "pattern_copy") out.push_back(f);
-  return out;
-}
+using test::compile_text;
+using test::copies;
+using test::surface_point;
 
 // Each copy's turn: the linear part of the transform that places it, in copy order.
 std::vector<mat3> turns(const CompiledSpec& c) {
@@ -91,19 +82,12 @@ TEST(PatternOptions, ScatterGridPlacesTheSameStartsWhateverTheSeed) {
   const auto placed = copies(c);
   ASSERT_GT(placed.size(), 40u);
   const NodeId on = c.tree.node(c.items[0].root).children[0];
-  for (std::size_t i = 0; i < placed.size(); ++i) {
-    const vec3 surface = placed[i].position + placed[i].depth * placed[i].direction;
-    EXPECT_NEAR(evaluate(c.tree, on, surface).value, kIso, 1e-5) << i;
-    EXPECT_GE(placed[i].depth, 0.05);
-    EXPECT_LE(placed[i].depth, 0.1);
-    for (std::size_t j = i + 1; j < placed.size(); ++j)
-      EXPECT_GE(glm::length(surface - (placed[j].position + placed[j].depth * placed[j].direction)), 0.6);
-  }
+  test::expect_scattered(c, on, placed, {0.05, 0.1}, 0.6);
   // count takes the grid's first copies, from the bottom up.
   const auto ten = copies(compile_text(scatter("    method: grid\n    count: 10\n")));
   ASSERT_EQ(ten.size(), 10u);
   for (std::size_t k = 0; k < 10; ++k)
-    EXPECT_NEAR(glm::length(ten[k].position - (placed[k].position + placed[k].depth * placed[k].direction)), 0.0, 1e-12) << k;
+    EXPECT_NEAR(glm::length(ten[k].position - surface_point(placed[k])), 0.0, 1e-12) << k;
 }
 
 TEST(SurfaceScatter, RoomIsTheLeastOverEveryKeptCopyWhateverTheCells) {

@@ -11,25 +11,20 @@
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "support/helpers.hpp"
+#include "support/pattern_helpers.hpp"
 #include "support/spec_helpers.hpp"
 
 namespace reef::compiler {
 namespace {
 
 using test::compile_text;
+using test::copies;
 using test::of_kind;
 
 std::vector<Diagnostic> errors_of(const std::string& text) {
   const LoadedSpec s = load_spec_text(text, "p.yaml");
   EXPECT_FALSE(s.spec);
   return s.diagnostics.list();
-}
-
-std::vector<Feature> copies(const CompiledSpec& c) {
-  std::vector<Feature> out;
-  for (const Feature& f : c.features)
-    if (f.kind == "pattern_copy") out.push_back(f);
-  return out;
 }
 
 const std::string kHead = "version: 1\nseed: 5\nscene:\n";
@@ -91,17 +86,8 @@ TEST(Pattern, ScatteredCopiesSitOnTheSurfaceNeverCloserThanTheSpacing) {
   const auto placed = copies(c);
   ASSERT_GT(placed.size(), 40u);
   const NodeId on = c.tree.node(c.items[0].root).children[0];
-  for (std::size_t i = 0; i < placed.size(); ++i) {
-    const vec3 surface = placed[i].position + placed[i].depth * placed[i].direction;
-    EXPECT_NEAR(evaluate(c.tree, on, surface).value, kIso, 1e-5) << i;
+  for (const vec3& surface : test::expect_scattered(c, on, placed, {0.05, 0.15}, 0.5))
     EXPECT_NEAR(glm::length(surface), 2.0, 1e-3);
-    EXPECT_GE(placed[i].depth, 0.05);
-    EXPECT_LE(placed[i].depth, 0.15);
-    for (std::size_t j = i + 1; j < placed.size(); ++j) {
-      const vec3 other = placed[j].position + placed[j].depth * placed[j].direction;
-      EXPECT_GE(glm::length(surface - other), 0.5);
-    }
-  }
 }
 
 TEST(Pattern, ScatterFillsUntilThereIsNoMoreRoom) {

@@ -213,8 +213,7 @@ ExitCode run_compile(const CompileRequest& a) {
   if (const Status s = write_meshes(a, loaded, meshes, preset); !s.ok()) return io_error(s);
   Progress(a.quiet || a.json).stage("write", write_clock.seconds());
   summary["stages"].push_back({{"stage", "write"}, {"seconds", write_clock.seconds()}});
-  summary["output"] = a.output;
-  summary["quality"] = std::string(preset_name(preset));
+  add_output(summary, a.output, preset);
   summary["reproducible"] = !a.parallel_mesher;
   summary["seconds"] = total.seconds();
   if (a.json) std::cout << summary.dump(2) << "\n";

@@ -50,6 +50,11 @@ nlohmann::ordered_json item_report(const ItemMesh& m, const CompiledSpec& spec) 
   return j;
 }
 
+void add_output(nlohmann::ordered_json& summary, const std::string& output, QualityPreset preset) {
+  summary["output"] = output;
+  summary["quality"] = std::string(preset_name(preset));
+}
+
 void print_text_report(const nlohmann::ordered_json& summary, std::ostream& err) {
   if (!summary.contains("items")) return;
   for (const auto& item : summary["items"]) {

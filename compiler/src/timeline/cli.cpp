@@ -8,6 +8,7 @@
 
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/api/console.hpp"
+#include "reef/compiler/api/report.hpp"
 #include "reef/compiler/timeline/frames.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/io/read_file.hpp"
@@ -113,15 +114,15 @@ int timeline_compile(const TimelineCliArgs& a) {
     return kUsage;
   }
   if (a.json) {
-    nlohmann::ordered_json j{{"output", a.out},
-                             {"quality", std::string(preset_name(preset))},
-                             {"frames", result.frames},
-                             {"item_frames", result.item_frames},
-                             {"meshes", result.meshed},
-                             {"reused_share", result.reused_share()},
-                             {"lower_seconds", result.lower_seconds},
-                             {"mesh_seconds", result.mesh_seconds},
-                             {"bytes", bytes.size()}};
+    nlohmann::ordered_json j;
+    add_output(j, a.out, preset);
+    j["frames"] = result.frames;
+    j["item_frames"] = result.item_frames;
+    j["meshes"] = result.meshed;
+    j["reused_share"] = result.reused_share();
+    j["lower_seconds"] = result.lower_seconds;
+    j["mesh_seconds"] = result.mesh_seconds;
+    j["bytes"] = bytes.size();
     for (const AnimationClip& c : result.book.clips)
       j["animations"].push_back({{"name", c.name}, {"first_frame", c.first}, {"last_frame", c.last}});
     std::cout << j.dump(2) << "\n";
