@@ -1,8 +1,4 @@
 # The compiler: spec reading, validation, lowering, creature generators and reefc.
-set(REEF_SCHEMA_FILE ${PROJECT_SOURCE_DIR}/schema/reef.schema.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${REEF_SCHEMA_FILE})
-file(READ ${REEF_SCHEMA_FILE} REEF_SCHEMA_TEXT)
-configure_file(src/check/schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
 configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp @ONLY)
 
 # A creature is a folder under creatures/: its sources join the library without a line here.
@@ -15,12 +11,12 @@ target_include_directories(reef_compiler_internal INTERFACE ${CMAKE_CURRENT_SOUR
 
 add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
-  src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
-  src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/surface_scatter.cpp
+  src/check/schema.cpp src/schema/vocabulary.cpp src/schema/spec_schema.cpp src/schema/kinds_port.cpp
+  src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/pattern_schema.cpp src/lower/surface_scatter.cpp
   creatures/registry.cpp ${REEF_CREATURE_SOURCES}
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
-  src/timeline/timeline.cpp src/timeline/frames.cpp src/timeline/cli.cpp
+  src/timeline/timeline.cpp src/timeline/schema.cpp src/timeline/frames.cpp src/timeline/cli.cpp
   src/api/commands.cpp src/api/console.cpp src/api/report.cpp
 )
 target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/creatures ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -177,8 +177,9 @@ if(REEF_BUILD_BENCH)
   target_compile_definitions(bench PRIVATE REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-# The docs: schema/REFERENCE.md is what `reefc schema --markdown` prints, and every
-# example has a preview in docs/images/ that the README shows.
+# The docs: schema/reef.schema.json is what `reefc schema` prints, schema/REFERENCE.md what
+# `reefc schema --markdown` prints, and every example has a preview in docs/images/ that
+# the README shows.
 reef_test(reef_docs_tests e2e/docs_test.cpp)
 add_dependencies(reef_docs_tests reefc)
 

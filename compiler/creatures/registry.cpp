@@ -10,8 +10,8 @@ namespace reef::compiler {
 namespace {
 // One line per creature.
 constexpr std::array kCreatures{
-    CreatureEntry{"stomphia_coccinea", &lower_stomphia},
-    CreatureEntry{"dermasterias_imbricata", &lower_dermasterias},
+    CreatureEntry{"stomphia_coccinea", &lower_stomphia, &stomphia_schema},
+    CreatureEntry{"dermasterias_imbricata", &lower_dermasterias, &dermasterias_schema},
 };
 }  // namespace
 

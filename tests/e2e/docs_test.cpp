@@ -1,5 +1,7 @@
-// The docs keep up with the code: schema/REFERENCE.md is what `reefc schema --markdown`
-// prints today, and every example has a preview image in docs/images/ that the README shows.
+// The docs keep up with the code: schema/reef.schema.json is what `reefc schema` prints
+// today (the schema the code generates), schema/REFERENCE.md is what `reefc schema
+// --markdown` prints, and every example has a preview image in docs/images/ that the
+// README shows.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -26,6 +28,7 @@ using test::read_text;
 namespace fs = std::filesystem;
 
 const char* const kRefresh = "./build/reefc schema --markdown > schema/REFERENCE.md";
+const char* const kRefreshSchema = "./build/reefc schema > schema/reef.schema.json";
 
 // stdout of reefc with `args`, and its exit code.
 std::string reefc_stdout(const std::string& args, int& code) {
@@ -59,23 +62,41 @@ std::vector<fs::path> example_files() {
   return files;
 }
 
+// Empty when the committed file `name` (under the source tree) holds `generated`; else
+// where they part, and how to refresh it.
+std::string staleness(const std::string& name, const std::string& generated, const char* refresh, const char* by) {
+  const fs::path committed_path = fs::path(test::source_dir()) / name;
+  if (!fs::exists(committed_path)) return name + " is missing; create it with: " + refresh;
+  const std::string committed = read_text(committed_path);
+  if (committed == generated) return "";
+  const std::vector<std::string> a = lines_of(committed), b = lines_of(generated);
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  std::ostringstream out;
+  out << name << " is stale: it differs from `" << by << "` from line " << i + 1 << ":\n"
+      << "  committed: " << (i < a.size() ? a[i] : "(end of file)") << "\n"
+      << "  generated: " << (i < b.size() ? b[i] : "(end of file)") << "\n"
+      << "Refresh it (after building reefc) with: " << refresh;
+  return out.str();
+}
+
 TEST(Docs, ReferenceIsFresh) {
   int code = 0;
   const std::string generated = reefc_stdout("schema --markdown", code);
   ASSERT_EQ(code, 0);
   EXPECT_EQ(generated, compiler::schema_reference_markdown()) << "reefc and the library print different references";
+  const std::string stale = staleness("schema/REFERENCE.md", generated, kRefresh, "reefc schema --markdown");
+  EXPECT_TRUE(stale.empty()) << stale;
+}
 
-  const fs::path committed_path = fs::path(test::source_dir()) / "schema" / "REFERENCE.md";
-  ASSERT_TRUE(fs::exists(committed_path)) << "schema/REFERENCE.md is missing; create it with: " << kRefresh;
-  const std::string committed = read_text(committed_path);
-  if (committed == generated) return;
-  const std::vector<std::string> a = lines_of(committed), b = lines_of(generated);
-  std::size_t i = 0;
-  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
-  FAIL() << "schema/REFERENCE.md is stale: it differs from `reefc schema --markdown` from line " << i + 1 << ":\n"
-         << "  committed: " << (i < a.size() ? a[i] : "(end of file)") << "\n"
-         << "  generated: " << (i < b.size() ? b[i] : "(end of file)") << "\n"
-         << "Refresh it (after building reefc) with: " << kRefresh;
+// Editors and ajv read the committed file; the validator reads the schema the code builds.
+TEST(Docs, SchemaIsFresh) {
+  int code = 0;
+  const std::string generated = reefc_stdout("schema", code);
+  ASSERT_EQ(code, 0);
+  EXPECT_EQ(generated, std::string(compiler::schema_text())) << "reefc and the library print different schemas";
+  const std::string stale = staleness("schema/reef.schema.json", generated, kRefreshSchema, "reefc schema");
+  EXPECT_TRUE(stale.empty()) << stale;
 }
 
 TEST(Docs, ReferenceIsDeterministic) {

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "reef/compiler/lower/context.hpp"
+#include "reef/compiler/schema/kind_schema.hpp"
 
 namespace reef::compiler {
 
@@ -13,5 +14,8 @@ namespace reef::compiler {
 // length, widths, lift and bend; the madreporite sits on the disk. Every value comes from
 // the schema's defaults, which the validator fills in.
 NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string& ptr);
+
+// Its schema (schema.cpp): the keys lower_dermasterias reads, their ranges and defaults.
+KindSchema dermasterias_schema();
 
 }  // namespace reef::compiler

@@ -1,6 +1,6 @@
 #pragma once
 // The anemone's spec as typed values: read once from the schema-filled spec, whose
-// defaults (tools/gen_schema.py) are the only ones.
+// defaults (schema.cpp) are the only ones.
 #include <cstdint>
 #include <string>
 #include <string_view>

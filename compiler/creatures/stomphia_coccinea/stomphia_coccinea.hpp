@@ -2,6 +2,7 @@
 #include <string>
 
 #include "reef/compiler/lower/context.hpp"
+#include "reef/compiler/schema/kind_schema.hpp"
 
 namespace reef::compiler {
 
@@ -9,5 +10,8 @@ namespace reef::compiler {
 // cylinder and two tori, a mouth cut by CSG, and tentacles placed by phyllotaxis,
 // moved onto the body by surface search and bent by seeded noise.
 NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& ptr);
+
+// Its schema (schema.cpp): the keys lower_stomphia reads, their ranges and defaults.
+KindSchema stomphia_schema();
 
 }  // namespace reef::compiler

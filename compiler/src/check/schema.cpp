@@ -4,10 +4,19 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <string>
+
+#include "reef/compiler/schema/spec_schema.hpp"
 
 namespace reef::compiler {
 
 using nlohmann::json;
+
+// As Python's json.dumps(indent=2) wrote the committed file, so the two compare byte for byte.
+std::string_view schema_text() {
+  static const std::string text = spec_schema().dump(2, ' ', true) + "\n";
+  return text;
+}
 
 const json& schema_json() {
   static const json schema = json::parse(schema_text());

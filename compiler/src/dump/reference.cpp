@@ -19,8 +19,8 @@ namespace reef::compiler {
 
 namespace {
 
-// The schema in its file order: schema_json() sorts keys, and the reference reads best in
-// the order the schema's authors wrote.
+// The schema in its written order: schema_json() sorts keys, and the reference reads best
+// in the order the fragments write them.
 using Json = nlohmann::ordered_json;
 
 std::string join(const std::vector<std::string>& parts, std::string_view sep) {

@@ -1,6 +1,8 @@
 #pragma once
-// The JSON Schema in schema/reef.schema.json is the one description of the spec's shape:
-// this validator reads it (embedded at build time), so the checks cannot drift from it.
+// The JSON Schema the code builds from its own fragments (compiler/src/schema/spec_schema.cpp)
+// is the one description of the spec's shape: this validator reads it, so the checks cannot
+// drift from it. schema/reef.schema.json is its printout for editors and ajv; a test
+// fails when the two differ.
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -10,7 +12,8 @@
 
 namespace reef::compiler {
 
-// The schema's text, as committed in schema/reef.schema.json.
+// The schema's text, as `reefc schema` prints it and schema/reef.schema.json holds it;
+// built once (thread-safe) on first use.
 std::string_view schema_text();
 const nlohmann::json& schema_json();
 

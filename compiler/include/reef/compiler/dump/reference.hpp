@@ -1,7 +1,7 @@
 #pragma once
-// The readable spec reference, generated from the JSON Schema's own descriptions
-// (schema/reef.schema.json, embedded at build time), so it cannot drift from what the
-// validator enforces. Committed as schema/REFERENCE.md; a test fails when it is stale.
+// The readable spec reference, generated from the JSON Schema's own descriptions (the
+// schema the code builds, which schema/reef.schema.json holds), so it cannot drift from
+// what the validator enforces. Committed as schema/REFERENCE.md; a test fails when it is stale.
 #include <string>
 
 namespace reef::compiler {

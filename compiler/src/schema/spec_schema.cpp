@@ -1,0 +1,216 @@
+// The assembler: the spec's top level, the keys every node shares and the shared
+// definitions are written here; every kind's own keys come from the fragment beside its
+// code.
+#include "reef/compiler/schema/spec_schema.hpp"
+
+#include "registry.hpp"
+#include "reef/compiler/schema/vocabulary.hpp"
+
+namespace reef::compiler {
+
+namespace {
+
+using namespace schema;
+using Kinds = std::vector<std::pair<std::string, KindSchema>>;
+
+Json scale() {
+  const Json factor = {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 1000}};
+  return {{"oneOf", Json::array({factor, array(factor, 3, 3)})},
+          {"description",
+           "Uniform scale factor or per-axis [sx, sy, sz], each above 0 (a mirror would turn the surface inside out)."},
+          {"default", 1}};
+}
+
+Json transform() {
+  return record("An affine transform: scale, then rotate about x, y, z, then translate.", {},
+                {{"translate", vec3("Translation.", {0, 0, 0})},
+                 {"rotate", vec3("Rotation in degrees about x, then y, then z.", {0, 0, 0})},
+                 {"scale", scale()}});
+}
+
+Json material() {
+  return record(
+      "A part's surface material. Each triangle takes the material of the part that dominates the field at its centre; "
+      "the parts together stay one closed surface. Translucency is written with KHR_materials_transmission, "
+      "KHR_materials_volume and KHR_materials_ior, which viewers without them ignore (they draw the base colour, "
+      "opaque).",
+      {"name"},
+      {{"name", name("Name of the glTF material.")},
+       {"transmission", num("Fraction of light that passes through the surface: 0 opaque, 1 clear as glass "
+                            "(KHR_materials_transmission).",
+                            {.def = 0, .min = 0, .max = 1})},
+       {"thickness", num("Thickness of the part's volume, in the spec's units (KHR_materials_volume): about a "
+                         "tentacle's diameter; 0 a thin wall.",
+                         {.def = 0, .min = 0, .max = 1000})},
+       {"ior", num("Index of refraction (KHR_materials_ior); soft tissue is about 1.37.", {.def = 1.5, .min = 1, .max = 3})},
+       {"roughness", num("PBR roughness of the part; unset: the output's roughness.", {.min = 0, .max = 1})},
+       {"attenuation_colour", colour("The colour white light turns to after attenuation_distance inside the volume.")},
+       {"attenuation_distance", num("Distance inside the volume, in the spec's units, after which light has the "
+                                    "attenuation colour; unset: no attenuation.",
+                                    {.exmin = 0, .max = 1000000})}});
+}
+
+// The definitions every kind refers to.
+Json shared_definitions() {
+  const Json coordinate = {{"type", "number"}, {"minimum", -1000000}, {"maximum", 1000000}};
+  const Json count = {{"type", "integer"}, {"minimum", 1}, {"maximum", 10000}};
+  return {{"vec3", with(array(coordinate, 3, 3),
+                        {{"description", "A point or vector [x, y, z] in the spec's units; y is up."}})},
+          {"range", with(array({{"type", "number"}}, 2, 2), {{"description", "A closed interval [low, high]."}})},
+          {"colour", {{"type", "string"}, {"pattern", "^#[0-9a-fA-F]{6}$"}, {"description", "An sRGB colour written #rrggbb."}}},
+          {"pieces", {{"oneOf", Json::array({count, {{"const", "any"}}})},
+                      {"description", "A number of separate pieces, from 1, or any."}}},
+          {"transform", transform()},
+          {"material", material()}};
+}
+
+// A raw scene item's piece count. No default: one would be filled into nested nodes too,
+// where the compiler refuses the key.
+Json raw_pieces() {
+  return ref("pieces",
+             "Scene items only: how many separate pieces the item's mesh must have, or any. Without it a raw item may "
+             "mesh to any number of pieces; with a number, any other count is an error. Refused on a node nested in an "
+             "item.");
+}
+
+Json creature_pieces() {
+  return {{"const", 1},
+          {"description",
+           "A creature is always one piece: only 1 is accepted, and a creature that falls apart is an error without it."}};
+}
+
+// The keys every node shares, first in each kind's properties.
+Json common(const std::string& kind, const std::string& desc) {
+  return {{"kind", {{"const", kind}, {"description", desc}}},
+          {"name", name("Name of the node: the glTF node name for a scene item, and how the tree dump refers to it.")},
+          {"transform", ref("transform", "Moves the node: scale, then rotate, then translate.")},
+          {"colour", colour("Colour of the whole subtree, as #rrggbb sRGB.")},
+          {"material", ref("material",
+                           "Material of the whole subtree, a part of its own in the glTF (a primitive with this "
+                           "material); untagged parts take the wet skin.")}};
+}
+
+Json node(const std::string& kind, const KindSchema& k, const Json& pieces) {
+  Json props = with(common(kind, k.description), k.properties);
+  props["pieces"] = pieces;
+  std::vector<std::string> required{"kind"};
+  required.insert(required.end(), k.required.begin(), k.required.end());
+  return {{"type", "object"},
+          {"description", k.description},
+          {"additionalProperties", false},
+          {"required", required},
+          {"properties", props}};
+}
+
+// A case of the node definition: a node of this kind is checked against its definition.
+Json kind_case(const std::string& kind) {
+  return {{"if", {{"properties", {{"kind", {{"const", kind}}}}}, {"required", Json::array({"kind"})}}},
+          {"then", {{"$ref", "#/definitions/" + kind}}}};
+}
+
+// Adds each kind's definition and its case of the node definition, in `kinds` order.
+void add_kinds(const Kinds& kinds, const Json& pieces, Json& defs, Json& names, Json& cases) {
+  for (const auto& [kind, k] : kinds) {
+    defs[kind] = node(kind, k, pieces);
+    names.push_back(kind);
+    cases.push_back(kind_case(kind));
+  }
+}
+
+Json definitions() {
+  Json defs = shared_definitions(), names = Json::array(), cases = Json::array();
+  add_kinds(spec_kind_schemas(), raw_pieces(), defs, names, cases);
+  add_kinds(pattern_schemas(), raw_pieces(), defs, names, cases);
+  Kinds creatures_kinds;
+  for (const CreatureEntry& c : creatures()) creatures_kinds.emplace_back(std::string(c.kind), c.schema());
+  add_kinds(creatures_kinds, creature_pieces(), defs, names, cases);
+  defs["node"] = {{"type", "object"},
+                  {"description", "A scene node: a creature or a raw BlobTree node, selected by 'kind'."},
+                  {"required", Json::array({"kind"})},
+                  {"properties", {{"kind", {{"type", "string"}, {"enum", names}, {"description", "What the node is."}}}}},
+                  {"allOf", cases}};
+  return defs;
+}
+
+Json mesh() {
+  return obj(
+      "How finely to mesh.",
+      {{"quality", enumeration("Preset: draft, preview or final.", {"draft", "preview", "final"}, "preview")},
+       {"surface_error", num("Largest facet distance from the surface, as a fraction of the model's bounding-box "
+                             "diagonal; overrides the preset.",
+                             {.min = 0.00005, .max = 0.05})},
+       {"facet_size", num("Largest triangle circumradius, as a fraction of the diagonal; overrides the preset.",
+                          {.min = 0.001, .max = 0.5})},
+       {"facet_angle", num("Smallest triangle angle, degrees; overrides the preset.", {.min = 5, .max = 30})},
+       {"max_triangles", num("Triangle budget per scene item; a larger mesh is an error.",
+                             {.def = 5000000, .min = 100, .max = 50000000, .integer = true})},
+       {"bounds", record("The box every scene item's surface must lie in, in the spec's units; a surface reaching "
+                         "outside it is an error.",
+                         {"min", "max"},
+                         {{"min", vec3("The box's lowest corner.")}, {"max", vec3("The box's highest corner.")}})}});
+}
+
+Json output() {
+  return obj("What the glTF holds.",
+             {{"transmission", boolean("Add KHR_materials_transmission, for translucent tissue.", false)},
+              {"roughness", num("PBR roughness of the wet skin.", {.def = 0.45, .min = 0, .max = 1})}});
+}
+
+Json scene() {
+  return {{"type", "array"},
+          {"minItems", 1},
+          {"maxItems", 64},
+          {"items", {{"$ref", "#/definitions/node"}}},
+          {"description", "The scene items; each is meshed on its own into one glTF node."}};
+}
+
+Json contact() {
+  const Json item_name = {{"type", "string"}, {"minLength", 1}, {"maxLength", 64}, {"description", "A scene item's name."}};
+  const Json between = {{"type", "array"},
+                        {"minItems", 2},
+                        {"maxItems", 2},
+                        {"items", item_name},
+                        {"description", "The names of the two scene items in contact."}};
+  const Json one = record("One contact between two scene items.", {"between"},
+                          {{"between", between},
+                           {"band", num("Width of the bulge's propagation band around the contact, in field units (the "
+                                        "iso value is 0.5).",
+                                        {.def = 0.2, .exmin = 0, .max = 0.5})}});
+  return {{"type", "array"},
+          {"maxItems", 64},
+          {"default", Json::array()},
+          {"description",
+           "Scene items pressed against each other by precise contact (Cani-Gascuel 1993): where two items' fields "
+           "overlap, each is deformed by the other so that their surfaces meet with no gap and no interpenetration, "
+           "with a bulge around the contact; each item stays its own mesh."},
+          {"items", one}};
+}
+
+Json top_level() {
+  return {{"$schema", {{"type", "string"}, {"description", "Where editors find this schema."}}},
+          {"version", {{"const", 1}, {"description", "Spec format version; 1 is the only one."}}},
+          {"units", enumeration("Length unit of every size in the spec; the glTF is always in metres.", {"mm", "cm", "m"},
+                                "cm")},
+          {"seed", seed("Seed of all noise and randomness: the same seed gives the same model.", 1)},
+          {"mesh", mesh()},
+          {"output", output()},
+          {"scene", scene()},
+          {"contact", contact()},
+          {"timeline", timeline_schema()}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json spec_schema() {
+  return {{"$schema", "http://json-schema.org/draft-07/schema#"},
+          {"$id", "https://reef.invalid/schema/reef.schema.json"},
+          {"title", "Reef creature spec"},
+          {"description", "A Reef spec: creatures and raw BlobTree nodes, compiled to a manifold glTF."},
+          {"type", "object"},
+          {"additionalProperties", false},
+          {"required", Json::array({"version", "scene"})},
+          {"properties", top_level()},
+          {"definitions", definitions()}};
+}
+
+}  // namespace reef::compiler
