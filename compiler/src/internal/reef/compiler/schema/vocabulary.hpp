@@ -31,7 +31,8 @@ Json ref(const std::string& definition, const std::string& desc);
 Json name(const std::string& desc, const Json& def = nullptr);
 // An object of `props` that may be left out (its default is {}).
 Json obj(const std::string& desc, const Json& props);
-// An object whose keys are all of `props`, or those of `required` at least.
+// An object that takes only the keys of `props` and needs those of `required` (none: the
+// key is left out).
 Json record(const std::string& desc, const std::vector<std::string>& required, const Json& props);
 // An array of up to `max_items` `items`, and at least `min_items` unless that is 0 (no bound).
 Json array(const Json& items, int min_items, int max_items);
