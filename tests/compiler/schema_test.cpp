@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "creatures/registry.hpp"
 #include "reef/compiler/compile.hpp"
+#include "reef/compiler/schema/spec_schema.hpp"
 #include "reef/compiler/source/reader.hpp"
 
 namespace reef::compiler {
@@ -23,6 +25,45 @@ void collect_keywords(const nlohmann::json& s, bool in_properties, std::vector<s
       collect_keywords(it.value(), false, bad);
   }
   (void)in_properties;
+}
+
+// The assembler wraps a kind's own keys as every node is written: the shared keys first,
+// then the kind's in its order, pieces last; "kind" leads the required keys.
+void expect_wrapped(const nlohmann::ordered_json& def, const KindSchema& k) {
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : def["properties"].items()) keys.push_back(key);
+  std::vector<std::string> expected{"kind", "name", "transform", "colour", "material"};
+  for (const auto& [key, value] : k.properties.items()) expected.push_back(key);
+  expected.push_back("pieces");
+  EXPECT_EQ(keys, expected);
+  for (const auto& [key, value] : k.properties.items()) EXPECT_EQ(def["properties"][key], value) << key;
+  std::vector<std::string> required{"kind"};
+  required.insert(required.end(), k.required.begin(), k.required.end());
+  EXPECT_EQ(def["required"], required);
+  EXPECT_EQ(def["description"], k.description);
+}
+
+// The one creature table feeds the schema: each creature is a kind of node, with its keys.
+TEST(Schema, EveryFragmentIsWrappedIntoItsKind) {
+  const nlohmann::ordered_json schema = spec_schema();
+  const auto& defs = schema["definitions"];
+  std::vector<std::string> kinds;
+  std::vector<std::pair<std::string, KindSchema>> raw = spec_kind_schemas();
+  for (auto& p : pattern_schemas()) raw.push_back(std::move(p));
+  for (const auto& [kind, k] : raw) {
+    kinds.push_back(kind);
+    expect_wrapped(defs[kind], k);
+    EXPECT_EQ(defs[kind]["properties"]["pieces"]["$ref"], "#/definitions/pieces") << kind;
+  }
+  for (const CreatureEntry& c : creatures()) {
+    const std::string kind(c.kind);
+    kinds.push_back(kind);
+    expect_wrapped(defs[kind], c.schema());
+    EXPECT_EQ(defs[kind]["properties"]["pieces"]["const"], 1) << kind << " is always one piece";
+  }
+  EXPECT_EQ(defs["node"]["properties"]["kind"]["enum"], kinds);
+  // The validator reads this very schema.
+  EXPECT_EQ(nlohmann::json::parse(schema.dump()), schema_json());
 }
 
 TEST(Schema, UsesOnlyKeywordsTheValidatorImplements) {
