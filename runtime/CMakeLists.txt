@@ -7,7 +7,7 @@ add_library(reef_runtime
   src/ops/sum.cpp src/ops/ricci_blend.cpp src/ops/csg.cpp src/ops/controlled_blend.cpp src/ops/precise_contact.cpp
   src/warp/affine.cpp src/warp/bend.cpp src/warp/twist.cpp src/warp/taper.cpp
   src/attr/colour.cpp src/attr/noise.cpp src/attr/pattern.cpp
-  src/eval/evaluate.cpp src/eval/flat_field.cpp
+  src/eval/evaluate.cpp src/eval/features.cpp src/eval/flat_field.cpp
   src/search/surface_search.cpp
   src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp src/mesh/parts.cpp src/mesh/sizing.cpp src/mesh/heap.cpp
   src/io/atomic_file.cpp src/io/read_file.cpp
@@ -86,8 +86,8 @@ install(TARGETS reef_runtime EXPORT ReefTargets
 # header under include/ is for the build only; tests/consumer compiles each installed one.
 set(REEF_RUNTIME_PUBLIC_HEADERS
   reef/math.hpp reef/status.hpp reef/tree.hpp reef/kind.hpp
-  reef/attr/colour.hpp reef/attr/material.hpp reef/attr/pattern.hpp
-  reef/eval/evaluate.hpp
+  reef/attr/colour.hpp reef/attr/feature.hpp reef/attr/material.hpp reef/attr/pattern.hpp
+  reef/eval/evaluate.hpp reef/eval/features.hpp
   reef/mesh/mesh.hpp reef/mesh/mesh_check.hpp reef/mesh/mesher.hpp reef/mesh/mesh_tree.hpp
   reef/export/gltf.hpp reef/export/html.hpp)
 foreach(h ${REEF_RUNTIME_PUBLIC_HEADERS})

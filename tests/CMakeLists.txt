@@ -18,11 +18,11 @@ endfunction()
 reef_test(reef_runtime_tests
   runtime/kernel_test.cpp runtime/kind_test.cpp runtime/primitive_test.cpp runtime/operator_test.cpp runtime/warp_test.cpp
   runtime/surface_search_test.cpp runtime/mesh_check_test.cpp runtime/mesher_test.cpp runtime/gltf_test.cpp
-  runtime/render_test.cpp runtime/heap_test.cpp runtime/value_cache_test.cpp)
+  runtime/render_test.cpp runtime/heap_test.cpp runtime/value_cache_test.cpp runtime/feature_test.cpp)
 reef_test(reef_compiler_tests
   compiler/flat_field_test.cpp compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp compiler/dermasterias_test.cpp
   compiler/invalid_specs_test.cpp compiler/fuzz_regression_test.cpp compiler/pattern_test.cpp
-  compiler/pattern_options_test.cpp)
+  compiler/pattern_options_test.cpp compiler/feature_test.cpp)
 # The bump method's private header (compiler/src/lower/surface_scatter.hpp), tested directly.
 target_include_directories(reef_compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler/src)
 reef_test(reef_golden_tests e2e/golden_test.cpp)

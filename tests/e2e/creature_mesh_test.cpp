@@ -124,6 +124,19 @@ TEST(CreatureMesh, EveryAnemoneExampleIsGenusZeroAtEveryPreset) {
   }
 }
 
+// The bent anemone's tips come from its tree, through the turn and the curl: every one of
+// the 72 lies on its mesh.
+TEST(CreatureMesh, EveryBentAnemoneTipIsOnItsMesh) {
+  const CompiledSpec spec = load_example("stomphia_coccinea_bent.yaml");
+  CompileOptions o;
+  o.quality = QualityPreset::draft;
+  const auto meshes = mesh_spec(spec, o);
+  ASSERT_TRUE(meshes[0].result.status.ok()) << meshes[0].result.status.message;
+  const Coverage tips = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "tentacle_tip");
+  EXPECT_EQ(tips.total, 72u);
+  EXPECT_EQ(tips.present, 72u);
+}
+
 TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
   const CompiledSpec spec = load_example("stomphia_coccinea_72.yaml");
   for (QualityPreset q : {QualityPreset::draft, QualityPreset::preview, QualityPreset::final}) {

@@ -19,11 +19,12 @@ using dermasterias::Spec;
 
 constexpr double kDeg = kPi / 180.0;
 
-// One arm's chain of warps, kept so bump positions can be carried through it.
+// One arm's chain of warps, kept so bump starts can be carried through it, and its tip.
 struct ArmFrame {
   Affine flatten, side_in, side_out, place;
   Bend tip, side;
   double length = 0, base_radius = 0, tip_radius = 0, lift_start = 0, tip_lift = 0, bend = 0, angle = 0;
+  NodeFeature tip_feature;  // in the star's space, on the arm's node
   vec3 to_world(vec3 p) const {
     p = reef::to_world(flatten, p);
     p = reef::to_world(tip, p);
@@ -51,7 +52,7 @@ class Star {
   Mottle skin_pattern() const;
   NodeId make_disk(double support, double height, const std::string& origin);
   ArmFrame draw_arm(int i);
-  NodeId make_arm(const ArmFrame& f, double support, const std::string& armp);
+  NodeId make_arm(const ArmFrame& f, double support, const std::string& armp, bool with_tip);
   NodeId smooth_body();
   vec3 top_start(double x, double z) const;
   void place_madreporite();
@@ -139,14 +140,14 @@ ArmFrame Star::draw_arm(int i) {
   const vec3 dir{std::cos(theta), 0, std::sin(theta)};
   const vec3 up{0, 1, 0};
   f.place = Affine::from_matrix(frame_matrix(circle_r_ * dir, glm::cross(dir, up), dir, up));
-  Feature tip{cx_.item_name, "arm", i, f.to_world({0, f.length, 0}), dir, f.tip_radius};
-  tip.length = f.length + circle_r_;
-  tip.angle_degrees = f.angle;
-  cx_.features.push_back(tip);
+  f.tip_feature = {"arm", i, f.to_world({0, f.length, 0}), dir, f.tip_radius};
+  f.tip_feature.length = f.length + circle_r_;
+  f.tip_feature.angle_degrees = f.angle;
   return f;
 }
 
-NodeId Star::make_arm(const ArmFrame& f, double support, const std::string& armp) {
+// `with_tip`: the arm of the body, not its thin skin, carries the tip.
+NodeId Star::make_arm(const ArmFrame& f, double support, const std::string& armp, bool with_tip) {
   NodeId arm = add_primitive(tree_, Cone{{0, 0, 0}, {0, f.length, 0}, f.base_radius, f.tip_radius, Kernel::wyvill, support},
                              armp, skin_pattern_);
   cx_.primitives += 1;
@@ -157,7 +158,9 @@ NodeId Star::make_arm(const ArmFrame& f, double support, const std::string& armp
     arm = add_node(tree_, f.side, {arm}, armp + "/bend");
     arm = add_node(tree_, f.side_out, {arm}, armp + "/bend_out");
   }
-  return add_node(tree_, f.place, {arm}, armp + "/place");
+  arm = add_node(tree_, f.place, {arm}, armp + "/place");
+  if (with_tip) tree_.node(arm).features.push_back(f.tip_feature);
+  return arm;
 }
 
 // The smooth body with its broad fields (wide supports), which give the body its shape:
@@ -170,7 +173,7 @@ NodeId Star::smooth_body() {
   for (int i = 0; i < count; ++i) {
     const ArmFrame& f = frames_[static_cast<std::size_t>(i)];
     body_children_.push_back(
-        make_arm(f, f.base_radius / iso_ * (1.0 + 0.6 * shape_.webbing), pointer_append(ap_, "arm") + "/" + std::to_string(i)));
+        make_arm(f, f.base_radius / iso_ * (1.0 + 0.6 * shape_.webbing), pointer_append(ap_, "arm") + "/" + std::to_string(i), true));
   }
   for (int i = 0; i < count; ++i) {
     graph_.edges.emplace_back(0u, static_cast<std::uint32_t>(1 + i));
@@ -209,9 +212,9 @@ void Star::place_madreporite() {
                                    s_.colours.madreporite));
   ++cx_.primitives;
   surface_->keep(hit->point, mad_r);  // bumps keep clear of it
-  Feature f{cx_.item_name, "madreporite", -1, centre, hit->normal, mad_r};
+  NodeFeature f{"madreporite", -1, centre, hit->normal, mad_r};
   f.depth = 0.3 * mad_r;
-  cx_.features.push_back(f);
+  tree_.node(mad_ids_.back()).features.push_back(f);
 }
 
 // A point primitive moved onto the surface, then pushed in by a seeded offset, by the
@@ -232,9 +235,9 @@ bool Star::place_bump(vec3 start, int group, std::vector<NodeId>& out, const std
   surface_->keep(hit->point, radius);
   out.push_back(add_primitive(tree_, Point{centre, {Kernel::wyvill, radius}}, origin, std::nullopt, c));
   ++cx_.primitives;
-  Feature f{cx_.item_name, "bump", group, centre, hit->normal, radius};
+  NodeFeature f{"bump", group, centre, hit->normal, radius};
   f.depth = depth;
-  cx_.features.push_back(f);
+  tree_.node(out.back()).features.push_back(f);
   return true;
 }
 
@@ -248,7 +251,6 @@ void Star::grid_bumps() {
     std::vector<NodeId>& group = groups_[static_cast<std::size_t>(i)];
     const double y0 = std::max(0.0, 0.45 * shape_.disk_r - circle_r_);
     double area = 0.0;
-    const std::size_t first = cx_.features.size();
     int row = 0;
     for (double y = y0 + 0.5 * spacing; y < f.length - 0.25 * spacing; y += spacing, ++row) {
       const double r = f.base_radius + (f.tip_radius - f.base_radius) * y / f.length;
@@ -270,7 +272,7 @@ void Star::grid_bumps() {
                    pointer_append(bp_, "grid") + "/" + std::to_string(i) + "/" + std::to_string(group.size()), 0.85);
       }
     }
-    if (cx_.features.size() > first) cx_.features[first].area = area;
+    if (!group.empty()) tree_.node(group.front()).features.front().area = area;
   }
 }
 
@@ -307,7 +309,7 @@ NodeId Star::join_bumps(NodeId smooth) {
     if (group.empty()) continue;
     const std::string armp = pointer_append(ap_, "arm") + "/" + std::to_string(i);
     const auto skin_arm = static_cast<std::uint32_t>(children.size());
-    children.push_back(make_arm(frames_[static_cast<std::size_t>(i)], skin_depth / (1.0 - iso_) / arm_height_, armp + "/skin"));
+    children.push_back(make_arm(frames_[static_cast<std::size_t>(i)], skin_depth / (1.0 - iso_) / arm_height_, armp + "/skin", false));
     const auto g = static_cast<std::uint32_t>(children.size());
     children.push_back(add_node(tree_, Sum{}, group, pointer_append(bp_, "grid") + "/" + std::to_string(i)));
     graph.edges.emplace_back(skin_arm, skin_disk);

@@ -54,9 +54,9 @@ struct Tentacle {
 std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s, const Source& src, const Tree& tree,
                                                 const BodyShape& shape, const Body& body, std::uint64_t seed);
 
-// The features the crown gives, in the order the build adds them.
-std::vector<Feature> crown_features(const std::string& item, const std::vector<Tentacle>& crown);
-// Adds the tentacles to the body: sum(body, union(tentacles)).
+// A tentacle's base, collar and tip, in the crown's space: the features its node carries.
+std::vector<NodeFeature> tentacle_features(const Tentacle& t);
+// Adds the tentacles to the body: sum(body, union(tentacles)), each with its features.
 NodeId build_crown(LowerContext& cx, const Spec& s, const std::string& ptr, NodeId body, const std::vector<Tentacle>& crown);
 
 // The global bend (figure 8): a turn of the column's top aside, then a curl.

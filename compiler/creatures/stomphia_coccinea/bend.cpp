@@ -65,17 +65,6 @@ bool plan_curl(LowerContext& cx, const Spec& s, const Source& src, const BodySha
   return true;
 }
 
-// Moves the item's features with a warp added over it, the last added outermost.
-template <class Forward>
-void move_features(LowerContext& cx, Forward&& forward) {
-  for (Feature& f : cx.features) {
-    if (f.item != cx.item_name) continue;
-    const vec3 moved = forward(f.position);
-    f.direction = glm::normalize(forward(f.position + 1e-4 * f.direction) - moved);
-    f.position = moved;
-  }
-}
-
 }  // namespace
 
 std::optional<BendPlan> plan_bend(LowerContext& cx, const Spec& s, const Source& src, const BodyShape& shape, double reach) {
@@ -92,17 +81,11 @@ std::optional<BendPlan> plan_bend(LowerContext& cx, const Spec& s, const Source&
 NodeId build_bend(LowerContext& cx, const BendPlan& plan, const std::string& ptr, NodeId creature) {
   const std::string gp = pointer_append(ptr, "bend");
   if (plan.turn) {
-    const Bend turn = *plan.turn;
     creature = add_node(cx.tree, plan.back, {creature}, pointer_append(gp, "turn_in"));
-    creature = add_node(cx.tree, turn, {creature}, pointer_append(gp, "turn"));
+    creature = add_node(cx.tree, *plan.turn, {creature}, pointer_append(gp, "turn"));
     creature = add_node(cx.tree, plan.aside, {creature}, pointer_append(gp, "turn_out"));
-    move_features(cx, [&](vec3 p) { return to_world(plan.aside, to_world(turn, to_world(plan.back, p))); });
   }
-  if (plan.curl) {
-    const Bend whole = *plan.curl;
-    creature = add_node(cx.tree, whole, {creature}, gp);
-    move_features(cx, [&](vec3 p) { return to_world(whole, p); });
-  }
+  if (plan.curl) creature = add_node(cx.tree, *plan.curl, {creature}, gp);
   return creature;
 }
 

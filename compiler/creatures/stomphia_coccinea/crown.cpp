@@ -287,6 +287,7 @@ NodeId build_tentacle(LowerContext& cx, const Spec& s, const Tentacle& t, const 
   id = add_node(tree, t.bend, {id}, tptr + "/bend");
   id = add_node(tree, t.place, {id}, tptr + "/place");
   tree.node(id).material = translucent("tentacle", 0.7, 2 * t.r0, pal.tentacle);
+  tree.node(id).features = tentacle_features(t);
   return id;
 }
 
@@ -324,21 +325,17 @@ std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s,
   return all;
 }
 
-std::vector<Feature> crown_features(const std::string& item, const std::vector<Tentacle>& crown) {
-  std::vector<Feature> out;
-  for (const Tentacle& t : crown) {
-    Feature base{item, "tentacle_base", t.pl.cycle, t.point, t.normal, t.r0, t.length};
-    base.angle_degrees = t.bend.angle() / kDeg;
-    out.push_back(base);
-    // One base radius above the disk surface, on the axis: where neighbours must be apart.
-    out.push_back({item, "tentacle_collar", t.pl.cycle, to_world(t.place, to_world(t.bend, vec3{0, t.sink + t.r0, 0})), t.n,
-                   t.r0, t.length});
-    const vec3 tip_local = to_world(t.bend, vec3{0, t.total_len, 0});
-    const vec3 tip_dir = glm::normalize(tip_local - to_world(t.bend, vec3{0, t.total_len - 1e-3, 0}));
-    out.push_back({item, "tentacle_tip", t.pl.cycle, to_world(t.place, tip_local),
-                   glm::normalize(mat3(t.place.forward) * tip_dir), t.rt, t.length});
-  }
-  return out;
+std::vector<NodeFeature> tentacle_features(const Tentacle& t) {
+  NodeFeature base{"tentacle_base", t.pl.cycle, t.point, t.normal, t.r0, t.length};
+  base.angle_degrees = t.bend.angle() / kDeg;
+  // One base radius above the disk surface, on the axis: where neighbours must be apart.
+  const NodeFeature collar{"tentacle_collar", t.pl.cycle, to_world(t.place, to_world(t.bend, vec3{0, t.sink + t.r0, 0})), t.n,
+                             t.r0, t.length};
+  const vec3 tip_local = to_world(t.bend, vec3{0, t.total_len, 0});
+  const vec3 tip_dir = glm::normalize(tip_local - to_world(t.bend, vec3{0, t.total_len - 1e-3, 0}));
+  const NodeFeature tip{"tentacle_tip", t.pl.cycle, to_world(t.place, tip_local), glm::normalize(mat3(t.place.forward) * tip_dir),
+                          t.rt, t.length};
+  return {base, collar, tip};
 }
 
 NodeId build_crown(LowerContext& cx, const Spec& s, const std::string& ptr, NodeId body, const std::vector<Tentacle>& crown) {

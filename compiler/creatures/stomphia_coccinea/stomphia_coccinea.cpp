@@ -8,13 +8,11 @@ namespace reef::compiler {
 
 namespace {
 
-// How far the item's features reach from the top of the axis (no less than the disk).
-double crown_reach(const LowerContext& cx, const stomphia::Spec& s, const std::vector<Feature>& planned) {
+// How far the planned features reach from the top of the axis (no less than the disk).
+double crown_reach(const stomphia::Spec& s, const std::vector<NodeFeature>& planned) {
   double reach = s.body.disk_radius;
   const vec3 top(0, s.body.height, 0);
-  for (const Feature& f : cx.features)
-    if (f.item == cx.item_name) reach = std::max(reach, glm::length(f.position - top));
-  for (const Feature& f : planned) reach = std::max(reach, glm::length(f.position - top));
+  for (const NodeFeature& f : planned) reach = std::max(reach, glm::length(f.position - top));
   return reach;
 }
 
@@ -35,17 +33,19 @@ NodeId lower_stomphia(LowerContext& cx, const Value& v, const std::string& ptr) 
   const Body measured = build_body(scratch, s, shape, seed, ptr);
   const auto crown = plan_crown(cx, s, src, scratch, shape, measured, seed);
   if (!crown) return nothing();
-  const Feature mouth{cx.item_name, "mouth", 0, {0, measured.disk_top, 0}, {0, 1, 0}, 0.5 * s.mouth.width, s.mouth.length,
-                      s.mouth.depth};
-  std::vector<Feature> features{mouth};
-  for (Feature& f : crown_features(cx.item_name, *crown)) features.push_back(std::move(f));
-  const auto bend = plan_bend(cx, s, src, shape, crown_reach(cx, s, features));
+  const NodeFeature mouth{"mouth", 0, {0, measured.disk_top, 0}, {0, 1, 0}, 0.5 * s.mouth.width, s.mouth.length,
+                            s.mouth.depth};
+  // The bend is planned before the tree it bends exists: the reach comes from the plan.
+  std::vector<NodeFeature> planned{mouth};
+  for (const Tentacle& t : *crown)
+    for (NodeFeature& f : tentacle_features(t)) planned.push_back(std::move(f));
+  const auto bend = plan_bend(cx, s, src, shape, crown_reach(s, planned));
   if (!bend) return nothing();
 
   const Body body = build_body(cx.tree, s, shape, seed, ptr);
   cx.primitives += body.primitives;
+  cx.tree.node(body.with_mouth).features.push_back(mouth);
   const NodeId creature = build_crown(cx, s, ptr, body.with_mouth, *crown);
-  cx.features.insert(cx.features.end(), features.begin(), features.end());
   return build_bend(cx, *bend, ptr, creature);
 }
 

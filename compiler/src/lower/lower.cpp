@@ -10,6 +10,7 @@
 #include "reef/compiler/lower/access.hpp"
 #include "reef/compiler/lower/context.hpp"
 #include "reef/compiler/lower/pattern.hpp"
+#include "reef/eval/features.hpp"
 #include "registry.hpp"
 
 namespace reef::compiler {
@@ -164,7 +165,7 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
                            "not those of one node within it");
   std::optional<NodeData> data = build_kind(std::type_identity<NodeData>{}, kind, raw);
   if (!data) throw std::logic_error("the schema let through the node kind '" + kind + "', which no node kind builds");
-  Node node{std::move(*data), {}, {}, {}, {}, text(v, "name"), ptr, {}};
+  Node node{std::move(*data), {}, {}, {}, {}, text(v, "name"), ptr, {}, {}};
   const KindRole role = role_of(kind_of(node.data));
   if (role == KindRole::combiner) node.children = lower_children(cx, v, ptr);
   if (role == KindRole::warp) node.children = {lower_node(cx, member(v, "child"), pointer_append(ptr, "child"))};
@@ -302,7 +303,6 @@ void press_contacts(const Value& spec, CompiledSpec& out, Diagnostics& diagnosti
 
 NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
   const std::string kind = text(v, "kind");
-  const std::size_t features_before = cx.features.size();
   const CreatureEntry* creature = find_creature(kind);
   NodeId id = creature           ? creature->lower(cx, v, ptr)
               : is_pattern(kind) ? lower_pattern(cx, v, ptr, kind)
@@ -313,14 +313,7 @@ NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
   if (const Value* material = v.find("material")) cx.tree.node(id).material = material_of(*material);
   if (const Value* t = v.find("transform")) {
     Node wrap;
-    const Affine affine = transform_of(*t);
-    // Features were placed in the node's own space: move them with it.
-    for (std::size_t i = features_before; i < cx.features.size(); ++i) {
-      Feature& f = cx.features[i];
-      f.position = to_world(affine, f.position);
-      f.direction = glm::normalize(mat3(affine.forward) * f.direction);
-    }
-    wrap.data = affine;
+    wrap.data = transform_of(*t);
     wrap.children = {id};
     wrap.origin = pointer_append(ptr, "transform");
     id = cx.tree.add(std::move(wrap));
@@ -359,7 +352,7 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
   out.roughness = number(output, "roughness", 0.45);
 
   const std::size_t errors_before = diagnostics.list().size();
-  LowerContext cx{out.tree, diagnostics, out.seed, out.features, {}, 0, limits, false};
+  LowerContext cx{out.tree, diagnostics, out.seed, 0, limits, false};
   const Value& scene = member(spec, "scene");
   std::set<std::string> names;
   std::vector<NodeId> roots;
@@ -380,12 +373,14 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
           .error(DiagnosticCode::duplicate_name, member(item, "name").position, pointer_append(ptr, "name"),
                  "two scene items are named '" + si.name + "'", "glTF node names should be unique")
           .token = member(item, "name").is_written_scalar();
-    cx.item_name = si.name;
     si.root = lower_node(cx, item, ptr);
     roots.push_back(si.root);
     out.items.push_back(si);
   }
   press_contacts(spec, out, diagnostics);
+  // From each item's own root: a contact's node has its partners under it too.
+  for (std::size_t i = 0; i < out.items.size(); ++i)
+    for (NodeFeature& f : features_in_world(out.tree, roots[i])) out.features.push_back({std::move(f), out.items[i].name});
   roots.clear();
   for (const SceneItem& item : out.items) roots.push_back(item.root);
   Node top;

@@ -489,19 +489,15 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
                                  : rng.uniform(var.lo, var.hi);
       set_number(*at_path(copy, var.path), x);
     }
-    const std::size_t nodes = cx.tree.size(), features = cx.features.size(), primitives = cx.primitives;
+    const std::size_t nodes = cx.tree.size(), primitives = cx.primitives;
     NodeId id = lower_node(cx, copy, child_ptr);
     const std::string copy_ptr = pointer_append(pointer_append(ptr, "copies"), k);
     relabel(cx, nodes, child_ptr, pointer_append(copy_ptr, "child"));
-    const Affine frame = Affine::from_matrix(placements[k].frame);
-    for (std::size_t f = features; f < cx.features.size(); ++f) {
-      cx.features[f].position = to_world(frame, cx.features[f].position);
-      cx.features[f].direction = glm::normalize(mat3(frame.forward) * cx.features[f].direction);
-    }
-    copies.push_back(add_node(cx.tree, frame, {id}, copy_ptr));
-    Feature placed{cx.item_name, "pattern_copy", placements[k].cycle, vec3(placements[k].frame[3]), placements[k].direction};
+    copies.push_back(add_node(cx.tree, Affine::from_matrix(placements[k].frame), {id}, copy_ptr));
+    // On the copy's node, in the pattern's space; the copy's own features are moved by it.
+    NodeFeature placed{"pattern_copy", placements[k].cycle, vec3(placements[k].frame[3]), placements[k].direction};
     placed.depth = placements[k].depth;
-    cx.features.push_back(placed);
+    cx.tree.node(copies.back()).features.push_back(placed);
     // One copy's errors are every copy's: say them once. Past the limit, stop at once.
     if (cx.diagnostics.list().size() > errors_before) break;
     if (k == 0 && (cx.primitives - primitives) * placements.size() > cx.limits.max_primitives) {

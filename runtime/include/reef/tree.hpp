@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reef/attr/colour.hpp"
+#include "reef/attr/feature.hpp"
 #include "reef/attr/material.hpp"
 #include "reef/attr/pattern.hpp"
 #include "reef/field/circle.hpp"
@@ -88,6 +89,7 @@ concept WarpKind = T::info.role == KindRole::warp &&
     requires(const T& x, vec3 p, const Box& b, ParamWriter& w, double (*child)(vec3)) {
       { to_rest(x, p) } -> std::same_as<WarpedPoint>;
       { to_world(x, p) } -> std::same_as<vec3>;
+      { direction_to_world(x, p, p) } -> std::same_as<vec3>;
       { field_through<double>(x, p, child) } -> std::same_as<double>;
       { world_bounds(x, b) } -> std::same_as<Box>;
       { length_scale(x) } -> std::same_as<double>;
@@ -146,6 +148,9 @@ struct Node {
   std::string name;                // the user's name, or empty
   std::string origin;              // where the node came from (a spec pointer), for tracing
   Box bounds;                      // world-space support: outside it F = 0 exactly
+  // What a generator placed on this node, in the space of its field: every warp above the
+  // node moves them (reef/eval/features.hpp), a warp's own features not by itself.
+  std::vector<NodeFeature> features;
 };
 
 class Tree {

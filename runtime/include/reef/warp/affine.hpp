@@ -16,6 +16,9 @@ struct Affine {
 // Inline: the field walk asks it for every point, and mostly only for its point.
 inline WarpedPoint to_rest(const Affine& w, vec3 p) { return {vec3(w.inverse * glm::dvec4(p, 1.0)), mat3(w.inverse)}; }
 inline vec3 to_world(const Affine& w, vec3 p) { return vec3(w.forward * glm::dvec4(p, 1.0)); }
+inline vec3 direction_to_world(const Affine& w, vec3 /*p*/, vec3 d) {
+  return d == vec3(0.0) ? d : glm::normalize(mat3(w.forward) * d);
+}
 Box world_bounds(const Affine& w, const Box& child);
 // The least factor by which to_world scales lengths (for the mesher's sizing).
 double length_scale(const Affine& w);

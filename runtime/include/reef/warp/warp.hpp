@@ -29,4 +29,16 @@ S field_through(const W& w, vec3 p, Child&& child, const Box* /*keep*/ = nullptr
   return s;
 }
 
+// A direction d at rest point p, carried to world space with p: the difference of the
+// images of p and of a point 1e-4 along d, unit length (Affine carries it exactly). A zero
+// direction (none) stays zero.
+template <typename W>
+  requires requires(const W& w, vec3 p) {
+    { to_world(w, p) } -> std::same_as<vec3>;
+  }
+vec3 direction_to_world(const W& w, vec3 p, vec3 d) {
+  if (d == vec3(0.0)) return d;
+  return glm::normalize(to_world(w, p + 1e-4 * d) - to_world(w, p));
+}
+
 }  // namespace reef

@@ -24,23 +24,17 @@ struct SceneItem {
   bool creature = false;
 };
 
-// What a creature generator placed, for tests and the fidelity report.
-struct Feature {
-  std::string item;     // the scene item's name
-  std::string kind;     // "tentacle_tip", "tentacle_base", ...
-  int group = 0;        // the tentacle's cycle, innermost 0
-  vec3 position{0.0};   // world space
-  vec3 direction{0.0};  // the surface normal there, or the feature's axis
-  double radius = 0.0;
-  double length = 0.0;  // a tentacle's or an arm's length along its axis
-  double depth = 0.0;   // how far below the surface a bump's centre was pushed
-  double angle_degrees = 0.0;  // an arm's azimuth
-  double area = 0.0;    // the surface area a bump grid covered (on the first bump of an arm)
+// A feature on the tree (reef/attr/feature.hpp) in world space, with its scene item's name:
+// for tests and the fidelity report.
+struct Feature : NodeFeature {
+  std::string item;
 };
 
 struct CompiledSpec {
   Tree tree;
   std::vector<SceneItem> items;
+  // Collected from the tree once lowered: item by item, each item's in the order of
+  // reef::features_in_world (post-order). Contact does not move them.
   std::vector<Feature> features;
   std::string units = "cm";
   std::uint32_t seed = 1;

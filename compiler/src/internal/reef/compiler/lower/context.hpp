@@ -12,8 +12,6 @@ struct LowerContext {
   Tree& tree;
   Diagnostics& diagnostics;
   std::uint64_t seed;
-  std::vector<Feature>& features;
-  std::string item_name;
   std::size_t primitives;
   LowerLimits limits;
   bool limit_reported;
