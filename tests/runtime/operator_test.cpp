@@ -104,6 +104,36 @@ TEST(Csg, DifferenceSignsInsideAndOutside) {
   EXPECT_LT(evaluate(t, {-3, 0, 0}).value, 0.5);    // outside both
 }
 
+// What each combiner declares of a zero child (a grid leaves out the zero ones where it
+// may): the same value without it where it says so, and a different one where it says not.
+TEST(Operators, IgnoresZeroChildrenOnlyWhereTheyChangeNothing) {
+  Pcg32 rng(17);
+  auto check = [&](const auto& op, std::vector<double> kept, std::vector<double> with_zeros, const char* name) {
+    const double a = combine<double>(op, std::span<const double>(kept)).field;
+    const double b = combine<double>(op, std::span<const double>(with_zeros)).field;
+    if (ignores_zero_children(op)) EXPECT_EQ(a, b) << name;
+    else EXPECT_NE(a, b) << name;
+  };
+  for (int i = 0; i < 100; ++i) {
+    const double x = rng.uniform(0.05, 1.5), y = rng.uniform(0.05, 1.5);
+    check(Sum{}, {x, y}, {0.0, x, 0.0, y}, "sum");
+    check(Union{}, {x, y}, {x, 0.0, y}, "union");
+    check(RicciBlend{2.0}, {x, y}, {x, 0.0, y, 0.0}, "ricci 2");
+    check(RicciBlend{-2.0}, {x, y}, {x, 0.0, y}, "ricci -2");
+    check(Intersection{}, {x, y}, {x, y, 0.0}, "intersection");
+    // A sum above 2T, less a zero subtrahend, is capped at 2T.
+    check(Difference{}, {2.0 + x}, {2.0 + x, 0.0}, "difference");
+    // A chain 0-1-2 whose middle child is zero blends like its ends with no edge.
+    ControlledBlend chain{{{0, 1}, {1, 2}}, {}}, apart{{}, {}};
+    ASSERT_TRUE(chain.prepare(3));
+    ASSERT_TRUE(apart.prepare(2));
+    EXPECT_EQ(combine<double>(chain, std::vector<double>{x, 0.0, y}).field, combine<double>(apart, std::vector<double>{x, y}).field);
+    EXPECT_TRUE(ignores_zero_children(chain));
+  }
+  // Precise contact: a zero pressed child still takes its partner's bulge.
+  check(PreciseContact{0.5, true}, {0.3}, {0.0, 0.3}, "precise contact");
+}
+
 TEST(Colour, BlendsByFieldWeight) {
   const Tree sum = two_spheres(Sum{});
   const Colour mid = colour_at(sum, {0, 0, 0});

@@ -72,6 +72,7 @@ concept CombinerKind = T::info.role == KindRole::combiner &&
       { combine<FieldSample>(x, s) } -> std::same_as<Combined<FieldSample>>;
       { combine<double>(x, v) } -> std::same_as<Combined<double>>;
       { combined_bounds(x, b) } -> std::same_as<Box>;
+      { ignores_zero_children(x) } -> std::same_as<bool>;
       { child_sizing(x, i) } -> std::same_as<ChildSizing>;
       { T::attributes } -> std::convertible_to<AttributeRule>;
       write_params(x, w);
@@ -90,6 +91,7 @@ concept WarpKind = T::info.role == KindRole::warp &&
       { to_world(x, p) } -> std::same_as<vec3>;
       { field_through<double>(x, p, child) } -> std::same_as<double>;
       { world_bounds(x, b) } -> std::same_as<Box>;
+      { rest_region(x, b) } -> std::same_as<Box>;
       { length_scale(x) } -> std::same_as<double>;
       write_params(x, w);
     };

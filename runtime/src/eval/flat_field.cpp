@@ -17,14 +17,18 @@ FlatField::FlatField(const Tree& tree, NodeId root, const FlatFieldSettings& set
   nodes_.reserve(tree.size());
   flatten(tree, root);
   if (settings_.grids)
-    for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
-      const NodeKind k = nodes_[i].kind;
-      // A grid leaves out the children that are zero in a cell: not for a smooth intersection.
-      const bool intersects = k == NodeKind::k_ricci_blend && param<RicciBlend>(nodes_[i]).exponent < 0;
-      if ((k == NodeKind::k_sum || k == NodeKind::k_ricci_blend || k == NodeKind::k_union) && !intersects &&
-          nodes_[i].child_count >= settings_.grid_min_children)
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i)
+      if (nodes_[i].child_count >= settings_.grid_min_children &&
+          by_kind(nodes_[i].kind, [&]<typename T>() { return wants_grid<T>(nodes_[i]); }))
         build_grid(i);
-    }
+}
+
+// Only a streaming combiner reads a grid (see stream), and only one whose value ignores
+// the children that are zero may leave them out.
+template <typename T>
+bool FlatField::wants_grid(const FlatNode& n) const {
+  if constexpr (StreamingCombinerKind<T>) return ignores_zero_children(param<T>(n));
+  else return false;
 }
 
 std::uint32_t FlatField::flatten(const Tree& tree, NodeId id) {
@@ -98,29 +102,23 @@ bool FlatField::reaches(std::uint32_t index, const Box& region) const {
   const FlatNode& n = nodes_[index];
   const Box overlap = n.bounds.intersected(region);
   if (overlap.empty()) return false;
+  return by_kind(n.kind, [&]<typename T>() { return reaches_as<T>(n, overlap); });
+}
+
+template <typename T>
+bool FlatField::reaches_as(const FlatNode& n, const Box& overlap) const {
   const std::uint32_t* kids = children_.data() + n.first_child;
-  switch (n.kind) {
-    case NodeKind::k_affine: {
-      // The region seen from the child's frame: the box of its turned corners (an affine
-      // map keeps convex hulls), a hair larger for rounding.
-      const Affine& a = param<Affine>(n);
-      Box local;
-      for (const vec3& c : overlap.corners()) local.expand(vec3(a.inverse * glm::dvec4(c, 1.0)));
-      return reaches(kids[0], local.grown(1e-9 * (1.0 + local.diagonal())));
-    }
-    case NodeKind::k_bend: {
-      // The bend keeps x, as its walk does.
-      const Box& rest = nodes_[kids[0]].bounds;
-      return overlap.hi.x >= rest.lo.x && overlap.lo.x <= rest.hi.x;
-    }
-    case NodeKind::k_sum:
-    case NodeKind::k_union:
-    case NodeKind::k_ricci_blend:
-      // Zero where every child is zero.
-      for (std::uint32_t i = 0; i < n.child_count; ++i)
-        if (reaches(kids[i], overlap)) return true;
-      return false;
-    default: return true;
+  if constexpr (PrimitiveKind<T>) {
+    return true;
+  } else if constexpr (CombinerKind<T>) {
+    // A child that reaches the region counts as all of it, one that does not as nothing;
+    // the kind's own rule for its bounds then says whether any of its support is left.
+    std::vector<Box> reached(n.child_count);
+    for (std::uint32_t i = 0; i < n.child_count; ++i)
+      if (reaches(kids[i], overlap)) reached[i] = overlap;
+    return !combined_bounds(param<T>(n), reached).empty();
+  } else {
+    return reaches(kids[0], rest_region(param<T>(n), overlap));
   }
 }
 
@@ -187,13 +185,13 @@ S FlatField::eval_as(const FlatNode& n, vec3 p) const {
 template <FieldValue S>
 S FlatField::eval(std::uint32_t index, vec3 p) const {
   const FlatNode& n = nodes_[index];
-  switch (n.kind) {
-#define REEF_X(name, type) \
-  case NodeKind::k_##name: return eval_as<S, type>(n, p);
-    REEF_NODE_KINDS(REEF_X)
-#undef REEF_X
-  }
-  return S{};
+  return by_kind(n.kind, [&]<typename T>() { return eval_as<S, T>(n, p); });
+}
+
+std::size_t FlatField::grid_entries() const {
+  std::size_t n = 0;
+  for (const Grid& g : grids_) n += g.items.size();
+  return n;
 }
 
 double FlatField::value(vec3 p) const { return child<double>(0, p); }

@@ -17,6 +17,13 @@ Affine Affine::compose(vec3 translate, vec3 rotate_degrees_xyz, vec3 scale) {
   return from_matrix(m);
 }
 
+// An affine map keeps convex hulls: the box of the turned corners, a hair larger for rounding.
+Box rest_region(const Affine& w, const Box& world) {
+  Box local;
+  for (const vec3& c : world.corners()) local.expand(to_rest(w, c).point);
+  return local.grown(1e-9 * (1.0 + local.diagonal()));
+}
+
 Box world_bounds(const Affine& w, const Box& child) {
   if (child.empty()) return child;
   Box out;

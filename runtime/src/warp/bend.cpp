@@ -82,6 +82,8 @@ vec3 unbend(const Bend& w, vec3 p) {
   return rest;
 }
 
+Box rest_region(const Bend&, const Box& world) { return keeping_axis(world, 0); }
+
 Box world_bounds(const Bend& w, const Box& child) {
   if (child.empty() || w.rate == 0.0) return child;
   Box out;

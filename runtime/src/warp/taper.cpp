@@ -18,6 +18,8 @@ WarpedPoint to_rest(const Taper& w, vec3 p) {
   return {q, j};
 }
 
+Box rest_region(const Taper&, const Box& world) { return keeping_axis(world, 1); }
+
 Box world_bounds(const Taper& w, const Box& child) {
   if (child.empty()) return child;
   // x * s(y) is bilinear in (x, y): its extremes over a box lie at the corners.

@@ -24,6 +24,8 @@ WarpedPoint to_rest(const Twist& w, vec3 p) {
   return {q, j};
 }
 
+Box rest_region(const Twist&, const Box& world) { return keeping_axis(world, 1); }
+
 Box world_bounds(const Twist& w, const Box& child) {
   if (child.empty() || w.rate == 0.0) return child;
   // Any rotation about y keeps a point within the cylinder through the farthest corner.

@@ -31,6 +31,8 @@ class FlatField {
   FieldSample sample(vec3 p) const;  // F and its gradient
   const Box& bounds() const { return nodes_.front().bounds; }
   std::size_t node_count() const { return nodes_.size(); }
+  std::size_t grid_count() const { return grids_.size(); }
+  std::size_t grid_entries() const;  // children listed, over every cell of every grid
 
  private:
   struct FlatNode {
@@ -61,11 +63,28 @@ class FlatField {
   template <typename T>
   const Kept<T>& param(const FlatNode& n) const { return std::get<std::vector<Kept<T>>>(params_)[n.param]; }
 
+  // f.template operator()<T>() for the node kind's type T.
+  template <typename F>
+  static decltype(auto) by_kind(NodeKind kind, F&& f) {
+    switch (kind) {
+#define REEF_X(name, type) \
+  case NodeKind::k_##name: return f.template operator()<type>();
+      REEF_NODE_KINDS(REEF_X)
+#undef REEF_X
+    }
+    __builtin_unreachable();
+  }
+
   std::uint32_t flatten(const Tree& tree, NodeId id);
+  template <typename T>
+  bool wants_grid(const FlatNode& n) const;
   void build_grid(std::uint32_t node);
-  // Whether the subtree can be non-zero in the region, looking through its affine maps:
-  // a turned child's world box is loose, and a grid cell it cannot reach skips it.
+  // Whether the subtree can be non-zero in the region, looking through its warps (each
+  // says where its rest points lie) and combiners (each says its support from its
+  // children's): a turned child's world box is loose, and a grid cell it cannot reach skips it.
   bool reaches(std::uint32_t node, const Box& region) const;
+  template <typename T>
+  bool reaches_as(const FlatNode& n, const Box& overlap) const;
   // The walk, for F alone (double: no vectors carried, no directions normalised) or F with
   // its gradient (FieldSample); p inside the node's bounds when culling.
   template <FieldValue S>

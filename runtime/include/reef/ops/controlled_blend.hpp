@@ -31,6 +31,8 @@ template <FieldValue S>
 Combined<S> combine(const ControlledBlend& op, std::span<const S> children);
 
 Box combined_bounds(const ControlledBlend& op, std::span<const Box> children);
+// A zero child adds nothing to any group's sum.
+constexpr bool ignores_zero_children(const ControlledBlend&) { return true; }
 ChildSizing child_sizing(const ControlledBlend& op, std::size_t child);
 void write_params(const ControlledBlend& op, ParamWriter& out);
 

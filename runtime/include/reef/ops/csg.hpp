@@ -65,6 +65,13 @@ Combined<S> combine(const Op& op, std::span<const S> children) {
   return combine<S>(op, each_of(children));
 }
 
+// Whether a child's zero leaves the value as it is, so a grid may leave it out: the
+// union's maximum, yes; an intersection's zero is its minimum; a difference's zero
+// subtrahend still caps the result at 2T.
+constexpr bool ignores_zero_children(const Union&) { return true; }
+constexpr bool ignores_zero_children(const Intersection&) { return false; }
+constexpr bool ignores_zero_children(const Difference&) { return false; }
+
 Box combined_bounds(const Union& op, std::span<const Box> children);
 ChildSizing child_sizing(const Union& op, std::size_t child);
 void write_params(const Union& op, ParamWriter& out);

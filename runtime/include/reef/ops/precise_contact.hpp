@@ -32,6 +32,8 @@ template <FieldValue S>
 Combined<S> combine(const PreciseContact& op, std::span<const S> children);
 
 Box combined_bounds(const PreciseContact& op, std::span<const Box> children);
+// Not claimed: a pressed child (deform_first) is deformed by its partners even where it is zero.
+constexpr bool ignores_zero_children(const PreciseContact&) { return false; }
 ChildSizing child_sizing(const PreciseContact& op, std::size_t child);
 void write_params(const PreciseContact& op, ParamWriter& out);
 

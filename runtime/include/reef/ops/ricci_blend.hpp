@@ -41,6 +41,8 @@ template <FieldValue S>
 Combined<S> combine(const RicciBlend& op, std::span<const S> children) { return combine<S>(op, each_of(children)); }
 
 double attribute_weight(const RicciBlend& op, const FieldSample& child);
+// A zero child adds nothing, except to a smooth intersection, which it empties.
+inline bool ignores_zero_children(const RicciBlend& op) { return op.exponent >= 0.0; }
 
 Box combined_bounds(const RicciBlend& op, std::span<const Box> children);
 ChildSizing child_sizing(const RicciBlend& op, std::size_t child);

@@ -22,6 +22,8 @@ Combined<S> combine(const Sum& op, std::span<const S> children) { return combine
 
 // Weight of child i in the attribute blend.
 double attribute_weight(const Sum&, const FieldSample& child);
+// A zero child adds nothing: a grid may leave out the children that are zero in its cell.
+constexpr bool ignores_zero_children(const Sum&) { return true; }
 
 Box combined_bounds(const Sum& op, std::span<const Box> children);
 ChildSizing child_sizing(const Sum& op, std::size_t child);

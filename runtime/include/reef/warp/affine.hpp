@@ -17,6 +17,8 @@ struct Affine {
 inline WarpedPoint to_rest(const Affine& w, vec3 p) { return {vec3(w.inverse * glm::dvec4(p, 1.0)), mat3(w.inverse)}; }
 inline vec3 to_world(const Affine& w, vec3 p) { return vec3(w.forward * glm::dvec4(p, 1.0)); }
 Box world_bounds(const Affine& w, const Box& child);
+// A box holding every rest point that the warp carries into the world box.
+Box rest_region(const Affine& w, const Box& world);
 // The least factor by which to_world scales lengths (for the mesher's sizing).
 double length_scale(const Affine& w);
 void write_params(const Affine& w, ParamWriter& out);

@@ -34,6 +34,8 @@ BendEnds bend_ends(const Bend& w);
 int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3, 4>& out, const Box* keep = nullptr);
 vec3 to_world(const Bend& w, vec3 p);        // Barr's forward bend: rest space -> bent space
 Box world_bounds(const Bend& w, const Box& child);
+// A box holding every rest point that the bend carries into the world box: it keeps x.
+Box rest_region(const Bend& w, const Box& world);
 // The least factor by which to_world scales lengths (for the mesher's sizing).
 double length_scale(const Bend& w);
 void write_params(const Bend& w, ParamWriter& out);
@@ -44,6 +46,7 @@ struct PreparedBend {
   BendEnds ends;
 };
 inline PreparedBend prepare(const Bend& w) { return {w, bend_ends(w)}; }
+inline Box rest_region(const PreparedBend& w, const Box& world) { return rest_region(w.bend, world); }
 
 // The bent child's field: the largest over p's rest points (see bend_preimages).
 template <FieldValue S, typename Child>

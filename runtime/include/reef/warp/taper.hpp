@@ -13,6 +13,8 @@ struct Taper {
 WarpedPoint to_rest(const Taper& w, vec3 p);
 vec3 to_world(const Taper& w, vec3 p);
 Box world_bounds(const Taper& w, const Box& child);
+// A box holding every rest point that the taper carries into the world box: it keeps y.
+Box rest_region(const Taper& w, const Box& world);
 // The least factor by which to_world scales lengths (for the mesher's sizing).
 double length_scale(const Taper& w);
 void write_params(const Taper& w, ParamWriter& out);

@@ -16,6 +16,15 @@ struct WarpedPoint {
   mat3 jacobian;
 };
 
+// Every point whose coordinate on `axis` lies in the box's range: the rest region of a
+// warp that keeps that coordinate.
+inline Box keeping_axis(const Box& world, int axis) {
+  Box out{vec3(-std::numeric_limits<double>::infinity()), vec3(std::numeric_limits<double>::infinity())};
+  out.lo[axis] = world.lo[axis];
+  out.hi[axis] = world.hi[axis];
+  return out;
+}
+
 // The child's field seen through a warp with one rest point per query: child(q) gives the
 // child's field at rest point q. `keep` (the child's bounds) is for warps that cull by it.
 template <FieldValue S, typename W, typename Child>
