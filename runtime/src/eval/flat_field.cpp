@@ -124,7 +124,7 @@ bool FlatField::reaches_as(const FlatNode& n, const Box& overlap) const {
 
 // The slots a blend must look at: its grid cell's list, or all of them.
 template <typename F>
-void FlatField::for_slots(const FlatNode& n, vec3 p, F&& f) const {
+inline void FlatField::for_slots(const FlatNode& n, vec3 p, F&& f) const {
   if (n.grid >= 0) {
     const Grid& g = grids_[n.grid];
     int c[3];

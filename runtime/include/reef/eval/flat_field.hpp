@@ -86,9 +86,12 @@ class FlatField {
   template <typename T>
   bool reaches_as(const FlatNode& n, const Box& overlap) const;
   // The walk, for F alone (double: no vectors carried, no directions normalised) or F with
-  // its gradient (FieldSample); p inside the node's bounds when culling.
+  // its gradient (FieldSample); p inside the node's bounds when culling. One function with
+  // every kind's arithmetic inlined in it (flatten), calling only itself for the children:
+  // left to the inliner, the streams and slot loops of the blends stay calls of their own,
+  // and each blend's children then cost a call more and their running sum a trip through memory.
   template <FieldValue S>
-  S eval(std::uint32_t node, vec3 p) const;
+  [[gnu::flatten, gnu::noinline]] S eval(std::uint32_t node, vec3 p) const;
   template <FieldValue S, typename T>
   S eval_as(const FlatNode& n, vec3 p) const;
   template <FieldValue S>
@@ -100,8 +103,9 @@ class FlatField {
   // from the walk, so its buffer does not weigh on every call's frame.
   template <FieldValue S, typename Op>
   [[gnu::noinline]] S gathered(const Op& op, const FlatNode& n, vec3 p) const;
+  // Inlined even where flatten gives up (a Ricci blend's).
   template <typename F>
-  void for_slots(const FlatNode& n, vec3 p, F&& f) const;
+  [[gnu::always_inline]] inline void for_slots(const FlatNode& n, vec3 p, F&& f) const;
 
   FlatFieldSettings settings_;
   std::vector<FlatNode> nodes_;
