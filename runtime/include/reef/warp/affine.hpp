@@ -20,6 +20,8 @@ inline vec3 direction_to_world(const Affine& w, vec3 /*p*/, vec3 d) {
   return d == vec3(0.0) ? d : glm::normalize(mat3(w.forward) * d);
 }
 Box world_bounds(const Affine& w, const Box& child);
+// A box holding every rest point that the warp carries into the world box.
+Box rest_region(const Affine& w, const Box& world);
 // The least factor by which to_world scales lengths (for the mesher's sizing).
 double length_scale(const Affine& w);
 void write_params(const Affine& w, ParamWriter& out);
