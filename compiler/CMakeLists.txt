@@ -16,8 +16,9 @@ target_include_directories(reef_compiler_internal INTERFACE ${CMAKE_CURRENT_SOUR
 add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
   src/check/schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
-  src/lower/access.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/surface_scatter.cpp
+  src/lower/access.cpp src/lower/raw_spec.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/surface_scatter.cpp
   creatures/registry.cpp ${REEF_CREATURE_SOURCES}
+  src/schema/kind_schema.cpp
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
   src/timeline/timeline.cpp src/timeline/frames.cpp src/timeline/cli.cpp

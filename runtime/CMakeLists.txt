@@ -1,16 +1,16 @@
 # The BlobTree runtime: fields, operators, warps, attributes, evaluation, search, meshing,
 # export and previews. It never includes the compiler.
+# A node kind's source sits beside its header in field/, ops/ or warp/: it joins the
+# library without a line here.
+file(GLOB REEF_KIND_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/field/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/ops/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/warp/*.cpp)
 add_library(reef_runtime
-  src/tree.cpp
-  src/field/kernel.cpp src/field/skeletal.cpp src/field/point.cpp src/field/segment.cpp
-  src/field/cone.cpp src/field/circle.cpp src/field/disk.cpp src/field/cylinder.cpp
-  src/ops/sum.cpp src/ops/ricci_blend.cpp src/ops/csg.cpp src/ops/controlled_blend.cpp src/ops/precise_contact.cpp
-  src/warp/affine.cpp src/warp/bend.cpp src/warp/twist.cpp src/warp/taper.cpp
+  src/tree.cpp ${REEF_KIND_SOURCES}
   src/attr/colour.cpp src/attr/noise.cpp src/attr/pattern.cpp
   src/eval/evaluate.cpp src/eval/flat_field.cpp
   src/search/surface_search.cpp
   src/mesh/mesh_check.cpp src/mesh/mesh_tree.cpp src/mesh/parts.cpp src/mesh/sizing.cpp src/mesh/heap.cpp
-  src/io/atomic_file.cpp src/io/read_file.cpp
+  src/io/atomic_file.cpp src/io/read_file.cpp src/io/format_number.cpp
   src/render/render.cpp src/render/gif.cpp
   src/export/gltf_anim.cpp src/export/gltf_buffer.cpp
   src/export/html_viewer.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
@@ -85,7 +85,7 @@ install(TARGETS reef_runtime EXPORT ReefTargets
 # each kind's header), installed whole so that a new kind needs no line here. Every other
 # header under include/ is for the build only; tests/consumer compiles each installed one.
 set(REEF_RUNTIME_PUBLIC_HEADERS
-  reef/math.hpp reef/status.hpp reef/tree.hpp reef/kind.hpp
+  reef/math.hpp reef/status.hpp reef/tree.hpp reef/kind.hpp reef/format.hpp
   reef/attr/colour.hpp reef/attr/material.hpp reef/attr/pattern.hpp
   reef/eval/evaluate.hpp
   reef/mesh/mesh.hpp reef/mesh/mesh_check.hpp reef/mesh/mesher.hpp reef/mesh/mesh_tree.hpp

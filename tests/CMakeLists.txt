@@ -22,7 +22,7 @@ reef_test(reef_runtime_tests
 reef_test(reef_compiler_tests
   compiler/flat_field_test.cpp compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp compiler/dermasterias_test.cpp
   compiler/invalid_specs_test.cpp compiler/fuzz_regression_test.cpp compiler/pattern_test.cpp
-  compiler/pattern_options_test.cpp)
+  compiler/pattern_options_test.cpp compiler/kind_schema_test.cpp)
 # The bump method's private header (compiler/src/lower/surface_scatter.hpp), tested directly.
 target_include_directories(reef_compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler/src)
 reef_test(reef_golden_tests e2e/golden_test.cpp)

@@ -10,15 +10,12 @@
 #include "reef/compiler/lower/access.hpp"
 #include "reef/compiler/lower/context.hpp"
 #include "reef/compiler/lower/pattern.hpp"
+#include "reef/compiler/lower/raw_spec.hpp"
 #include "registry.hpp"
 
 namespace reef::compiler {
 
 namespace {
-
-Kernel kernel_of(const Value& v) { return kernel_from_name(text(v, "kernel", "wyvill")).value_or(Kernel::wyvill); }
-
-SkeletalShape shape_of(const Value& v, double radius) { return {kernel_of(v), radius}; }
 
 std::vector<NodeId> lower_children(LowerContext& cx, const Value& v, const std::string& ptr) {
   std::vector<NodeId> out;
@@ -28,166 +25,54 @@ std::vector<NodeId> lower_children(LowerContext& cx, const Value& v, const std::
   return out;
 }
 
-// A raw node of the spec, as each kind's builder reads it.
-struct RawSpec {
-  LowerContext& cx;
-  const Value& v;
-  const std::string& ptr;
-  void semantic(const std::string& key, const std::string& message) const {
-    const Value& at = member(v, key);
-    cx.diagnostics.error(DiagnosticCode::semantic, at.position, pointer_append(ptr, key), message).token = at.is_written_scalar();
+// A raw node of kind T: built by the kind's own builder, then its children (from its
+// role), then a warp's check that it stays invertible over what it deforms.
+template <SpecKind T>
+NodeId lower_kind(LowerContext& cx, const Value& v, const std::string& ptr) {
+  RawSpec raw(cx.diagnostics, v, ptr, T::params);
+  Node node{build(std::type_identity<T>{}, raw), {}, {}, {}, {}, text(v, "name"), ptr, {}};
+  if constexpr (T::info.role == KindRole::combiner) node.children = lower_children(cx, v, ptr);
+  if constexpr (T::info.role == KindRole::warp)
+    node.children = {lower_node(cx, member(v, "child"), pointer_append(ptr, "child"))};
+  if constexpr (T::info.role == KindRole::primitive) ++cx.primitives;
+  const NodeId id = cx.tree.add(std::move(node));
+  cx.tree.finalise(id);
+  if constexpr (T::info.role == KindRole::warp) {
+    const Node& n = cx.tree.node(id);
+    check_child(std::get<T>(n.data), cx.tree.node(n.children[0]).bounds, raw);
   }
-};
-
-// One builder per kind (overloaded on the kind's type): a kind without one does not
-// compile, as build_kind below asks every kind in NodeData for its own.
-Point build(std::type_identity<Point>, const RawSpec& r) {
-  return Point{vector3(r.v, "centre"), shape_of(r.v, number(r.v, "radius"))};
+  return id;
 }
 
-Segment build(std::type_identity<Segment>, const RawSpec& r) {
-  return Segment{vector3(r.v, "a"), vector3(r.v, "b"), shape_of(r.v, number(r.v, "radius"))};
+using LowerKind = NodeId (*)(LowerContext&, const Value&, const std::string&);
+
+template <typename T>
+constexpr LowerKind lowering_of() {
+  if constexpr (SpecKind<T>) return &lower_kind<T>;
+  else return nullptr;
 }
 
-Cone build(std::type_identity<Cone>, const RawSpec& r) {
-  const Value& v = r.v;
-  Cone c{vector3(v, "a"), vector3(v, "b"), number(v, "radius_a"), number(v, "radius_b"), kernel_of(v), number(v, "support")};
-  if (glm::length(c.b - c.a) <= std::abs(c.radius_a - c.radius_b))
-    r.semantic("b", "the cone's end spheres lie one inside the other: its length must exceed the difference of its radii");
-  if (c.support > 0 && c.support * kernel_iso_fraction(c.kernel) < std::max(c.radius_a, c.radius_b)) {
-    // Rounded up, so that the number printed is itself enough.
-    const double needed = std::max(c.radius_a, c.radius_b) / kernel_iso_fraction(c.kernel);
-    const double step = std::pow(10.0, std::floor(std::log10(needed)) - 3);
-    r.semantic("support", "found support " + format_number(c.support) + ", too small for the cone's radii: expected at least " +
-                              format_number(std::ceil(needed / step) * step) + " (the larger radius " +
-                              format_number(std::max(c.radius_a, c.radius_b)) + " / " +
-                              format_number(kernel_iso_fraction(c.kernel)) + ")");
-  }
-  return c;
-}
-
-Circle build(std::type_identity<Circle>, const RawSpec& r) {
-  const Value& v = r.v;
-  return Circle{vector3(v, "centre", {0, 0, 0}), vector3(v, "normal", {0, 1, 0}), number(v, "ring_radius"),
-                shape_of(v, number(v, "radius"))};
-}
-
-Disk build(std::type_identity<Disk>, const RawSpec& r) {
-  const Value& v = r.v;
-  const double radius = number(v, "radius"), thickness = number(v, "thickness");
-  if (thickness / 2 >= radius)
-    r.semantic("thickness", "the disk is thicker than it is wide: found thickness " + format_number(thickness) +
-                                ", expected below 2 x radius = " + format_number(2 * radius));
-  return Disk{vector3(v, "centre"), vector3(v, "normal", {0, 1, 0}), std::max(0.0, radius - thickness / 2),
-              shape_of(v, thickness / 2)};
-}
-
-Cylinder build(std::type_identity<Cylinder>, const RawSpec& r) {
-  const Value& v = r.v;
-  const double h = number(v, "height"), radius = number(v, "radius"), round = number(v, "rounding");
-  if (round >= radius)
-    r.semantic("rounding", "found rounding " + format_number(round) + ", expected less than the radius " + format_number(radius));
-  if (2 * round > h)
-    r.semantic("rounding", "found rounding " + format_number(round) + ", expected at most half the height " + format_number(h) +
-                               " (" + format_number(h / 2) + ")");
-  const vec3 axis = glm::length(vector3(v, "axis", {0, 1, 0})) > 0 ? glm::normalize(vector3(v, "axis", {0, 1, 0})) : vec3(0, 1, 0);
-  return Cylinder{vector3(v, "base") + round * axis, axis, std::max(0.0, radius - round), std::max(0.0, h - 2 * round),
-                  shape_of(v, round)};
-}
-
-Sum build(std::type_identity<Sum>, const RawSpec&) { return {}; }
-RicciBlend build(std::type_identity<RicciBlend>, const RawSpec& r) { return RicciBlend{number(r.v, "exponent", 2.0)}; }
-Union build(std::type_identity<Union>, const RawSpec&) { return {}; }
-Intersection build(std::type_identity<Intersection>, const RawSpec&) { return {}; }
-Difference build(std::type_identity<Difference>, const RawSpec&) { return {}; }
-
-ControlledBlend build(std::type_identity<ControlledBlend>, const RawSpec& r) {
-  ControlledBlend cb;
-  const Value& edges = member(r.v, "edges");
-  const std::size_t n = member(r.v, "children").items.size();
-  for (std::size_t i = 0; i < edges.items.size(); ++i) {
-    const Value& e = edges.items[i];
-    // From .number (6.0 is an integer too), held below 2^32 so that a huge index stays out of range.
-    const auto child_index = [](const Value& x) { return static_cast<std::uint32_t>(std::min(x.number, 4294967295.0)); };
-    const std::uint32_t a = child_index(e.items[0]), b = child_index(e.items[1]);
-    const std::string ep = pointer_append(pointer_append(r.ptr, "edges"), i);
-    if (a >= n || b >= n)
-      r.cx.diagnostics.error(DiagnosticCode::unknown_name, e.position, ep,
-                             "the edge names child " + std::to_string(std::max(a, b)) + " but there are only " +
-                                 std::to_string(n) + " children (numbered from 0)");
-    else if (a == b)
-      r.cx.diagnostics.error(DiagnosticCode::semantic, e.position, ep, "an edge must join two different children");
-    cb.edges.emplace_back(a, b);
-  }
-  if (!cb.prepare(n))
-    r.cx.diagnostics.error(DiagnosticCode::limit, member(r.v, "edges").position, pointer_append(r.ptr, "edges"),
-                           "the blend graph has more than " + std::to_string(ControlledBlend::kMaxGroups) +
-                               " groups of mutually neighbouring children: expected a sparser graph");
-  return cb;
-}
-
-PreciseContact build(std::type_identity<PreciseContact>, const RawSpec& r) { return PreciseContact{number(r.v, "band", 0.2)}; }
-
-Affine transform_of(const Value& t);
-// A spec writes an affine map as a node's `transform`, not as a node of its own.
-Affine build(std::type_identity<Affine>, const RawSpec& r) { return transform_of(r.v); }
-
-Bend build(std::type_identity<Bend>, const RawSpec& r) {
-  const std::vector<double> range = numbers(r.v, "range");
-  const double angle = number(r.v, "angle") * kPi / 180.0;
-  if (range.size() == 2 && range[1] <= range[0]) r.semantic("range", "the range's low end must be below its high end");
-  Bend b;
-  if (range.size() == 2 && range[1] > range[0]) b = Bend{angle / (range[1] - range[0]), range[0], range[0], range[1]};
-  if (!std::isfinite(b.rate)) {  // a range too short for any double rate (1e-320 wide)
-    r.semantic("range", "the range is too short to bend over: its high end must exceed its low end by more");
-    b = Bend{};
-  }
-  return b;
-}
-
-Twist build(std::type_identity<Twist>, const RawSpec& r) { return Twist{number(r.v, "rate") * kPi / 180.0}; }
-Taper build(std::type_identity<Taper>, const RawSpec& r) { return Taper{number(r.v, "rate")}; }
-
-// The kind named `kind` built by its own builder; none when no kind has that name.
+// The lowering of the spec kind named `kind`; none when no kind a spec writes has that name.
 template <typename... T>
-std::optional<NodeData> build_kind(std::type_identity<std::variant<T...>>, std::string_view kind, const RawSpec& r) {
-  std::optional<NodeData> out;
-  ((T::info.name == kind ? (void)(out.emplace(build(std::type_identity<T>{}, r))) : void()), ...);
+LowerKind lowering_of(std::type_identity<std::variant<T...>>, std::string_view kind) {
+  LowerKind out = nullptr;
+  ((T::info.name == kind ? (void)(out = lowering_of<T>()) : void()), ...);
   return out;
 }
 
 NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const std::string& kind) {
-  const RawSpec raw{cx, v, ptr};
   // The schema lets every raw node say `pieces`; only a scene item's mesh has pieces to count.
-  if (has(v, "pieces") && ptr.find('/', std::string("/scene/").size()) != std::string::npos)
-    raw.semantic("pieces", "'pieces' belongs on a scene item: it counts the separate pieces the whole item meshes to, "
-                           "not those of one node within it");
-  std::optional<NodeData> data = build_kind(std::type_identity<NodeData>{}, kind, raw);
-  if (!data) throw std::logic_error("the schema let through the node kind '" + kind + "', which no node kind builds");
-  Node node{std::move(*data), {}, {}, {}, {}, text(v, "name"), ptr, {}};
-  const KindRole role = role_of(kind_of(node.data));
-  if (role == KindRole::combiner) node.children = lower_children(cx, v, ptr);
-  if (role == KindRole::warp) node.children = {lower_node(cx, member(v, "child"), pointer_append(ptr, "child"))};
-  if (is_primitive(kind_of(node.data))) ++cx.primitives;
-  const NodeId id = cx.tree.add(std::move(node));
-  cx.tree.finalise(id);
-  // Warps must stay invertible over what they deform.
-  const Node& n = cx.tree.node(id);
-  if (const auto* b = std::get_if<Bend>(&n.data); b && b->rate != 0) {
-    const Box child = cx.tree.node(n.children[0]).bounds;
-    const double limit = 1.0 / std::abs(b->rate);
-    const double reach = b->rate > 0 ? child.hi.z : -child.lo.z;
-    if (!child.empty() && reach >= limit)
-      raw.semantic("angle", "the bend folds the shape onto itself: over this range its centre of curvature lies " +
-                            format_number(limit) + " from the axis, inside the shape (which reaches " + format_number(reach) +
-                            "); bend less or over a longer range");
+  if (has(v, "pieces") && ptr.find('/', std::string("/scene/").size()) != std::string::npos) {
+    const Value& at = member(v, "pieces");
+    cx.diagnostics
+        .error(DiagnosticCode::semantic, at.position, pointer_append(ptr, "pieces"),
+               "'pieces' belongs on a scene item: it counts the separate pieces the whole item meshes to, "
+               "not those of one node within it")
+        .token = at.is_written_scalar();
   }
-  if (const auto* t = std::get_if<Taper>(&n.data)) {
-    const Box child = cx.tree.node(n.children[0]).bounds;
-    if (!child.empty() && std::min(t->scale_at(child.lo.y), t->scale_at(child.hi.y)) <= 0.05)
-      raw.semantic("rate", "the taper's scale 1 + rate * y falls to zero within the shape: reduce the rate");
-  }
-  return id;
+  const LowerKind lower = lowering_of(std::type_identity<NodeData>{}, kind);
+  if (!lower) throw std::logic_error("the schema let through the node kind '" + kind + "', which no node kind builds");
+  return lower(cx, v, ptr);
 }
 
 Material material_of(const Value& m) {

@@ -32,8 +32,8 @@
 namespace reef {
 
 // Every node kind: each type says its name, fixed id and role itself (its `info`), and
-// the concepts below check that it has every piece the tree, the evaluators, the sizing
-// and the dump need. A new kind is one line here.
+// the concepts below check that it has every piece the tree, the evaluators, the sizing,
+// the dump, the schema and the lowering need. A new kind is one line here.
 #define REEF_NODE_KINDS(X)       \
   X(point, Point)                \
   X(segment, Segment)            \
@@ -94,8 +94,30 @@ concept WarpKind = T::info.role == KindRole::warp &&
       write_params(x, w);
     };
 
+// A kind a spec writes: its description, its parameters (the schema fragment) and its
+// builder; a warp also checks that it stays invertible over its child. Its children
+// (a combiner's, at least `min_children` when it says so) or child (a warp's) come from
+// its role.
 template <typename T>
-concept NodeKindType = PrimitiveKind<T> || CombinerKind<T> || WarpKind<T>;
+concept SpecKind = requires(ParamReader& in) {
+  { T::description } -> std::convertible_to<std::string_view>;
+  { std::span<const Param>(T::params) };
+  { build(std::type_identity<T>{}, in) } -> std::same_as<T>;
+} && (T::info.role != KindRole::warp || requires(const T& x, const Box& child, ParamReader& in) {
+  check_child(x, child, in);
+});
+// A kind a spec writes otherwise (the affine map, as a node's `transform`).
+template <typename T>
+concept TransformKind = requires { requires T::written_as_transform; };
+
+template <typename T>
+constexpr std::size_t min_children_of() {
+  if constexpr (requires { T::min_children; }) return T::min_children;
+  else return 1;
+}
+
+template <typename T>
+concept NodeKindType = (PrimitiveKind<T> || CombinerKind<T> || WarpKind<T>) && (SpecKind<T> || TransformKind<T>);
 
 #define REEF_X(kind, type)                                                                      \
   static_assert(NodeKindType<type>, #type " lacks a piece of a node kind (see reef/tree.hpp)"); \

@@ -65,4 +65,8 @@ void write_params(const Circle& prim, ParamWriter& out) {
   write_shape(prim.shape, out);
 }
 
+Circle build(std::type_identity<Circle>, ParamReader& in) {
+  return Circle{in.vector("centre"), in.vector("normal"), in.number("ring_radius"), read_shape(in, in.number("radius"))};
+}
+
 }  // namespace reef

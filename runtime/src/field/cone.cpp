@@ -1,6 +1,7 @@
 #include "reef/field/cone.hpp"
 
 #include <cmath>
+#include "reef/format.hpp"
 
 namespace reef {
 
@@ -110,6 +111,23 @@ void write_params(const Cone& prim, ParamWriter& out) {
   out.number("radius_b", prim.radius_b);
   out.name("kernel", kernel_name(prim.kernel));
   out.number("support", prim.effective_support());
+}
+
+Cone build(std::type_identity<Cone>, ParamReader& in) {
+  Cone c{in.vector("a"), in.vector("b"), in.number("radius_a"), in.number("radius_b"), read_kernel(in), in.number("support")};
+  if (glm::length(c.b - c.a) <= std::abs(c.radius_a - c.radius_b))
+    in.error("b", ParamError::semantic,
+             "the cone's end spheres lie one inside the other: its length must exceed the difference of its radii");
+  if (c.support > 0 && c.support * kernel_iso_fraction(c.kernel) < std::max(c.radius_a, c.radius_b)) {
+    // Rounded up, so that the number printed is itself enough.
+    const double needed = std::max(c.radius_a, c.radius_b) / kernel_iso_fraction(c.kernel);
+    const double step = std::pow(10.0, std::floor(std::log10(needed)) - 3);
+    in.error("support", ParamError::semantic,
+             "found support " + format_number(c.support) + ", too small for the cone's radii: expected at least " +
+                 format_number(std::ceil(needed / step) * step) + " (the larger radius " +
+                 format_number(std::max(c.radius_a, c.radius_b)) + " / " + format_number(kernel_iso_fraction(c.kernel)) + ")");
+  }
+  return c;
 }
 
 }  // namespace reef

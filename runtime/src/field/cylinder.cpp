@@ -1,4 +1,5 @@
 #include "reef/field/cylinder.hpp"
+#include "reef/format.hpp"
 
 namespace reef {
 
@@ -44,6 +45,21 @@ void write_params(const Cylinder& prim, ParamWriter& out) {
   out.number("skeleton_radius", prim.skeleton_radius);
   out.number("height", prim.height);
   write_shape(prim.shape, out);
+}
+
+Cylinder build(std::type_identity<Cylinder>, ParamReader& in) {
+  const double h = in.number("height"), radius = in.number("radius"), round = in.number("rounding");
+  if (round >= radius)
+    in.error("rounding", ParamError::semantic,
+             "found rounding " + format_number(round) + ", expected less than the radius " + format_number(radius));
+  if (2 * round > h)
+    in.error("rounding", ParamError::semantic,
+             "found rounding " + format_number(round) + ", expected at most half the height " + format_number(h) + " (" +
+                 format_number(h / 2) + ")");
+  const vec3 given = in.vector("axis");
+  const vec3 axis = glm::length(given) > 0 ? glm::normalize(given) : vec3(0, 1, 0);
+  return Cylinder{in.vector("base") + round * axis, axis, std::max(0.0, radius - round), std::max(0.0, h - 2 * round),
+                  read_shape(in, round)};
 }
 
 }  // namespace reef

@@ -1,4 +1,5 @@
 #include "reef/field/disk.hpp"
+#include "reef/format.hpp"
 
 namespace reef {
 
@@ -33,6 +34,15 @@ void write_params(const Disk& prim, ParamWriter& out) {
   out.vector("normal", prim.normal);
   out.number("disk_radius", prim.disk_radius);
   write_shape(prim.shape, out);
+}
+
+Disk build(std::type_identity<Disk>, ParamReader& in) {
+  const double radius = in.number("radius"), thickness = in.number("thickness");
+  if (thickness / 2 >= radius)
+    in.error("thickness", ParamError::semantic,
+             "the disk is thicker than it is wide: found thickness " + format_number(thickness) +
+                 ", expected below 2 x radius = " + format_number(2 * radius));
+  return Disk{in.vector("centre"), in.vector("normal"), std::max(0.0, radius - thickness / 2), read_shape(in, thickness / 2)};
 }
 
 }  // namespace reef

@@ -65,4 +65,6 @@ std::optional<Kernel> kernel_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+Kernel read_kernel(ParamReader& in) { return kernel_from_name(in.name("kernel")).value_or(Kernel::wyvill); }
+
 }  // namespace reef

@@ -20,4 +20,8 @@ void write_params(const Point& prim, ParamWriter& out) {
   write_shape(prim.shape, out);
 }
 
+Point build(std::type_identity<Point>, ParamReader& in) {
+  return Point{in.vector("centre"), read_shape(in, in.number("radius"))};
+}
+
 }  // namespace reef

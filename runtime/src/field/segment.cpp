@@ -39,4 +39,8 @@ void write_params(const Segment& prim, ParamWriter& out) {
   write_shape(prim.shape, out);
 }
 
+Segment build(std::type_identity<Segment>, ParamReader& in) {
+  return Segment{in.vector("a"), in.vector("b"), read_shape(in, in.number("radius"))};
+}
+
 }  // namespace reef

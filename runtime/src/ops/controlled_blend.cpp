@@ -93,4 +93,25 @@ void write_params(const ControlledBlend& op, ParamWriter& out) {
   out.index_lists("groups", op.groups);
 }
 
+ControlledBlend build(std::type_identity<ControlledBlend>, ParamReader& in) {
+  ControlledBlend cb;
+  const std::size_t n = in.child_count();
+  const auto edges = in.index_pairs("edges");
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const auto [a, b] = edges[i];
+    if (a >= n || b >= n)
+      in.error("edges", i, ParamError::unknown_name,
+               "the edge names child " + std::to_string(std::max(a, b)) + " but there are only " + std::to_string(n) +
+                   " children (numbered from 0)");
+    else if (a == b)
+      in.error("edges", i, ParamError::semantic, "an edge must join two different children");
+    cb.edges.emplace_back(a, b);
+  }
+  if (!cb.prepare(n))
+    in.error("edges", ParamError::limit,
+             "the blend graph has more than " + std::to_string(ControlledBlend::kMaxGroups) +
+                 " groups of mutually neighbouring children: expected a sparser graph");
+  return cb;
+}
+
 }  // namespace reef

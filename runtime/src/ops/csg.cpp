@@ -14,4 +14,8 @@ void write_params(const Union&, ParamWriter&) {}
 void write_params(const Intersection&, ParamWriter&) {}
 void write_params(const Difference&, ParamWriter&) {}
 
+Union build(std::type_identity<Union>, ParamReader&) { return {}; }
+Intersection build(std::type_identity<Intersection>, ParamReader&) { return {}; }
+Difference build(std::type_identity<Difference>, ParamReader&) { return {}; }
+
 }  // namespace reef

@@ -51,4 +51,6 @@ void write_params(const PreciseContact& op, ParamWriter& out) {
   if (op.deform_first) out.flag("deform_first", true);
 }
 
+PreciseContact build(std::type_identity<PreciseContact>, ParamReader& in) { return PreciseContact{in.number("band")}; }
+
 }  // namespace reef

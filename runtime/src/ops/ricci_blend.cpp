@@ -12,4 +12,6 @@ Box combined_bounds(const RicciBlend& op, std::span<const Box> children) {
 ChildSizing child_sizing(const RicciBlend&, std::size_t) { return ChildSizing::whole; }
 void write_params(const RicciBlend& op, ParamWriter& out) { out.number("exponent", op.exponent); }
 
+RicciBlend build(std::type_identity<RicciBlend>, ParamReader& in) { return RicciBlend{in.number("exponent")}; }
+
 }  // namespace reef

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <array>
 #include <vector>
+#include "reef/format.hpp"
 
 namespace reef {
 
@@ -186,6 +187,31 @@ void write_params(const Bend& w, ParamWriter& out) {
   out.number("centre", w.centre);
   const double range[] = {w.range_min, w.range_max};
   out.numbers("range", range);
+}
+
+Bend build(std::type_identity<Bend>, ParamReader& in) {
+  const std::vector<double> range = in.numbers("range");
+  const double angle = in.number("angle") * kPi / 180.0;
+  if (range.size() == 2 && range[1] <= range[0])
+    in.error("range", ParamError::semantic, "the range's low end must be below its high end");
+  Bend b;
+  if (range.size() == 2 && range[1] > range[0]) b = Bend{angle / (range[1] - range[0]), range[0], range[0], range[1]};
+  if (!std::isfinite(b.rate)) {  // a range too short for any double rate (1e-320 wide)
+    in.error("range", ParamError::semantic, "the range is too short to bend over: its high end must exceed its low end by more");
+    b = Bend{};
+  }
+  return b;
+}
+
+void check_child(const Bend& w, const Box& child, ParamReader& in) {
+  if (w.rate == 0) return;
+  const double limit = 1.0 / std::abs(w.rate);
+  const double reach = w.rate > 0 ? child.hi.z : -child.lo.z;
+  if (!child.empty() && reach >= limit)
+    in.error("angle", ParamError::semantic,
+             "the bend folds the shape onto itself: over this range its centre of curvature lies " + format_number(limit) +
+                 " from the axis, inside the shape (which reaches " + format_number(reach) +
+                 "); bend less or over a longer range");
 }
 
 }  // namespace reef

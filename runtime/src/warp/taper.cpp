@@ -31,4 +31,11 @@ double length_scale(const Taper&) { return 1.0; }
 
 void write_params(const Taper& w, ParamWriter& out) { out.number("rate", w.rate); }
 
+Taper build(std::type_identity<Taper>, ParamReader& in) { return Taper{in.number("rate")}; }
+
+void check_child(const Taper& w, const Box& child, ParamReader& in) {
+  if (!child.empty() && std::min(w.scale_at(child.lo.y), w.scale_at(child.hi.y)) <= 0.05)
+    in.error("rate", ParamError::semantic, "the taper's scale 1 + rate * y falls to zero within the shape: reduce the rate");
+}
+
 }  // namespace reef

@@ -38,4 +38,9 @@ double length_scale(const Twist&) { return 1.0; }
 
 void write_params(const Twist& w, ParamWriter& out) { out.number("rate", w.rate); }
 
+Twist build(std::type_identity<Twist>, ParamReader& in) { return Twist{in.number("rate") * kPi / 180.0}; }
+
+// A twist turns each cross-section rigidly: invertible at any rate.
+void check_child(const Twist&, const Box&, ParamReader&) {}
+
 }  // namespace reef

@@ -7,12 +7,24 @@ namespace reef {
 // height); the surface lies shape.radius outside it.
 struct Cylinder {
   static constexpr KindInfo info{"cylinder", 6, KindRole::primitive};
+  static constexpr std::string_view description =
+      "A rounded cylinder.";
+  static constexpr auto params = std::to_array<Param>({
+      Param{.key = "base", .type = ParamType::vector, .description = "Centre of the bottom face.", .fallback = ParamDefault::of(0, 0, 0)},
+      Param{.key = "axis", .type = ParamType::vector, .description = "Direction from bottom to top.", .fallback = ParamDefault::of(0, 1, 0)},
+      Param{.key = "height", .type = ParamType::number, .description = "Visible height.", .low = ParamLimit{0, true}, .high = ParamLimit{1000}, .required = true},
+      Param{.key = "radius", .type = ParamType::number, .description = "Visible radius.", .low = ParamLimit{0, true}, .high = ParamLimit{1000}, .required = true},
+      Param{.key = "rounding", .type = ParamType::number, .description = "Radius of the rounded edges: the distance from the skeleton to the surface.", .low = ParamLimit{0, true}, .high = ParamLimit{1000}, .required = true},
+      kernel_param,
+  });
   vec3 base{0.0};
   vec3 axis{0.0, 1.0, 0.0};
   double skeleton_radius = 1.0;
   double height = 1.0;
   SkeletalShape shape;
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+Cylinder build(std::type_identity<Cylinder>, ParamReader& in);
 
 FieldSample sample(const Cylinder& prim, vec3 p);
 double value(const Cylinder& prim, vec3 p);  // F alone, for the mesher

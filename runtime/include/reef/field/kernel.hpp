@@ -4,6 +4,8 @@
 #include <string_view>
 #include <optional>
 
+#include "reef/kind.hpp"
+
 namespace reef {
 
 enum class Kernel : std::uint8_t {
@@ -28,5 +30,14 @@ inline double support_for_surface_radius(Kernel k, double r) { return r / kernel
 
 std::string_view kernel_name(Kernel k);
 std::optional<Kernel> kernel_from_name(std::string_view name);
+
+// The spec's `kernel`, shared by every skeletal primitive: described once, here.
+inline constexpr std::string_view kernel_names[] = {"wyvill", "soft_objects"};
+inline constexpr Param kernel_param{.key = "kernel",
+                                    .type = ParamType::name,
+                                    .description = "Field kernel: wyvill (1-s)^3 or soft_objects (Wyvill, McPheeters, Wyvill 1986).",
+                                    .fallback = ParamDefault::of("wyvill"),
+                                    .names = kernel_names};
+Kernel read_kernel(ParamReader& in);
 
 }  // namespace reef

@@ -17,6 +17,8 @@ struct SkeletalShape {
 FieldSample skeletal_sample(Kernel kernel, double support, vec3 p, vec3 q);
 // The same field without its gradient.
 double skeletal_value(Kernel kernel, double support, vec3 p, vec3 q);
+// The spec's kernel with a surface radius.
+inline SkeletalShape read_shape(ParamReader& in, double radius) { return {read_kernel(in), radius}; }
 // The dump's `shape` object.
 void write_shape(const SkeletalShape& shape, ParamWriter& out);
 // One sizing piece: the skeleton's box grown to the surface.

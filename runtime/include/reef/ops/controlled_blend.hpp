@@ -16,6 +16,11 @@ namespace reef {
 // continuous; a graph with every edge is the plain sum, one with none the union.
 struct ControlledBlend {
   static constexpr KindInfo info{"controlled_blend", 37, KindRole::combiner};
+  static constexpr std::string_view description =
+      "Controlled blending (Guy and Wyvill 1995): the value is the largest, over the groups of mutually neighbouring children in the blend graph (its maximal cliques), of the group's sum, so children that are not neighbours never add: for edges A-B and B-C, max(A + B, B + C).";
+  static constexpr auto params = std::to_array<Param>({
+      Param{.key = "edges", .type = ParamType::index_pairs, .description = "Pairs [i, j] of child indices (from 0) that blend with each other.", .low = ParamLimit{0}, .fallback = ParamDefault::empty_list(), .max_items = 100000},
+  });
   static constexpr AttributeRule attributes = AttributeRule::winning_group;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // undirected child index pairs
   // The maximal cliques, each sorted, in a canonical order (filled by prepare()).
@@ -25,6 +30,8 @@ struct ControlledBlend {
   bool prepare(std::size_t children);
   static constexpr std::size_t kMaxGroups = 4096;
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+ControlledBlend build(std::type_identity<ControlledBlend>, ParamReader& in);
 
 // The winner is the index in groups of the group whose sum won. For double and FieldSample.
 template <FieldValue S>

@@ -10,16 +10,32 @@ namespace reef {
 // Each selects one child, whose attributes hold where it wins.
 struct Union {
   static constexpr KindInfo info{"union", 34, KindRole::combiner};
+  static constexpr std::string_view description =
+      "CSG union: the largest field.";
+  static constexpr auto params = no_params;
   static constexpr AttributeRule attributes = AttributeRule::winner;
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+Union build(std::type_identity<Union>, ParamReader& in);
 struct Intersection {
   static constexpr KindInfo info{"intersection", 35, KindRole::combiner};
+  static constexpr std::string_view description =
+      "CSG intersection: the smallest field.";
+  static constexpr auto params = no_params;
   static constexpr AttributeRule attributes = AttributeRule::winner;
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+Intersection build(std::type_identity<Intersection>, ParamReader& in);
 struct Difference {
   static constexpr KindInfo info{"difference", 36, KindRole::combiner};
+  static constexpr std::string_view description =
+      "CSG difference: the first child minus all the others.";
+  static constexpr auto params = no_params;
+  static constexpr std::size_t min_children = 2;
   static constexpr AttributeRule attributes = AttributeRule::winner;
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+Difference build(std::type_identity<Difference>, ParamReader& in);
 
 // `children` calls its argument with each child's field and index (see each_of).
 template <FieldValue S, ChildStream<S> Children>

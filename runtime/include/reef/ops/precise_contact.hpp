@@ -13,12 +13,20 @@ namespace reef {
 // which meets the compression with the same slope (C1) and fades to 0 with zero slope.
 struct PreciseContact {
   static constexpr KindInfo info{"precise_contact", 38, KindRole::combiner};
+  static constexpr std::string_view description =
+      "Precise contact (Cani-Gascuel): the children press together along a contact surface, with no gap and no overlap, and bulge around it.";
+  static constexpr auto params = std::to_array<Param>({
+      Param{.key = "band", .type = ParamType::number, .description = "Width of the bulging propagation band, in field units.", .low = ParamLimit{0, true}, .high = ParamLimit{0.5}, .fallback = ParamDefault::of(0.2)},
+  });
+  static constexpr std::size_t min_children = 2;
   static constexpr AttributeRule attributes = AttributeRule::winner;
   double band = 0.2;  // w: the propagation band's width, in field units (0 < w <= T)
   // Only child 0, deformed by the others: one scene item pressed by its partners, so
   // that each item keeps its own mesh (a spec's top-level `contact`).
   bool deform_first = false;
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+PreciseContact build(std::type_identity<PreciseContact>, ParamReader& in);
 
 // g and dg/df_j for the other object's field value a.
 struct ContactTerm {

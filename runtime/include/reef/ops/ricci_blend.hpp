@@ -11,9 +11,16 @@ namespace reef {
 // 0 wherever a child is 0, and the bounds are the children's common box.
 struct RicciBlend {
   static constexpr KindInfo info{"ricci_blend", 33, KindRole::combiner};
+  static constexpr std::string_view description =
+      "Ricci's super-elliptic blend (sum f^n)^(1/n): 1 is the sum, large n the union.";
+  static constexpr auto params = std::to_array<Param>({
+      Param{.key = "exponent", .type = ParamType::number, .description = "Blend exponent n.", .low = ParamLimit{1}, .high = ParamLimit{64}, .fallback = ParamDefault::of(2.0)},
+  });
   static constexpr AttributeRule attributes = AttributeRule::weighted;
   double exponent = 2.0;
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+RicciBlend build(std::type_identity<RicciBlend>, ParamReader& in);
 
 template <FieldValue S, ChildStream<S> Children>
 Combined<S> combine(const RicciBlend& op, Children&& children) {

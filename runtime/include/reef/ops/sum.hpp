@@ -7,8 +7,13 @@ namespace reef {
 // F = sum f_i: the classic blend, which bulges where children meet.
 struct Sum {
   static constexpr KindInfo info{"sum", 32, KindRole::combiner};
+  static constexpr std::string_view description =
+      "Sum blend: F = sum of the children's fields.";
+  static constexpr auto params = no_params;
   static constexpr AttributeRule attributes = AttributeRule::weighted;
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+Sum build(std::type_identity<Sum>, ParamReader& in);
 
 // `children` calls its argument with each child's field and index (see each_of).
 template <FieldValue S, ChildStream<S> Children>

@@ -6,6 +6,9 @@ namespace reef {
 // Moves its child by the matrix `forward` (translate, rotate, scale).
 struct Affine {
   static constexpr KindInfo info{"affine", 64, KindRole::warp};
+  // A spec never writes it as a node of its own but as a node's `transform`, which the
+  // compiler reads: it has no spec description, parameters nor builder.
+  static constexpr bool written_as_transform = true;
   mat4 forward{1.0};
   mat4 inverse{1.0};  // kept beside forward so evaluation never inverts
 

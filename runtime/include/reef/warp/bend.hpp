@@ -9,6 +9,12 @@ namespace reef {
 // applied over [ymin, ymax]; outside the range the shape continues rigidly.
 struct Bend {
   static constexpr KindInfo info{"bend", 65, KindRole::warp};
+  static constexpr std::string_view description =
+      "Barr's bend of the y axis towards +z over a range of y.";
+  static constexpr auto params = std::to_array<Param>({
+      Param{.key = "angle", .type = ParamType::number, .description = "Total bend angle over the range, degrees.", .low = ParamLimit{-270}, .high = ParamLimit{270}, .required = true},
+      Param{.key = "range", .type = ParamType::range, .description = "The [low, high] range of y that bends; outside it the shape continues rigidly.", .required = true},
+  });
   double rate = 0.0;
   double centre = 0.0;
   double range_min = 0.0;
@@ -16,6 +22,10 @@ struct Bend {
   // Total bend angle in radians.
   double angle() const { return rate * (range_max - range_min); }
 };
+// Built from a spec node (the checks its schema cannot make report through `in`).
+Bend build(std::type_identity<Bend>, ParamReader& in);
+// Whether the warp stays invertible over its child's bounds; reports through `in` when not.
+void check_child(const Bend& w, const Box& child, ParamReader& in);
 
 WarpedPoint to_rest(const Bend& w, vec3 p);   // the inverse bend, one rest point of p
 vec3 unbend(const Bend& w, vec3 p);        // the same point without the Jacobian

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "reef/compiler/source/document.hpp"
+#include "reef/format.hpp"
 
 namespace reef::compiler {
 
@@ -74,10 +75,8 @@ class Diagnostics {
 enum class DiagnosticFormat : std::uint8_t { text, json, github };
 std::string format_diagnostic(const Diagnostic& d, DiagnosticFormat format);
 
-// A number as messages print it: integers without a decimal point (270, not 270.000000),
-// others in their shortest exact form (1.5, 0.25), or to 6 significant digits when that
-// form is long (0.212207 for a computed 0.21220659078919378).
-std::string format_number(double x);
+// The runtime's, so that a kind's builder and the compiler print numbers alike.
+using reef::format_number;
 
 // "1 item", "3 items": a count with its noun, singular or plural.
 std::string count_of(std::size_t n, std::string_view singular, std::string_view plural);
