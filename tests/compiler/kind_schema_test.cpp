@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "reef/compiler/schema/kind_schema.hpp"
+#include "reef/tree.hpp"
 
 namespace reef::compiler {
 namespace {
@@ -24,7 +25,7 @@ bool shared_key(const std::string& key) {
 TEST(KindSchema, EachKindsFragmentIsTheCommittedSchemas) {
   const nlohmann::ordered_json schema = committed_schema();
   const auto kinds = spec_kind_schemas();
-  ASSERT_EQ(kinds.size(), 16u);  // every kind in the tree's list but affine
+  ASSERT_EQ(kinds.size(), std::variant_size_v<NodeData> - 1);  // every kind in the tree's list but affine
   for (const auto& [name, kind] : kinds) {
     SCOPED_TRACE(name);
     const nlohmann::ordered_json& committed = schema["definitions"].at(name);
@@ -40,12 +41,18 @@ TEST(KindSchema, EachKindsFragmentIsTheCommittedSchemas) {
   }
 }
 
+template <typename... T>
+std::vector<std::string> names_of(std::type_identity<std::variant<T...>>) {
+  return {std::string(T::info.name)...};
+}
+
 TEST(KindSchema, KindsComeInTheTreesOrderWithoutAffine) {
-  std::vector<std::string> names;
+  std::vector<std::string> names, expected = names_of(std::type_identity<NodeData>{});
+  std::erase(expected, "affine");
   for (const auto& [name, kind] : spec_kind_schemas()) names.push_back(name);
-  EXPECT_EQ(names, (std::vector<std::string>{"point", "segment", "cone", "circle", "disk", "cylinder", "sum", "ricci_blend",
-                                             "union", "intersection", "difference", "controlled_blend", "precise_contact",
-                                             "bend", "twist", "taper"}));
+  EXPECT_EQ(names, expected);
+  EXPECT_EQ(names.front(), "point");
+  EXPECT_EQ(names.back(), "taper");
 }
 
 }  // namespace
