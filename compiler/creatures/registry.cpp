@@ -2,16 +2,25 @@
 
 #include <array>
 
-#include "dermasterias_imbricata/dermasterias.hpp"
-#include "stomphia_coccinea/stomphia_coccinea.hpp"
-
 namespace reef::compiler {
 
+// One line per creature: its kind, and the lowering and the schema its folder defines
+// (declared here from the line, so a creature needs no include either).
+#define REEF_CREATURES(X)                                              \
+  X("stomphia_coccinea", lower_stomphia, stomphia_schema)              \
+  X("dermasterias_imbricata", lower_dermasterias, dermasterias_schema)
+
+#define REEF_X(kind, lower, schema) \
+  NodeId lower(LowerContext& cx, const Value& spec, const std::string& ptr); \
+  KindSchema schema();
+REEF_CREATURES(REEF_X)
+#undef REEF_X
+
 namespace {
-// One line per creature.
 constexpr std::array kCreatures{
-    CreatureEntry{"stomphia_coccinea", &lower_stomphia, &stomphia_schema},
-    CreatureEntry{"dermasterias_imbricata", &lower_dermasterias, &dermasterias_schema},
+#define REEF_X(kind, lower, schema) CreatureEntry{kind, &lower, &schema},
+    REEF_CREATURES(REEF_X)
+#undef REEF_X
 };
 }  // namespace
 

@@ -55,10 +55,10 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
     const vec3 q = to_rest(std::get<Affine>(t.node(place).data), p).point;
     double best = 0;
     std::array<vec3, 4> curled;
-    for (int i = 0, n = bend_preimages(std::get<Bend>(t.node(curl).data), q, curled); i < n; ++i) {
+    for (int i = 0, n = rest_points(std::get<Bend>(t.node(curl).data), q, curled); i < n; ++i) {
       const vec3 r = to_rest(std::get<Affine>(t.node(turn_out).data), curled[i]).point;
       std::array<vec3, 4> turned;
-      for (int j = 0, m = bend_preimages(std::get<Bend>(t.node(turn).data), r, turned); j < m; ++j)
+      for (int j = 0, m = rest_points(std::get<Bend>(t.node(turn).data), r, turned); j < m; ++j)
         best = std::max(best, body_field.value(to_rest(std::get<Affine>(t.node(turn_in).data), turned[j]).point));
     }
     return best;

@@ -111,3 +111,37 @@ TEST(Primitive, FieldIsExactlyZeroOutsideTheBounds) {
 
 }  // namespace
 }  // namespace reef
+
+namespace reef {
+namespace {
+
+// Bands follow a primitive's own axis where it has one (its axis_parameter): a segment's
+// ends take different bands, under a bend too; a point, which has no axis, takes band 0's
+// place everywhere.
+TEST(Primitive, BandsFollowTheAxisOfThePrimitivesThatHaveOne) {
+  const Colour base{0.1, 0.1, 0.1}, near{1, 0, 0}, far{0, 0, 1};
+  const Bands bands{base, {{0.05, 0.1, near}, {0.95, 0.1, far}}};
+  const auto tree_of = [&](NodeData leaf, bool bent) {
+    Tree t;
+    Node n{std::move(leaf), {}, {}, Pattern{bands}, {}, "", "", {}, {}};
+    NodeId id = t.add(std::move(n));
+    if (bent) id = t.add(Node{Bend{0.5, 1.0, 0.0, 2.0}, {id}, {}, {}, {}, "", "", {}, {}});
+    t.set_root(id);
+    t.finalise();
+    return t;
+  };
+  for (const bool bent : {false, true}) {
+    const Tree seg = tree_of(Segment{{0, 0, 0}, {0, 2, 0}, {Kernel::wyvill, 0.3}}, bent);
+    const Bend& b = std::get<Bend>(bent ? seg.node(seg.root()).data : NodeData{Bend{}});
+    const auto at = [&](vec3 rest) { return bent ? to_world(b, rest) : rest; };
+    const Colour low = colour_at(seg, at({0.3, 0.0, 0.0})), high = colour_at(seg, at({0.3, 2.0, 0.0}));
+    EXPECT_NEAR(low.r, 1.0, 1e-9) << "bent " << bent;
+    EXPECT_NEAR(high.b, 1.0, 1e-9) << "bent " << bent;
+  }
+  const Tree point = tree_of(Point{{0, 0, 0}, {Kernel::wyvill, 1.0}}, false);
+  EXPECT_NEAR(colour_at(point, {0, 1, 0}).r, 1.0, 1e-9);
+  EXPECT_NEAR(colour_at(point, {0, -1, 0}).r, 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace reef

@@ -42,37 +42,33 @@ FieldSample field_of(const Tree& tree, const Node& node, const T& x, vec3 p) {
   }
 }
 
-double axis_parameter(const NodeData& data, vec3 p) {
-  auto t_on = [&](vec3 a, vec3 b) {
-    const vec3 ab = b - a;
-    const double l2 = glm::dot(ab, ab);
-    return l2 > 0 ? std::clamp(glm::dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
-  };
-  if (const auto* c = std::get_if<Cone>(&data)) return t_on(c->a, c->b);
-  if (const auto* s = std::get_if<Segment>(&data)) return t_on(s->a, s->b);
-  if (const auto* y = std::get_if<Cylinder>(&data)) return t_on(y->base, y->base + y->height * glm::normalize(y->axis));
-  return 0.0;
+// A banded pattern's coordinate: where p lies along the primitive's axis, for a primitive
+// that has one (its axis_parameter); 0 on the others.
+double pattern_axis(const NodeData& data, vec3 p) {
+  return std::visit([&](const auto& x) -> double {
+    if constexpr (requires { { axis_parameter(x, p) } -> std::same_as<double>; }) return axis_parameter(x, p);
+    else return 0.0;
+  }, data);
 }
 
-// The point in a warp's child that p comes from. Where a bend folds a part onto another,
-// the preimage with the largest field: the part that holds p.
+// The point in a warp's child that p comes from. Where a warp folds a part onto another
+// (one with rest_points), the rest point with the largest field: the part that holds p.
 vec3 unwarped(const Tree& tree, const Node& node, vec3 p) {
   vec3 q = p;
   std::visit([&](const auto& w) {
     if constexpr (WarpKind<std::decay_t<decltype(w)>>) q = to_rest(w, p).point;
-  }, node.data);
-  if (const auto* b = std::get_if<Bend>(&node.data)) {
-    std::array<vec3, 4> rest;
-    const int count = bend_preimages(*b, p, rest);
-    double best = -1.0;
-    for (int i = 0; i < count; ++i) {
-      const double v = evaluate(tree, node.children[0], rest[i]).value;
-      if (v > best) {
-        best = v;
-        q = rest[i];
+    if constexpr (requires(std::array<vec3, 4>& r) { { rest_points(w, p, r) } -> std::same_as<int>; }) {
+      std::array<vec3, 4> rest;
+      double best = -1.0;
+      for (int i = 0, count = rest_points(w, p, rest); i < count; ++i) {
+        const double v = evaluate(tree, node.children[0], rest[i]).value;
+        if (v > best) {
+          best = v;
+          q = rest[i];
+        }
       }
     }
-  }
+  }, node.data);
   return q;
 }
 
@@ -130,7 +126,7 @@ Colour colour_of(const Tree& tree, NodeId id, vec3 p) {
   const Node& node = tree.node(id);
   const NodeKind kind = kind_of(node.data);
   if (is_primitive(kind)) {
-    if (node.pattern) return pattern_colour(*node.pattern, p, axis_parameter(node.data, p));
+    if (node.pattern) return pattern_colour(*node.pattern, p, pattern_axis(node.data, p));
     return node.colour.value_or(kDefaultColour);
   }
   if (node.colour) return *node.colour;

@@ -1,6 +1,7 @@
 #include "reef/field/cone.hpp"
 
 #include <cmath>
+#include "reef/field/skeletal.hpp"
 #include "reef/format.hpp"
 
 namespace reef {
@@ -82,6 +83,8 @@ double value(const Cone& prim, vec3 p) {
   const double inv_r2 = 1.0 / (support * support);
   return kernel_value(prim.kernel, offset * offset * inv_r2);
 }
+
+double axis_parameter(const Cone& prim, vec3 p) { return along_axis(prim.a, prim.b, p); }
 
 Box bounds(const Cone& prim) {
   const double reach = (1.0 - kernel_iso_fraction(prim.kernel)) * prim.effective_support();

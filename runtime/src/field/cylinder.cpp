@@ -25,6 +25,8 @@ double value(const Cylinder& prim, vec3 p) {
   return skeletal_value(prim.shape.kernel, prim.shape.support(), p, closest(prim, p));
 }
 
+double axis_parameter(const Cylinder& prim, vec3 p) { return along_axis(prim.base, prim.base + prim.height * glm::normalize(prim.axis), p); }
+
 Box bounds(const Cylinder& prim) {
   const vec3 a = glm::normalize(prim.axis);
   const vec3 ext = prim.skeleton_radius * glm::sqrt(glm::max(vec3(0.0), vec3(1.0) - a * a));

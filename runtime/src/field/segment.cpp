@@ -19,6 +19,8 @@ double value(const Segment& prim, vec3 p) {
   return skeletal_value(prim.shape.kernel, prim.shape.support(), p, closest(prim, p));
 }
 
+double axis_parameter(const Segment& prim, vec3 p) { return along_axis(prim.a, prim.b, p); }
+
 Box bounds(const Segment& prim) {
   Box box;
   box.expand(prim.a);

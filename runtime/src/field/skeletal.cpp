@@ -1,5 +1,7 @@
 #include "reef/field/skeletal.hpp"
 
+#include <algorithm>
+
 namespace reef {
 
 FieldSample skeletal_sample(Kernel kernel, double support, vec3 p, vec3 q) {
@@ -25,6 +27,12 @@ void write_shape(const SkeletalShape& shape, ParamWriter& out) {
 
 void skeletal_sizing(const Box& skeleton, const SkeletalShape& shape, std::vector<SizingPiece>& out) {
   out.push_back({skeleton.grown(shape.radius), shape.radius});
+}
+
+double along_axis(vec3 a, vec3 b, vec3 p) {
+  const vec3 ab = b - a;
+  const double l2 = glm::dot(ab, ab);
+  return l2 > 0 ? std::clamp(glm::dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
 }
 
 }  // namespace reef

@@ -128,7 +128,7 @@ BendEnds bend_ends(const Bend& w) {
   return {std::cos(t_min), std::sin(t_min), std::cos(t_max), std::sin(t_max)};
 }
 
-int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out) { return bend_preimages(w, bend_ends(w), p, out); }
+int rest_points(const Bend& w, vec3 p, std::array<vec3, 4>& out) { return bend_preimages(w, bend_ends(w), p, out); }
 
 int bend_preimages(const Bend& w, const BendEnds& ends, vec3 p, std::array<vec3, 4>& out, const Box* keep) {
   int n = 0;

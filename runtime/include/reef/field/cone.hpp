@@ -41,6 +41,7 @@ Distance round_cone_distance(const Cone& prim, vec3 p);
 FieldSample sample(const Cone& prim, vec3 p);
 double value(const Cone& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Cone& prim);
+double axis_parameter(const Cone& prim, vec3 p);  // 0 at one end of the axis, 1 at the other
 void sizing_hint(const Cone& prim, std::vector<SizingPiece>& out);
 void write_params(const Cone& prim, ParamWriter& out);
 

@@ -29,6 +29,7 @@ Cylinder build(std::type_identity<Cylinder>, ParamReader& in);
 FieldSample sample(const Cylinder& prim, vec3 p);
 double value(const Cylinder& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Cylinder& prim);
+double axis_parameter(const Cylinder& prim, vec3 p);  // 0 at one end of the axis, 1 at the other
 void sizing_hint(const Cylinder& prim, std::vector<SizingPiece>& out);
 void write_params(const Cylinder& prim, ParamWriter& out);
 

@@ -24,6 +24,7 @@ Segment build(std::type_identity<Segment>, ParamReader& in);
 FieldSample sample(const Segment& prim, vec3 p);
 double value(const Segment& prim, vec3 p);  // F alone, for the mesher
 Box bounds(const Segment& prim);
+double axis_parameter(const Segment& prim, vec3 p);  // 0 at one end of the axis, 1 at the other
 void sizing_hint(const Segment& prim, std::vector<SizingPiece>& out);
 void write_params(const Segment& prim, ParamWriter& out);
 

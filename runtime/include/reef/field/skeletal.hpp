@@ -17,6 +17,9 @@ struct SkeletalShape {
 FieldSample skeletal_sample(Kernel kernel, double support, vec3 p, vec3 q);
 // The same field without its gradient.
 double skeletal_value(Kernel kernel, double support, vec3 p, vec3 q);
+// Where p lies along the axis a-b, from 0 at a to 1 at b (clamped): the coordinate of a
+// banded colour pattern on a primitive with an axis (its axis_parameter).
+double along_axis(vec3 a, vec3 b, vec3 p);
 // The spec's kernel with a surface radius.
 inline SkeletalShape read_shape(ParamReader& in, double radius) { return {read_kernel(in), radius}; }
 // The dump's `shape` object.

@@ -31,8 +31,9 @@ WarpedPoint to_rest(const Bend& w, vec3 p);   // the inverse bend, one rest poin
 vec3 unbend(const Bend& w, vec3 p);        // the same point without the Jacobian
 mat3 inverse_jacobian(const Bend& w, vec3 rest);  // d(unbend)/dp, given the rest point
 // Every rest point that the bend carries to p: more than one where a large bend brings a
-// part of the shape round onto another, whose field is then the largest of theirs.
-int bend_preimages(const Bend& w, vec3 p, std::array<vec3, 4>& out);
+// part of the shape round onto another, whose field is then the largest of theirs. (A warp
+// that can fold space says so by having rest_points; the colour lookup asks for them.)
+int rest_points(const Bend& w, vec3 p, std::array<vec3, 4>& out);
 
 // The turn at each end of the range, worked out once per bend for the hot loop.
 struct BendEnds {
