@@ -8,7 +8,8 @@ namespace reef::compiler {
 // (declared here from the line, so a creature needs no include either).
 #define REEF_CREATURES(X)                                              \
   X("stomphia_coccinea", lower_stomphia, stomphia_schema)              \
-  X("dermasterias_imbricata", lower_dermasterias, dermasterias_schema)
+  X("dermasterias_imbricata", lower_dermasterias, dermasterias_schema) \
+  /* every line above ends in a backslash, so a new one is one line */
 
 #define REEF_X(kind, lower, schema) \
   NodeId lower(LowerContext& cx, const Value& spec, const std::string& ptr); \
