@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "reef/compiler/schema/vocabulary.hpp"
 #include "reef/tree.hpp"
 
 namespace reef::compiler {
@@ -28,63 +29,45 @@ Json default_json(const ParamDefault& d) {
   return nullptr;
 }
 
-void add_default(Json& out, const Param& p) {
-  if (p.fallback.form != ParamDefault::Form::none) out["default"] = default_json(p.fallback);
+Json limit_json(const std::optional<ParamLimit>& limit, bool exclusive) {
+  return limit && limit->exclusive == exclusive ? number_json(limit->value) : Json();
 }
 
 Json number_schema(const Param& p) {
-  Json out;
-  out["type"] = "number";
-  out["description"] = p.description;
-  if (p.low && !p.low->exclusive) out["minimum"] = number_json(p.low->value);
-  if (p.high && !p.high->exclusive) out["maximum"] = number_json(p.high->value);
-  if (p.low && p.low->exclusive) out["exclusiveMinimum"] = number_json(p.low->value);
-  if (p.high && p.high->exclusive) out["exclusiveMaximum"] = number_json(p.high->value);
-  add_default(out, p);
-  return out;
-}
-
-Json ref_schema(const Param& p, const char* definition) {
-  Json out;
-  out["$ref"] = definition;
-  out["description"] = p.description;
-  add_default(out, p);
-  return out;
+  return schema::num(std::string(p.description), {.def = default_json(p.fallback),
+                                                  .min = limit_json(p.low, false),
+                                                  .exmin = limit_json(p.low, true),
+                                                  .max = limit_json(p.high, false),
+                                                  .exmax = limit_json(p.high, true)});
 }
 
 Json name_schema(const Param& p) {
-  Json out;
-  out["type"] = "string";
-  out["enum"] = Json::array();
-  for (std::string_view n : p.names) out["enum"].push_back(std::string(n));
-  out["description"] = p.description;
-  add_default(out, p);
-  return out;
+  std::vector<std::string> names(p.names.begin(), p.names.end());
+  return schema::enumeration(std::string(p.description), names, default_json(p.fallback));
 }
 
+// Pairs [i, j] of child indices: the key order is the committed schema's (default before
+// maxItems), which the vocabulary's array does not write.
 Json index_pairs_schema(const Param& p) {
-  Json index;
-  index["type"] = "integer";
+  Json index = {{"type", "integer"}};
   if (p.low) index["minimum"] = number_json(p.low->value);
-  Json pair;
-  pair["type"] = "array";
-  pair["items"] = index;
-  pair["minItems"] = 2;
-  pair["maxItems"] = 2;
-  Json out;
-  out["type"] = "array";
-  out["items"] = pair;
-  add_default(out, p);
+  Json out = {{"type", "array"}, {"items", schema::array(index, 2, 2)}};
+  if (p.fallback.form != ParamDefault::Form::none) out["default"] = default_json(p.fallback);
   if (p.max_items) out["maxItems"] = p.max_items;
   out["description"] = p.description;
   return out;
 }
 
 Json param_schema(const Param& p) {
+  const std::string desc(p.description);
   switch (p.type) {
     case ParamType::number: return number_schema(p);
-    case ParamType::vector: return ref_schema(p, "#/definitions/vec3");
-    case ParamType::range: return ref_schema(p, "#/definitions/range");
+    case ParamType::vector: return schema::vec3(desc, default_json(p.fallback));
+    case ParamType::range: {
+      Json j = schema::ref("range", desc);
+      if (p.fallback.form != ParamDefault::Form::none) j["default"] = default_json(p.fallback);
+      return j;
+    }
     case ParamType::name: return name_schema(p);
     case ParamType::index_pairs: return index_pairs_schema(p);
   }
@@ -92,21 +75,11 @@ Json param_schema(const Param& p) {
 }
 
 Json children_schema(std::size_t min_items) {
-  Json out;
-  out["type"] = "array";
-  out["items"] = Json{{"$ref", "#/definitions/node"}};
-  out["minItems"] = min_items;
-  out["maxItems"] = 10000;
-  out["description"] = "The nodes combined by this operator.";
-  return out;
+  return schema::with(schema::array(schema::Json{{"$ref", "#/definitions/node"}}, static_cast<int>(min_items), 10000),
+                      {{"description", "The nodes combined by this operator."}});
 }
 
-Json child_schema() {
-  Json out;
-  out["$ref"] = "#/definitions/node";
-  out["description"] = "The node this warp deforms.";
-  return out;
-}
+Json child_schema() { return schema::ref("node", "The node this warp deforms."); }
 
 template <SpecKind T>
 KindSchema schema_of() {
