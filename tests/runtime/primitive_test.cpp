@@ -132,7 +132,7 @@ TEST(Primitive, BandsFollowTheAxisOfThePrimitivesThatHaveOne) {
   };
   for (const bool bent : {false, true}) {
     const Tree seg = tree_of(Segment{{0, 0, 0}, {0, 2, 0}, {Kernel::wyvill, 0.3}}, bent);
-    const Bend& b = std::get<Bend>(bent ? seg.node(seg.root()).data : NodeData{Bend{}});
+    const Bend b = bent ? std::get<Bend>(seg.node(seg.root()).data) : Bend{};
     const auto at = [&](vec3 rest) { return bent ? to_world(b, rest) : rest; };
     const Colour low = colour_at(seg, at({0.3, 0.0, 0.0})), high = colour_at(seg, at({0.3, 2.0, 0.0}));
     EXPECT_NEAR(low.r, 1.0, 1e-9) << "bent " << bent;
