@@ -7,12 +7,58 @@ target_compile_definitions(reef_test_support INTERFACE
   REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" REEF_BINARY_DIR="${PROJECT_BINARY_DIR}" REEF_REEFC="$<TARGET_FILE:reefc>")
 target_link_libraries(reef_test_support INTERFACE reef_flags reef_compiler_internal reef_runtime_internal GTest::gtest GTest::gtest_main)
 
+# A test tool that is missing: under CI=true configuring fails (a CI machine must never
+# test less without saying so); elsewhere a warning says which tests are left out.
+function(reef_require_tool found what tests)
+  if(found)
+    return()
+  endif()
+  if("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "${what} not found, and CI=true: ${tests} would not run. Install it with tools/setup.sh --test.")
+  endif()
+  message(WARNING "${what} not found: ${tests} will not run. tools/setup.sh --test installs it.")
+endfunction()
+
+find_program(NODE_EXECUTABLE node REQUIRED DOC "Node.js, which runs the npm test tools of tests/tools/")
+set(REEF_NPM_TOOLS_FOUND TRUE)
+foreach(m gltf-validator ajv ajv-formats yaml @microsoft/sarif-multitool-linux @google/model-viewer)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/node_modules/${m})
+    set(REEF_NPM_TOOLS_FOUND FALSE)
+  endif()
+endforeach()
+reef_require_tool(${REEF_NPM_TOOLS_FOUND} "the npm test tools (tests/tools/node_modules)" "the Khronos validator, ajv and model-viewer")
+
+# Under ThreadSanitizer only the binaries that run threads are built (the others stay out of
+# `all`); see the tsan.* entries below.
+set(REEF_TSAN_TESTS reef_runtime_tests reef_creature_mesh_tests reef_population_tests reef_timeline_tests)
+
+# A GoogleTest binary, its tests discovered one ctest entry each. The label is `e2e` for the
+# binaries of e2e/ and `unit` for the others; every test gets node (REEF_NODE) so that the
+# ones that run the npm tools run here and nowhere else.
 function(reef_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE reef_compiler reef_runtime reef_test_support)
-  if(NOT REEF_SANITIZE_THREAD)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  if(REEF_SANITIZE_THREAD)
+    if(NOT name IN_LIST REEF_TSAN_TESTS)
+      set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+    endif()
+    return()
   endif()
+  set(label unit)
+  foreach(source ${ARGN})
+    if(source MATCHES "^e2e/")
+      set(label e2e)
+    endif()
+  endforeach()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS ${label}
+    ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
+endfunction()
+
+# A ctest entry that runs the tests of a GoogleTest binary that `filter` selects, and fails
+# when any of the filter's positive patterns selects nothing (GoogleTest 1.12 exits 0 then).
+function(reef_filtered_test name binary filter)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DREEF_TEST_BINARY=$<TARGET_FILE:${binary}> "-DREEF_TEST_FILTER=${filter}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_filtered.cmake)
 endfunction()
 
 reef_test(reef_runtime_tests
@@ -59,15 +105,17 @@ add_dependencies(reef_diagnostics_cli_tests reefc)
 # Under ThreadSanitizer only what runs threads: scene items meshed side by side at 1 and 2
 # threads, and each mesh's checks and error report beside its shading.
 if(REEF_SANITIZE_THREAD)
-  add_test(NAME tsan.scene_items_in_parallel COMMAND reef_creature_mesh_tests --gtest_filter=*TidePool*)
+  reef_filtered_test(tsan.scene_items_in_parallel reef_creature_mesh_tests "*TidePool*")
   # Not Mesh_3's parallel mode: Debian's TBB is not instrumented, so TSan cannot see its
   # synchronisation and reports races inside CGAL's refinement queues (none in Reef's code).
-  add_test(NAME tsan.checks_beside_shading COMMAND reef_runtime_tests --gtest_filter=Mesher.*:Fidelity.*:-Mesher.Parallel*)
+  reef_filtered_test(tsan.checks_beside_shading reef_runtime_tests "Mesher.*:Fidelity.*:-Mesher.Parallel*")
   # A population's seeds meshed side by side in reefc (which the tests run with this environment).
-  add_test(NAME tsan.population_seeds_in_parallel COMMAND reef_population_tests
-    --gtest_filter=Population.ManifestAndFilesEqualPlainCompiles:Population.ShardsUnionIsTheWhole:Population.CarriesOnPastFailedSeeds)
+  reef_filtered_test(tsan.population_seeds_in_parallel reef_population_tests
+    "Population.ManifestAndFilesEqualPlainCompiles:Population.ShardsUnionIsTheWhole:Population.CarriesOnPastFailedSeeds")
   # A timeline's frames lowered and its distinct meshes made side by side, compared at 1 and 2 threads.
-  add_test(NAME tsan.timeline_frames_in_parallel COMMAND reef_timeline_tests --gtest_filter=Timeline.SameBytes*:Timeline.FramesLower*)
+  reef_filtered_test(tsan.timeline_frames_in_parallel reef_timeline_tests "Timeline.SameBytes*:Timeline.FramesLower*")
+  set_tests_properties(tsan.checks_beside_shading PROPERTIES LABELS unit)
+  set_tests_properties(tsan.scene_items_in_parallel tsan.population_seeds_in_parallel tsan.timeline_frames_in_parallel PROPERTIES LABELS e2e)
   set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.population_seeds_in_parallel tsan.timeline_frames_in_parallel PROPERTIES
     TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
@@ -78,7 +126,6 @@ endif()
 # independent manifold check and with the Khronos validator.
 add_executable(reef_glb_check e2e/example_mesh_test.cpp)
 target_link_libraries(reef_glb_check PRIVATE reef_runtime reef_test_support)
-find_program(NODE_EXECUTABLE node REQUIRED)
 file(GLOB REEF_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.yaml ${PROJECT_SOURCE_DIR}/examples/*.json)
 foreach(spec ${REEF_EXAMPLES})
   get_filename_component(name ${spec} NAME_WE)
@@ -92,36 +139,42 @@ foreach(spec ${REEF_EXAMPLES})
     set(glb ${PROJECT_BINARY_DIR}/e2e/${name}.${quality}.glb)
     add_test(NAME e2e.compile.${name}.${quality}
       COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${spec} -o ${glb} --quiet --quality ${quality})
-    set_tests_properties(e2e.compile.${name}.${quality} PROPERTIES FIXTURES_SETUP e2e_${name}_${quality} TIMEOUT 600)
+    # Final quality is the slow tier (the Release tree runs it; the sanitizer tree does not).
+    set(label e2e)
+    if(quality STREQUAL "final")
+      set(label slow)
+    endif()
+    set_tests_properties(e2e.compile.${name}.${quality} PROPERTIES FIXTURES_SETUP e2e_${name}_${quality} TIMEOUT 600 LABELS ${label})
     add_test(NAME e2e.manifold.${name}.${quality} COMMAND ${CMAKE_COMMAND} -E env REEF_GLB=${glb} $<TARGET_FILE:reef_glb_check>)
     add_test(NAME e2e.validator.${name}.${quality}
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs ${glb})
     set_tests_properties(e2e.manifold.${name}.${quality} e2e.validator.${name}.${quality}
-      PROPERTIES FIXTURES_REQUIRED e2e_${name}_${quality})
+      PROPERTIES FIXTURES_REQUIRED e2e_${name}_${quality} LABELS ${label})
   endforeach()
 endforeach()
 # The text form: a .gltf with its .bin beside it, checked the same two ways.
 set(gltf ${PROJECT_BINARY_DIR}/e2e/text_form/tide_pool.gltf)
 add_test(NAME e2e.compile.gltf_text
   COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${PROJECT_SOURCE_DIR}/examples/tide_pool.yaml -o ${gltf} --quiet)
-set_tests_properties(e2e.compile.gltf_text PROPERTIES FIXTURES_SETUP e2e_gltf_text TIMEOUT 600)
+set_tests_properties(e2e.compile.gltf_text PROPERTIES FIXTURES_SETUP e2e_gltf_text TIMEOUT 600 LABELS e2e)
 add_test(NAME e2e.manifold.gltf_text COMMAND ${CMAKE_COMMAND} -E env REEF_GLB=${gltf} $<TARGET_FILE:reef_glb_check>)
 add_test(NAME e2e.validator.gltf_text COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs ${gltf})
-set_tests_properties(e2e.manifold.gltf_text e2e.validator.gltf_text PROPERTIES FIXTURES_REQUIRED e2e_gltf_text)
+set_tests_properties(e2e.manifold.gltf_text e2e.validator.gltf_text PROPERTIES FIXTURES_REQUIRED e2e_gltf_text LABELS e2e)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/text_form)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 
 # The viewer page: the 72 anemone's page at draft, checked beside the .glb of the same
 # compile above (the very bytes inside, nothing that would fetch), then in headless Chromium
-# (it loads without a console error and draws the model). Without Chromium the browser
-# tests skip; tools/setup.sh installs it.
+# (it loads without a console error and draws the model). tools/setup.sh --test installs
+# Chromium; without it (and not under CI=true) the browser tests are not registered.
 set(REEF_VIEWER_HTML ${PROJECT_BINARY_DIR}/e2e/viewer/stomphia_coccinea_72.draft.html)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/viewer)
 add_test(NAME e2e.viewer.compile
   COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${PROJECT_SOURCE_DIR}/examples/stomphia_coccinea_72.yaml
     -o ${REEF_VIEWER_HTML} --quiet --quality draft)
-set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_SETUP e2e_viewer TIMEOUT 600)
+set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_SETUP e2e_viewer TIMEOUT 600 LABELS browser)
 find_program(REEF_CHROMIUM NAMES chromium chromium-browser DOC "Headless Chromium for the viewer page's tests")
+reef_require_tool("${REEF_CHROMIUM}" "Chromium" "the viewer page's and model-viewer's tests")
 if(NOT REEF_CHROMIUM)
   set(REEF_CHROMIUM "")
 endif()
@@ -133,43 +186,42 @@ target_compile_definitions(reef_html_tests PRIVATE REEF_VIEWER_HTML="${REEF_VIEW
 # One fixture each (a list does not survive gtest_discover_tests): the page's compile
 # requires the .glb's, so both come first.
 set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_REQUIRED e2e_stomphia_coccinea_72_draft)
-gtest_discover_tests(reef_html_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED e2e_viewer)
-# The anemone's per-part materials (translucent tentacles and disk) through the Khronos validator.
-add_test(NAME materials.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
-  $<TARGET_FILE:reef_material_tests> --gtest_filter=AnemoneMaterials.KhronosValidatorIsClean)
-set_tests_properties(materials.validator PROPERTIES TIMEOUT 600)
+gtest_discover_tests(reef_html_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED e2e_viewer LABELS browser)
 
-# The schema judged by a second validator: ajv (tests/tools/ajv_check.mjs) must accept every
-# example and reject every invalid spec that expected.json marks "schema": true.
-# An animated timeline played in three.js (Debian's libjs-three, when installed).
-if(EXISTS /usr/share/javascript/three/examples/js/loaders/GLTFLoader.js)
+# An animated timeline played in three.js: Debian's libjs-three, whose folder the runtime
+# found (REEF_THREE_DIR) to inline it in the viewer page.
+set(REEF_THREE_LOADER ${REEF_THREE_DIR}/examples/js/loaders/GLTFLoader.js)
+if(NOT EXISTS ${REEF_THREE_LOADER})
+  set(REEF_THREE_LOADER "")
+endif()
+reef_require_tool("${REEF_THREE_LOADER}" "three.js's GLTFLoader (libjs-three)" "e2e.three.escape_response.draft")
+if(REEF_THREE_LOADER AND NODE_EXECUTABLE)
   add_test(NAME e2e.three.escape_response.draft
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/three_play.cjs ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb)
-  set_tests_properties(e2e.three.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft)
+  set_tests_properties(e2e.three.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft LABELS browser)
 endif()
 # And in a second viewer, model-viewer (tests/tools/package.json) in headless Chromium, offline.
-find_program(CHROMIUM_EXECUTABLE chromium)
-if(CHROMIUM_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/node_modules/@google/model-viewer/dist/model-viewer-umd.min.js)
+if(REEF_CHROMIUM AND NODE_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/node_modules/@google/model-viewer/dist/model-viewer-umd.min.js)
   add_test(NAME e2e.model_viewer.escape_response.draft
     COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_viewer_play.mjs
-            ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb ${CHROMIUM_EXECUTABLE})
-  set_tests_properties(e2e.model_viewer.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft TIMEOUT 600)
+            ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb ${REEF_CHROMIUM})
+  set_tests_properties(e2e.model_viewer.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft TIMEOUT 600 LABELS browser)
 endif()
 # And in Blender (Debian's, headless), through its own glTF importer.
 find_program(BLENDER_EXECUTABLE blender)
+reef_require_tool("${BLENDER_EXECUTABLE}" "Blender" "e2e.blender.escape_response.draft")
 if(BLENDER_EXECUTABLE)
   add_test(NAME e2e.blender.escape_response.draft
     COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
             --python ${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_play.py -- ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb)
-  set_tests_properties(e2e.blender.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft)
+  set_tests_properties(e2e.blender.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft LABELS browser)
 endif()
-add_test(NAME e2e.timeline.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
-  $<TARGET_FILE:reef_timeline_tests> --gtest_filter=Timeline.EveryFrame*)
-add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
-  $<TARGET_FILE:reef_compiler_tests> --gtest_filter=AjvAgreement.*)
-# reefc's SARIF judged by ajv against the SARIF 2.1.0 schema of tests/tools/node_modules.
-add_test(NAME spec.sarif_schema COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
-  $<TARGET_FILE:reef_diagnostics_cli_tests> --gtest_filter=SarifSchema.*)
+# A filtered entry whose filter selects nothing fails (the check above, shown failing).
+reef_filtered_test(ctest.empty_filter_fails reef_tree_diff_tests "NoSuchSuite.*")
+set_tests_properties(ctest.empty_filter_fails PROPERTIES WILL_FAIL TRUE LABELS unit)
+# The tests that run node (the Khronos validator over the anemone's materials and every
+# timeline frame, ajv over the schema and over reefc's SARIF) are discovered with the
+# others, which all carry REEF_NODE.
 
 if(REEF_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -190,4 +242,4 @@ add_test(NAME consumer.find_package
   COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DREEF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -DREEF_CXX=${CMAKE_CXX_COMPILER} "-DREEF_GENERATOR=${CMAKE_GENERATOR}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600)
+set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600 LABELS e2e)

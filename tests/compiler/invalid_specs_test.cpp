@@ -170,8 +170,8 @@ TEST(InvalidSpecs, FileOverTheSizeLimitIsRefused) {
   }
 }
 
-// ajv, a second validator of the same schema. Run through ctest as spec.ajv_agreement,
-// which passes node in REEF_NODE; run directly, the test skips.
+// ajv, a second validator of the same schema. ctest passes node in REEF_NODE (to every
+// test); run directly without it, the test skips.
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -180,7 +180,7 @@ std::string shell_quote(const std::string& s) {
 
 TEST(AjvAgreement, AcceptsExamplesRejectsSchemaErrors) {
   const char* node = std::getenv("REEF_NODE");
-  if (node == nullptr || *node == '\0') GTEST_SKIP() << "run through ctest as spec.ajv_agreement (it sets REEF_NODE)";
+  if (node == nullptr || *node == '\0') GTEST_SKIP() << "set REEF_NODE to node (ctest sets it on every test)";
   ASSERT_FALSE(expected().is_null());
   const fs::path source = test::source_dir();
 

@@ -186,32 +186,7 @@ struct GoldenFile : ::testing::Test {
   }
 };
 
-TEST_F(GoldenFile, MissingThenCreatedThenMatching) {
-  const std::string dump = dump_of(points({1, 1}));
-  const std::string golden = (dir / "pair.tree.json").string();
-  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, false, out, err), 1);
-  EXPECT_NE(err.str().find("no such golden file"), std::string::npos) << err.str();
-  EXPECT_NE(err.str().find("--update"), std::string::npos) << err.str();
-  EXPECT_FALSE(fs::exists(golden));
-  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, true, out, err), 0);
-  EXPECT_EQ(read(golden), dump);
-  out.str("");
-  EXPECT_EQ(check_golden(dump, "spec.yaml", golden, false, out, err), 0);
-  EXPECT_EQ(out.str(), "");
-}
-
-TEST_F(GoldenFile, AMismatchPrintsTheDiffAndUpdateAcceptsIt) {
-  const std::string golden = (dir / "pair.tree.json").string();
-  const std::string old_dump = dump_of(points({1, 1})), new_dump = dump_of(points({1, 2}));
-  std::ofstream(golden, std::ios::binary) << old_dump;
-  EXPECT_EQ(check_golden(new_dump, "spec.yaml", golden, false, out, err), 1);
-  EXPECT_NE(out.str().find("/items/0/root/children/1/params/shape/radius: 1.0 -> 2.0"), std::string::npos) << out.str();
-  EXPECT_EQ(read(golden), old_dump);  // a check never writes
-  EXPECT_EQ(check_golden(new_dump, "spec.yaml", golden, true, out, err), 0);
-  EXPECT_EQ(read(golden), new_dump);
-  EXPECT_EQ(check_golden(new_dump, "spec.yaml", golden, false, out, err), 0);
-}
-
+// Missing, created, matching and a printed mismatch are GoldenCli's, through reefc.
 TEST_F(GoldenFile, LayoutDoesNotCountButUpdateMakesItCanonical) {
   const std::string golden = (dir / "pair.tree.json").string();
   const std::string dump = dump_of(points({1, 1}));

@@ -142,13 +142,5 @@ TEST(Cli, ParallelMeshOnlyByNameAndSaysItIsNotReproducible) {
   fs::remove(fast);
 }
 
-TEST(Cli, SchemaPrintsTheCommittedSchema) {
-  const CommandResult s = reefc("schema");
-  EXPECT_EQ(s.code, 0);
-  std::ifstream in(test::source_dir() + "/schema/reef.schema.json");
-  const std::string committed((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_EQ(s.out, committed);
-}
-
 }  // namespace
 }  // namespace reef

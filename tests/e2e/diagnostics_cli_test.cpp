@@ -1,7 +1,7 @@
 // reefc's diagnostics as a spec writer's terminal and CI see them: the source line and
 // caret, colour only on a terminal (a real pseudo-terminal here) without NO_COLOR, compile
 // failures at their scene item, and `validate --format sarif` checked by ajv against the
-// SARIF 2.1.0 schema (ctest spec.sarif_schema, which sets REEF_NODE).
+// SARIF 2.1.0 schema (with node in REEF_NODE, which ctest sets on every test).
 #include <gtest/gtest.h>
 #include <pty.h>
 #include <sys/wait.h>
@@ -206,7 +206,7 @@ std::vector<json> ajv_check(const char* node, const std::vector<std::string>& fi
 
 TEST(SarifSchema, ValidateOutputIsValidSarif210) {
   const char* node = std::getenv("REEF_NODE");
-  if (node == nullptr || *node == '\0') GTEST_SKIP() << "run through ctest as spec.sarif_schema (it sets REEF_NODE)";
+  if (node == nullptr || *node == '\0') GTEST_SKIP() << "set REEF_NODE to node (ctest sets it on every test)";
   std::string args;
   for (const std::string& f : all_specs()) args += " " + f;
   const fs::path all = scratch("all.sarif"), clean = scratch("clean.sarif"), missing = scratch("missing.sarif");

@@ -225,10 +225,10 @@ TEST_F(AnemoneMaterials, TheDumpShowsTheTags) {
   EXPECT_NE(dump.find("\"name\": \"oral_disk\""), std::string::npos);
 }
 
-// Run through ctest as materials.validator, which passes node in REEF_NODE.
+// ctest passes node in REEF_NODE (to every test).
 TEST_F(AnemoneMaterials, KhronosValidatorIsClean) {
   const char* node = std::getenv("REEF_NODE");
-  if (node == nullptr || *node == '\0') GTEST_SKIP() << "run through ctest as materials.validator (it sets REEF_NODE)";
+  if (node == nullptr || *node == '\0') GTEST_SKIP() << "set REEF_NODE to node (ctest sets it on every test)";
   const std::string cmd = std::string("'") + node + "' '" + test::source_dir() + "/tests/tools/validate_gltf.mjs' '" + *path_ + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
