@@ -1,15 +1,19 @@
 // The docs keep up with the code: schema/reef.schema.json is what `reefc schema` prints
 // today (the schema the code generates), schema/REFERENCE.md is what `reefc schema
-// --markdown` prints, and every example has a preview image in docs/images/ that the
-// README shows.
+// --markdown` prints, every example has a preview image in docs/images/ that the README
+// shows, the README and docs/ link to nothing that is gone, every reefc command they show
+// still parses, and the README's two commands are what they say (and what CI runs).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -19,6 +23,7 @@
 #include "reef/compiler/dump/reference.hpp"
 #include "support/helpers.hpp"
 #include "support/read_text.hpp"
+#include "support/run_reefc.hpp"
 
 namespace reef {
 namespace {
@@ -169,6 +174,212 @@ TEST(Docs, EveryExampleHasAPreviewInTheReadme) {
       if (e.path().extension() == ".png") {
         EXPECT_TRUE(known.count(e.path().stem().string())) << e.path().filename() << " belongs to no example";
       }
+}
+
+// The README and the pages of docs/, each with its path.
+std::vector<fs::path> doc_pages() {
+  const fs::path root = test::source_dir();
+  std::vector<fs::path> pages{root / "README.md"};
+  for (const auto& e : fs::directory_iterator(root / "docs"))
+    if (e.path().extension() == ".md") pages.push_back(e.path());
+  std::sort(pages.begin(), pages.end());
+  return pages;
+}
+
+// GitHub's anchor of a heading: lower case, spaces to hyphens, other punctuation dropped.
+std::string anchor_of(const std::string& heading) {
+  std::string out;
+  for (unsigned char c : heading) {
+    if (std::isalnum(c)) out += static_cast<char>(std::tolower(c));
+    else if (c == ' ' || c == '-') out += '-';
+    else if (c == '_') out += '_';
+  }
+  return out;
+}
+
+std::set<std::string> anchors_of(const fs::path& page) {
+  std::set<std::string> anchors;
+  for (const std::string& line : lines_of(read_text(page))) {
+    const std::size_t hashes = line.find_first_not_of('#');
+    if (hashes == 0 || hashes == std::string::npos || line[hashes] != ' ') continue;
+    anchors.insert(anchor_of(line.substr(hashes + 1)));
+  }
+  return anchors;
+}
+
+TEST(Docs, NoDeadRelativeLinks) {
+  const std::regex link(R"(\]\(([^)\s]+)\))");
+  std::size_t checked = 0;
+  for (const fs::path& page : doc_pages()) {
+    const std::string text = read_text(page);
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), link); it != std::sregex_iterator(); ++it) {
+      const std::string target = (*it)[1];
+      if (target.rfind("http://", 0) == 0 || target.rfind("https://", 0) == 0 || target.rfind("mailto:", 0) == 0) continue;
+      const std::size_t hash = target.find('#');
+      const std::string file = target.substr(0, hash);
+      const fs::path resolved = file.empty() ? page : page.parent_path() / file;
+      ++checked;
+      if (!fs::exists(resolved)) {
+        ADD_FAILURE() << page.filename() << " links to " << target << ", which does not exist";
+        continue;
+      }
+      if (hash != std::string::npos && resolved.extension() == ".md") {
+        EXPECT_TRUE(anchors_of(resolved).count(target.substr(hash + 1)))
+            << page.filename() << " links to " << target << ": no such heading in " << resolved.filename();
+      }
+    }
+  }
+  EXPECT_GT(checked, 20u) << "the link pattern found almost nothing";
+}
+
+TEST(Docs, HeadingAnchorsAreGitHubs) {
+  EXPECT_EQ(anchor_of("Golden tree dumps: `reefc tree --check`"), "golden-tree-dumps-reefc-tree---check");
+  EXPECT_EQ(anchor_of("Reef's own CI"), "reefs-own-ci");
+  EXPECT_EQ(anchor_of("Populations: one spec, many seeds"), "populations-one-spec-many-seeds");
+}
+
+// Every `reefc SUB ...` a page shows in code (a code block's line or an inline code span),
+// cut at the first shell operator, with each of its options.
+struct ShownCommand {
+  std::string page, sub;
+  std::vector<std::string> options;
+  std::string text;
+};
+
+std::vector<ShownCommand> shown_commands() {
+  std::vector<ShownCommand> commands;
+  const std::regex reefc(R"((?:^|[\s/(`'"])reefc\s+([a-z]+)((?:\s+[^\s]+)*))");
+  const std::regex span(R"(`([^`]+)`)");
+  for (const fs::path& page : doc_pages()) {
+    std::vector<std::string> code;
+    bool fenced = false;
+    for (const std::string& line : lines_of(read_text(page))) {
+      if (line.rfind("```", 0) == 0) {
+        fenced = !fenced;
+        continue;
+      }
+      if (fenced || line.rfind("    ", 0) == 0) {
+        code.push_back(line);
+        continue;
+      }
+      for (auto it = std::sregex_iterator(line.begin(), line.end(), span); it != std::sregex_iterator(); ++it)
+        code.push_back((*it)[1]);
+    }
+    for (const std::string& c : code) {
+      std::smatch m;
+      if (!std::regex_search(c, m, reefc)) continue;
+      ShownCommand shown{page.filename().string(), m[1], {}, m[0]};
+      std::istringstream words(m[2].str());
+      for (std::string w; words >> w;) {
+        if (w == "&&" || w == "||" || w == "|" || w == ";" || w[0] == '>' || w[0] == '#' || w == "\\") break;
+        w.erase(std::remove_if(w.begin(), w.end(), [](char ch) { return ch == '[' || ch == ']' || ch == '(' || ch == ')'; }),
+                w.end());
+        if (w.size() < 2 || w[0] != '-') continue;
+        shown.options.push_back(w.substr(0, w.find('=')));
+      }
+      commands.push_back(shown);
+    }
+  }
+  return commands;
+}
+
+// Whether `help` names `option` as an option (not as the start of a longer one).
+bool names_option(const std::string& help, const std::string& option) {
+  for (std::size_t at = help.find(option); at != std::string::npos; at = help.find(option, at + 1)) {
+    const std::size_t end = at + option.size();
+    const bool starts = at == 0 || help[at - 1] == ' ' || help[at - 1] == ',';
+    const bool ends = end == help.size() || !(std::isalnum(static_cast<unsigned char>(help[end])) || help[end] == '-');
+    if (starts && ends) return true;
+  }
+  return false;
+}
+
+TEST(Docs, EveryShownReefcCommandParses) {
+  const test::ReefcRun top = test::run_reefc("--help");
+  ASSERT_EQ(top.code, 0) << top.err;
+  std::map<std::string, std::string> help;
+  const std::vector<ShownCommand> commands = shown_commands();
+  std::size_t options = 0;
+  for (const ShownCommand& c : commands) {
+    if (!help.count(c.sub)) {
+      const test::ReefcRun sub = test::run_reefc(c.sub + " --help");
+      help[c.sub] = names_option(top.out, c.sub) && sub.code == 0 ? sub.out : "";
+    }
+    const std::string& h = help[c.sub];
+    if (h.empty()) {
+      ADD_FAILURE() << c.page << " shows `" << c.text << "`: reefc has no subcommand " << c.sub;
+      continue;
+    }
+    for (const std::string& o : c.options) {
+      ++options;
+      EXPECT_TRUE(names_option(h, o)) << c.page << " shows `" << c.text << "`: `reefc " << c.sub << " --help` has no " << o;
+    }
+  }
+  EXPECT_GE(help.size(), 5u) << "the docs should show compile, validate, tree, render and schema";
+  EXPECT_GT(options, 30u) << "the command pattern found almost no options";
+  // The check can fail: an option no subcommand has.
+  EXPECT_FALSE(names_option(help["compile"], "--no-such-option"));
+  EXPECT_FALSE(names_option(help["compile"], "--qual"));
+  EXPECT_TRUE(names_option(help["compile"], "--quality"));
+}
+
+// The README's two commands: the lines of a code block that start with tools/setup.sh.
+std::vector<std::string> readme_commands() {
+  std::vector<std::string> commands;
+  for (const std::string& line : lines_of(read_text(fs::path(test::source_dir()) / "README.md")))
+    if (line.rfind("    tools/setup.sh", 0) == 0) commands.push_back(line.substr(4));
+  return commands;
+}
+
+TEST(Docs, TheReadmesFirstCommandBuildsReefcAloneAndCompilesTheAnemone) {
+  const std::vector<std::string> commands = readme_commands();
+  ASSERT_EQ(commands.size(), 2u);
+  const std::string& first = commands[0];
+  EXPECT_EQ(first.rfind("tools/setup.sh && ", 0), 0u) << "the first command installs only what reefc needs: " << first;
+  EXPECT_NE(first.find(" -DREEF_BUILD_TESTS=OFF "), std::string::npos) << first;
+  EXPECT_NE(first.find("cmake --build build -j2 --target reefc && "), std::string::npos) << first;
+  EXPECT_EQ(first.find("ctest"), std::string::npos) << first;
+  const std::string compile = "./build/reefc compile examples/stomphia_coccinea_72.yaml -o stomphia_coccinea_72.glb";
+  EXPECT_EQ(first.substr(first.size() - std::min(first.size(), compile.size())), compile) << first;
+  EXPECT_TRUE(fs::exists(fs::path(test::source_dir()) / "examples" / "stomphia_coccinea_72.yaml"));
+}
+
+TEST(Docs, CiRunsTheReadmesSecondCommand) {
+  const std::vector<std::string> commands = readme_commands();
+  ASSERT_EQ(commands.size(), 2u);
+  const std::string& second = commands[1];
+  EXPECT_EQ(second.rfind("tools/setup.sh --test && ", 0), 0u) << second;
+  // Every build tree it configures is built and tested.
+  for (const std::string tree : {"build", "build-asan", "build-tsan"}) {
+    EXPECT_NE(second.find("cmake -S . -B " + tree + " "), std::string::npos) << tree;
+    EXPECT_NE(second.find("cmake --build " + tree + " -j2"), std::string::npos) << tree;
+    EXPECT_NE(second.find("ctest --test-dir " + tree + " --output-on-failure -j2"), std::string::npos) << tree;
+  }
+  // The Release tree runs everything: no label left out there.
+  EXPECT_NE(second.find("ctest --test-dir build --output-on-failure -j2 && "), std::string::npos) << second;
+  const test::ReefcRun ci = test::run_command(std::string(REEF_SOURCE_DIR) + "/.ci/run --print");
+  ASSERT_EQ(ci.code, 0) << ci.err;
+  EXPECT_EQ(ci.out, second + "\n");
+}
+
+// The README's first spec validates as it stands.
+TEST(Docs, TheReadmesFirstSpecIsValid) {
+  std::string spec;
+  bool in_section = false;
+  for (const std::string& line : lines_of(read_text(fs::path(test::source_dir()) / "README.md"))) {
+    if (line.rfind("## ", 0) == 0) {
+      if (in_section) break;
+      in_section = line == "## A first spec";
+      continue;
+    }
+    if (in_section && line.rfind("    ", 0) == 0) spec += line.substr(4) + "\n";
+  }
+  ASSERT_NE(spec.find("scene:"), std::string::npos) << "no spec under the README's \"## A first spec\"";
+  const fs::path file = fs::temp_directory_path() / ("reef_readme_spec_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(file) << spec;
+  const test::ReefcRun v = test::run_reefc("validate " + file.string());
+  EXPECT_EQ(v.code, 0) << spec << v.out << v.err;
+  fs::remove(file);
 }
 
 }  // namespace
