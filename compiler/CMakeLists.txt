@@ -30,6 +30,11 @@ target_link_libraries(reef_compiler PUBLIC reef_runtime nlohmann_json::nlohmann_
 add_executable(reefc src/cli/main.cpp)
 target_link_libraries(reefc PRIVATE reef_compiler reef_flags CLI11::CLI11)
 set_target_properties(reefc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Its man page and bash completion, written from its own --help after every link.
+add_custom_command(TARGET reefc POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DREEFC=$<TARGET_FILE:reefc> -DOUT_DIR=${PROJECT_BINARY_DIR}
+    -P ${PROJECT_SOURCE_DIR}/cmake/reefc_manual.cmake
+  COMMENT "Writing reefc.1 and reefc.bash from reefc --help" VERBATIM)
 
 # Installed as a library (Reef::compiler) with its public headers, and reefc.
 set_target_properties(reef_compiler PROPERTIES EXPORT_NAME compiler)
@@ -47,3 +52,5 @@ foreach(h ${REEF_COMPILER_PUBLIC_HEADERS})
 endforeach()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef/compiler)
 install(TARGETS reefc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_BINARY_DIR}/reefc.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${PROJECT_BINARY_DIR}/reefc.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME reefc)

@@ -40,6 +40,32 @@ foreach(f bin/reefc include/reef/tree.hpp include/reef/compiler/compile.hpp)
   endif()
 endforeach()
 
+# reefc's man page and bash completion, written from its --help at build time: the page has
+# a section per subcommand with its options, and the completion completes them.
+file(READ ${prefix}/share/man/man1/reefc.1 man)
+foreach(want ".TH REEFC 1" ".SH \"REEFC COMPILE\"" ".SH \"REEFC VALIDATE\"" ".SH \"REEFC TREE\"" ".SH \"REEFC RENDER\""
+             ".SH \"REEFC SCHEMA\"" "--quality" "--warnings-as-errors" "--markdown" "Examples:" "Exit codes: 0 success")
+  string(FIND "${man}" "${want}" hit)
+  if(hit EQUAL -1)
+    message(FATAL_ERROR "consumer: the installed man page lacks ${want}")
+  endif()
+endforeach()
+set(completion ${prefix}/share/bash-completion/completions/reefc)
+foreach(words "reefc co|compile" "reefc compile --qu|--quality" "reefc validate --warn|--warnings-as-errors" "reefc tree --che|--check")
+  string(REPLACE "|" ";" parts "${words}")
+  list(GET parts 0 line)
+  list(GET parts 1 want)
+  string(REPLACE " " ";" line_words "${line}")
+  list(LENGTH line_words count)
+  math(EXPR cword "${count} - 1")
+  execute_process(COMMAND bash -c "source '${completion}' && COMP_WORDS=(${line}) && COMP_CWORD=${cword} && _reefc && echo \"\${COMPREPLY[*]}\""
+    OUTPUT_VARIABLE got OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR NOT got STREQUAL want)
+    message(FATAL_ERROR "consumer: bash completion of '${line}' gave '${got}', expected '${want}'")
+  endif()
+endforeach()
+message(STATUS "consumer: man page and bash completion installed and complete")
+
 # The public API is a short list: the build's private headers stay out of the install.
 foreach(f include/reef/mesh/heap.hpp include/reef/mesh/value_cache.hpp include/reef/mesh/sizing.hpp
           include/reef/compiler/lower/access.hpp include/reef/compiler/lower/context.hpp

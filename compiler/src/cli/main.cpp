@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/population.hpp"
@@ -12,6 +13,13 @@
 using namespace reef::compiler;
 
 namespace {
+
+// Each subcommand's --help ends with examples and the exit codes (the man page shows them too).
+std::string footer(const std::string& examples) {
+  return "\nExamples:\n" + examples +
+         "\nExit codes: 0 success; 1 an invalid spec or a failed compile (nothing written); 2 a usage or I/O "
+         "error; 3 an internal error, a bug in Reef (please report it with the spec and the command line).";
+}
 
 constexpr const char* kColourHelp = "Colour text diagnostics: auto (on a terminal, unless NO_COLOR is set), always or never";
 
@@ -32,6 +40,10 @@ CLI::App* add_compile(CLI::App& app, CompileRequest& ca, PopulationRequest& pop)
   compile->add_option("--shard", pop.shard, "With --seeds: only the K-th of N shards, K/N (round-robin over the sorted seeds)");
   compile->add_option("--manifest", pop.manifest, "With --seeds: the JSON Lines manifest (default: manifest.jsonl beside the outputs)");
   compile->add_option("--color", ca.colour, kColourHelp)->check(CLI::IsMember({"auto", "always", "never"}));
+  compile->footer(footer(
+      "  reefc compile examples/stomphia_coccinea_72.yaml -o anemone.glb\n"
+      "  reefc compile spec.yaml -o page.html --quality draft\n"
+      "  reefc compile spec.yaml --seeds 1-100 -o 'out/{name}-{seed}.glb' --shard 1/4\n"));
   return compile;
 }
 
@@ -43,6 +55,9 @@ CLI::App* add_validate(CLI::App& app, ValidateRequest& v) {
                        "(one SARIF 2.1.0 log for all the files)");
   validate->add_flag("--warnings-as-errors", v.warnings_as_errors, "Fail on warnings too");
   validate->add_option("--color", v.colour, kColourHelp)->check(CLI::IsMember({"auto", "always", "never"}));
+  validate->footer(footer(
+      "  reefc validate specs/*.yaml\n"
+      "  reefc validate --format sarif specs/*.yaml > reef.sarif\n"));
   return validate;
 }
 
@@ -58,6 +73,10 @@ CLI::App* add_tree(CLI::App& app, TreeRequest& t) {
   tree->add_option("--frame", t.frame, "A timeline's frame N, from 0");
   tree->add_option("--time", t.time, "A timeline's frame at T seconds");
   tree->add_option("--color", t.colour, kColourHelp)->check(CLI::IsMember({"auto", "always", "never"}));
+  tree->footer(footer(
+      "  reefc tree spec.yaml -o spec.tree.json\n"
+      "  reefc tree spec.yaml --check tests/golden/spec.tree.json [--update]\n"
+      "  reefc tree examples/escape_response.yaml --frame 17\n"));
   return tree;
 }
 
@@ -76,6 +95,9 @@ CLI::App* add_render(CLI::App& app, RenderRequest& r) {
                  "Mesh on every core with Mesh_3's parallel mode: faster, not reproducible");
   rend->add_flag("-q,--quiet", r.compile.quiet, "No progress output");
   rend->add_option("--color", r.compile.colour, kColourHelp)->check(CLI::IsMember({"auto", "always", "never"}));
+  rend->footer(footer(
+      "  reefc render spec.yaml -o preview.png --view iso --size 640x480\n"
+      "  reefc render --from anemone.glb -o preview.png\n"));
   return rend;
 }
 
@@ -104,6 +126,7 @@ int main(int argc, char** argv) {
   bool markdown = false;
   auto* schema = app.add_subcommand("schema", "Print the spec's JSON Schema");
   schema->add_flag("--markdown", markdown, "Print the readable reference instead");
+  schema->footer(footer("  reefc schema > reef.schema.json\n  reefc schema --markdown > REFERENCE.md\n"));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
