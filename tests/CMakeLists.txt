@@ -134,6 +134,12 @@ target_compile_definitions(reef_html_tests PRIVATE REEF_VIEWER_HTML="${REEF_VIEW
 # requires the .glb's, so both come first.
 set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_REQUIRED e2e_stomphia_coccinea_72_draft)
 gtest_discover_tests(reef_html_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED e2e_viewer)
+# The writer table under every command shape, the refusals before the mesh step, and a
+# timeline's page played in headless Chromium (skipped without it).
+reef_test(reef_writers_tests e2e/writers_test.cpp)
+target_link_libraries(reef_writers_tests PRIVATE PkgConfig::STB)
+target_compile_definitions(reef_writers_tests PRIVATE REEF_CHROMIUM="${REEF_CHROMIUM}")
+add_dependencies(reef_writers_tests reefc)
 # The anemone's per-part materials (translucent tentacles and disk) through the Khronos validator.
 add_test(NAME materials.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_material_tests> --gtest_filter=AnemoneMaterials.KhronosValidatorIsClean)

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <chrono>
 #include <cstdio>
@@ -14,10 +16,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "reef/compiler/api.hpp"
+#include "reef/compiler/api/pipeline.hpp"
+#include "reef/compiler/api/console.hpp"
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/source/reader.hpp"
-#include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/io/read_file.hpp"
 
@@ -28,7 +30,6 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-constexpr int kOk = 0, kFailed = 1, kUsage = 2;
 constexpr std::size_t kMaxSeeds = 1'000'000;  // a typo like 1-4000000000 should not allocate 16 GB
 
 std::optional<std::uint32_t> parse_seed(std::string_view s) {
@@ -64,10 +65,6 @@ std::string file_sha256(const std::string& path) {
   return sha256_hex(std::span(reinterpret_cast<const unsigned char*>(bytes->data()), bytes->size()));
 }
 
-struct Clock {
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
-};
 
 }  // namespace
 
@@ -287,7 +284,7 @@ std::vector<Recorded> read_manifest(const fs::path& path) {
       return it != r.line.end() && it->is_string() ? it->get<std::string>() : std::string();
     };
     r.seed = r.line["seed"].get<std::uint64_t>();
-    r.output = text("output"), r.status = text("status"), r.spec_hash = text("spec_hash");
+    r.output = fs::path(text("output")).lexically_normal().string(), r.status = text("status"), r.spec_hash = text("spec_hash");
     r.quality = text("quality"), r.reefc = text("reefc"), r.sha256 = text("sha256");
     r.bin = text("bin"), r.bin_sha256 = text("bin_sha256");
     out.push_back(std::move(r));
@@ -297,99 +294,170 @@ std::vector<Recorded> read_manifest(const fs::path& path) {
 
 }  // namespace
 
-int run_population(const PopulationRequest& r) {
-  const auto usage = [](const std::string& message) {
-    std::cerr << "reefc: error: " << message << "\n";
-    return kUsage;
-  };
-  std::string error;
-  if (r.seeds.empty()) return usage("--shard and --manifest need --seeds");
-  if (r.json) return usage("--json does not go with --seeds: the manifest is the summary");
-  // The manifest's hashes are what re-runs trust, so the mesh must be the same every time.
-  if (r.parallel_mesher) return usage("--unreproducible-parallel-mesh does not go with --seeds");
-  const auto seeds = parse_seed_list(r.seeds, error);
-  if (!seeds) return usage("--seeds: " + error);
+namespace {
+
+// Everything a population's seeds share, checked before any seed meshes.
+struct Population {
+  const CompileRequest& request;
+  std::vector<std::uint32_t> seeds;  // this shard's
   Shard shard;
+  std::string text, name, preset, hash;
+  SeedSlot slot;
+  const Writer* writer = nullptr;
+  std::optional<QualityPreset> quality;
+  fs::path manifest;
+};
+
+fs::path default_manifest(const std::string& tmpl, Shard shard) {
+  // Beside the outputs: in the folder before the template's first placeholder.
+  const fs::path dir = fs::path(tmpl.substr(0, tmpl.find('{')) + "x").parent_path();
+  const std::string file = shard.count > 1
+                               ? "manifest-" + std::to_string(shard.index) + "of" + std::to_string(shard.count) + ".jsonl"
+                               : "manifest.jsonl";
+  return ((dir.empty() ? fs::path(".") : dir) / file).lexically_normal();
+}
+
+// The request's own refusals, before the spec is read.
+std::optional<ExitCode> check_arguments(const CompileRequest& r, Population& p) {
+  std::string error;
+  if (std::string_view(trim(*r.seeds)).empty()) return refuse("--seeds is empty: give seeds such as 1-100 or 1,5,9");
+  if (r.json) return refuse("--json does not go with --seeds: the manifest is the summary");
+  // The manifest's hashes are what re-runs trust, so the mesh must be the same every time.
+  if (r.parallel_mesher) return refuse("--unreproducible-parallel-mesh does not go with --seeds");
+  if (r.output == "-") return refuse("--seeds writes a file per seed, not stdout");
+  const auto seeds = parse_seed_list(*r.seeds, error);
+  if (!seeds) return refuse("--seeds: " + error);
   if (!r.shard.empty()) {
     const auto s = parse_shard(r.shard, error);
-    if (!s) return usage(error);
-    shard = *s;
+    if (!s) return refuse(error);
+    p.shard = *s;
   }
-  if (std::string e = check_output_template(r.output, seeds->size()); !e.empty()) return usage(e);
-  std::optional<QualityPreset> quality;
+  if (std::string e = check_output_template(r.output, seeds->size()); !e.empty()) return refuse(e);
   if (!r.quality.empty()) {
-    quality = parse_quality(r.quality, error);
-    if (!quality) return usage(error);
+    p.quality = parse_quality(r.quality, error);
+    if (!p.quality) return refuse(error);
   }
+  p.writer = choose_writer(r.output, r.format, error);
+  if (!p.writer) return refuse(error);
+  p.seeds = shard_seeds(*seeds, p.shard);
+  p.manifest = r.manifest.empty() ? default_manifest(r.output, p.shard) : fs::path(r.manifest).lexically_normal();
+  return std::nullopt;
+}
 
+// The spec as written must be valid (a seed cannot repair it), its writer able to carry it,
+// and its seed findable; the manifest's folder made.
+std::optional<ExitCode> check_spec(Population& p) {
+  const CompileRequest& r = p.request;
+  std::string error;
   const std::optional<std::string> read = read_file(r.spec);
-  if (!read) return usage(r.spec + ": cannot open the file");
-  const std::string& text = *read;
-  // The spec as written must be valid; a seed cannot repair it.
-  const LoadedSpec base = load_spec_text(text, r.spec);
+  if (!read) return refuse(r.spec + ": cannot open the file");
+  p.text = *read;
+  const LoadedSpec base = load_spec_text(p.text, r.spec, {}, r.threads);
   for (const Diagnostic& x : base.diagnostics.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";
-  if (!base.spec) return kFailed;
-  const auto slot = locate_seed(text, r.spec, error);
-  if (!slot) return usage(r.spec + ": " + error);
-  const std::string name = fs::path(r.spec).stem().string();
-  const std::string preset(preset_name(quality.value_or(base.spec->preset)));
+  if (!base.spec) return ExitCode::invalid;
+  if (const std::string why = cannot_carry(*p.writer, base, false); !why.empty()) return refuse(why);
+  const auto slot = locate_seed(p.text, r.spec, error);
+  if (!slot) return refuse(r.spec + ": " + error);
+  p.slot = *slot;
+  p.name = fs::path(r.spec).stem().string();
+  p.preset = std::string(preset_name(p.quality.value_or(base.spec->preset)));
+  p.hash = base.hash;
+  std::error_code ec;
+  const fs::path dir = p.manifest.has_parent_path() ? p.manifest.parent_path() : fs::path(".");
+  if (fs::create_directories(dir, ec); ec) return refuse("cannot make the folder '" + dir.string() + "': " + ec.message());
+  return std::nullopt;
+}
 
-  fs::path manifest = r.manifest;
-  if (manifest.empty()) {
-    // Beside the outputs: in the folder before the template's first placeholder.
-    const fs::path dir = fs::path(r.output.substr(0, r.output.find('{')) + "x").parent_path();
-    const std::string file = shard.count > 1
-                                 ? "manifest-" + std::to_string(shard.index) + "of" + std::to_string(shard.count) + ".jsonl"
-                                 : "manifest.jsonl";
-    manifest = (dir.empty() ? fs::path(".") : dir) / file;
-  }
-  const fs::path manifest_dir = manifest.has_parent_path() ? manifest.parent_path() : fs::path(".");
-
-  // What earlier runs recorded: this manifest and its siblings (other shards' manifests).
+// What earlier runs recorded: this manifest and its siblings (other shards' manifests).
+std::vector<Recorded> recorded_runs(const fs::path& manifest, std::map<std::string, json>& own) {
+  const fs::path dir = manifest.has_parent_path() ? manifest.parent_path() : fs::path(".");
   std::vector<fs::path> sources{manifest};
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(manifest_dir, ec)) {
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string f = e.path().filename().string();
-    if (f.starts_with("manifest") && f.ends_with(".jsonl") && e.path() != manifest) sources.push_back(e.path());
+    if (f.starts_with("manifest") && f.ends_with(".jsonl") && e.path().lexically_normal() != manifest) sources.push_back(e.path());
   }
-  std::map<std::string, json> own;  // this manifest's entries by output, the last line winning
   std::vector<Recorded> recorded;
   for (const fs::path& p : sources)
     for (Recorded& j : read_manifest(p)) {
       if (p == manifest) own[j.output] = j.line;
       recorded.push_back(std::move(j));
     }
+  return recorded;
+}
 
-  const std::vector<std::uint32_t> mine = shard_seeds(*seeds, shard);
-  std::vector<Outcome> outcomes(mine.size());
-  std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < mine.size(); ++i) {
-    Outcome& o = outcomes[i];
-    o.seed = mine[i];
-    o.output = expand_output_template(r.output, name, o.seed);
-    // Skipped only when the file is still what an ok run of this very spec, quality and
-    // reefc wrote (a changed spec or an edited file compiles again).
-    for (const Recorded& j : recorded) {
-      if (j.output != o.output || j.seed != o.seed || j.status != "ok" || j.spec_hash != base.hash ||
-          j.quality != preset || j.reefc != kReefVersion || j.sha256.empty() || !fs::exists(o.output, ec))
-        continue;
-      if (file_sha256(o.output) != j.sha256) continue;
-      if (!j.bin.empty() && file_sha256(j.bin) != j.bin_sha256) continue;
-      o.ok = true;
-      o.entry = j.line;
-      break;
-    }
-    if (!o.ok) todo.push_back(i);
+// Skipped only when the file is still what an ok run of this very spec, quality and reefc
+// wrote (a changed spec or an edited file compiles again).
+bool still_written(const Population& p, const Recorded& j, Outcome& o) {
+  std::error_code ec;
+  if (j.output != o.output || j.seed != o.seed || j.status != "ok" || j.spec_hash != p.hash || j.quality != p.preset ||
+      j.reefc != kReefVersion || j.sha256.empty() || !fs::exists(o.output, ec))
+    return false;
+  if (file_sha256(o.output) != j.sha256) return false;
+  if (!j.bin.empty() && file_sha256(j.bin) != j.bin_sha256) return false;
+  o.ok = true;
+  o.entry = j.line;
+  return true;
+}
+
+Status write_seed_files(const std::vector<FileBytes>& files) {
+  for (const FileBytes& f : files) {
+    std::error_code ec;  // this thread's own: a failure shows when the write fails
+    if (const fs::path out(f.path); out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
   }
-  const std::size_t skipped = mine.size() - todo.size();
-  if (!r.quiet && skipped)
-    std::cerr << "reefc: skipping " << skipped << " of " << mine.size()
-              << " seeds: their files are as a manifest records them\n";
+  return write_files(files, false);
+}
 
-  fs::create_directories(manifest_dir, ec);
-  std::ofstream log(manifest, std::ios::app);
-  if (!log) return usage(manifest.string() + ": cannot write the manifest");
+// One seed through the same pipeline as `reefc compile`: the spec's text with the seed
+// written in, loaded, meshed, encoded by the output's writer and written.
+void compile_seed(const Population& p, Outcome& o, unsigned threads, std::mutex& load_mutex) {
+  const CompileRequest& r = p.request;
+  LoadedSpec loaded;
+  {
+    // Loading is not thread-safe (the schema check keeps a regex cache); it is cheap
+    // beside meshing, so one seed loads at a time.
+    const std::lock_guard lock(load_mutex);
+    loaded = load_spec_text(text_with_seed(p.text, p.slot, o.seed), r.spec, {}, threads);
+  }
+  if (!loaded.spec) {
+    for (const Diagnostic& d : loaded.diagnostics.list())
+      if (d.severity == Severity::error) o.error += (o.error.empty() ? "" : "; ") + format_diagnostic(d, DiagnosticFormat::text);
+    return;
+  }
+  if (loaded.spec->seed != o.seed) {
+    o.error = "internal error: the spec read back seed " + std::to_string(loaded.spec->seed);
+    return;
+  }
+  MeshStep step = mesh_step(r, p.quality);
+  step.threads = threads;
+  step.quiet = true;
+  const Built built = mesh_loaded(loaded, r.spec, step);
+  if (!built.status.ok()) {
+    o.error = built.status.message;
+    return;
+  }
+  const std::vector<FileBytes> files = p.writer->encode(built.scene(), o.output);
+  if (const Status s = write_seed_files(files); !s.ok()) {
+    o.error = s.message;
+    return;
+  }
+  o.ok = true;
+  o.entry["sha256"] = sha256_hex(files.back().bytes);
+  if (files.size() > 1) {
+    o.entry["bin"] = files.front().path;
+    o.entry["bin_sha256"] = sha256_hex(files.front().bytes);
+  }
+  std::size_t triangles = 0;
+  for (const NamedMesh& m : built.items) triangles += m.mesh.triangles.size();
+  if (built.timeline)
+    for (const FlipbookItem& item : built.timeline->book.items)
+      for (const Mesh& m : item.meshes) triangles += m.triangles.size();
+  o.entry["triangles"] = triangles;
+}
 
+// Compiles the seeds of `todo` side by side, appending each one's manifest line as it finishes.
+void run_seeds(const Population& p, std::vector<Outcome>& outcomes, const std::vector<std::size_t>& todo, std::ofstream& log) {
+  const CompileRequest& r = p.request;
   const unsigned hardware = r.threads ? r.threads : std::max(1u, std::thread::hardware_concurrency());
   const unsigned workers = static_cast<unsigned>(std::clamp<std::size_t>(todo.size(), 1, hardware));
   // Spare cores go to a seed's scene items; the bytes are the same at any count.
@@ -397,67 +465,13 @@ int run_population(const PopulationRequest& r) {
   std::atomic<std::size_t> next{0};
   std::mutex load_mutex, log_mutex;
   std::size_t finished = 0;
-
-  const auto compile_seed = [&](Outcome& o) {
-    const std::string seeded = text_with_seed(text, *slot, o.seed);
-    LoadedSpec loaded;
-    {
-      // Loading is not thread-safe (the schema check keeps a regex cache); it is cheap
-      // beside meshing, so one seed loads at a time.
-      const std::lock_guard lock(load_mutex);
-      loaded = load_spec_text(seeded, r.spec);
-    }
-    std::vector<NamedMesh> meshes;
-    if (!loaded.spec) {
-      for (const Diagnostic& d : loaded.diagnostics.list())
-        if (d.severity == Severity::error) o.error += (o.error.empty() ? "" : "; ") + format_diagnostic(d, DiagnosticFormat::text);
-    } else if (loaded.spec->seed != o.seed) {
-      o.error = "internal error: the spec read back seed " + std::to_string(loaded.spec->seed);
-    } else {
-      CompileOptions opt;
-      opt.quality = quality;
-      opt.time_limit_seconds = r.time_limit;
-      opt.threads = item_threads;
-      for (ItemMesh& m : mesh_spec(*loaded.spec, opt)) {
-        if (!m.result.status.ok())
-          o.error += (o.error.empty() ? "" : "; ") + ("scene item '" + m.name + "': " + m.result.status.message);
-        else meshes.push_back({m.name, std::move(m.result.mesh)});
-      }
-    }
-    if (o.error.empty()) {
-      // As write_gltf does for `reefc compile`, with the bytes kept for their hash.
-      const GltfOptions go = gltf_options_for(*loaded.spec, loaded.hash, quality.value_or(loaded.spec->preset));
-      const fs::path out(o.output);
-      std::error_code dir_ec;  // this thread's own: a failure shows when the write fails
-      if (out.has_parent_path()) fs::create_directories(out.parent_path(), dir_ec);
-      const bool binary = out.extension() != ".gltf";
-      const fs::path bin = fs::path(out).replace_extension(".bin");
-      const GltfBytes bytes = encode_gltf(meshes, go, binary, binary ? "" : bin.filename().string());
-      Status s;
-      if (!binary) s = write_file_atomically(bin.string(), bytes.bin);
-      if (s.ok()) s = write_file_atomically(o.output, bytes.main);
-      if (!s.ok()) o.error = s.message;
-      else {
-        o.ok = true;
-        o.entry["sha256"] = sha256_hex(bytes.main);
-        if (!binary) {
-          o.entry["bin"] = bin.string();
-          o.entry["bin_sha256"] = sha256_hex(bytes.bin);
-        }
-        std::size_t triangles = 0;
-        for (const NamedMesh& m : meshes) triangles += m.mesh.triangles.size();
-        o.entry["triangles"] = triangles;
-      }
-    }
-  };
-
   const auto worker = [&] {
     for (std::size_t i = next++; i < todo.size(); i = next++) {
       Outcome& o = outcomes[todo[i]];
       const Clock clock;
       o.entry = json{{"seed", o.seed}, {"output", o.output}};
       try {
-        compile_seed(o);
+        compile_seed(p, o, item_threads, load_mutex);
       } catch (const std::exception& e) {
         // One seed's trouble is not the population's: record it and go on.
         o.ok = false;
@@ -467,28 +481,28 @@ int run_population(const PopulationRequest& r) {
       o.entry["status"] = o.ok ? "ok" : "failed";
       if (!o.ok) o.entry["error"] = o.error;
       o.entry["spec"] = r.spec;
-      o.entry["spec_hash"] = base.hash;
-      o.entry["quality"] = preset;
+      o.entry["spec_hash"] = p.hash;
+      o.entry["quality"] = p.preset;
       o.entry["reefc"] = kReefVersion;
       // Appended as each seed finishes, so a killed run still records what it wrote.
       const std::lock_guard lock(log_mutex);
       log << o.entry.dump() << "\n" << std::flush;
       ++finished;
-      if (!r.quiet) {
+      if (!r.quiet)
         std::fprintf(stderr, "reefc: seed %u: %s, %.2f s [%zu/%zu]\n", o.seed,
                      o.ok ? (std::to_string(o.entry.value("triangles", 0ULL)) + " triangles").c_str()
                           : ("failed: " + o.error).c_str(),
                      o.entry.value("seconds", 0.0), finished, todo.size());
-      }
     }
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < workers; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
-  log.close();
+}
 
-  // The final manifest: earlier entries of other seeds kept, sorted by seed, written whole.
+// The final manifest: earlier entries of other seeds kept, one line per output, sorted by seed, written whole.
+Status write_manifest(const fs::path& manifest, std::map<std::string, json>& own, const std::vector<Outcome>& outcomes) {
   for (const Outcome& o : outcomes) own[o.output] = o.entry;
   std::vector<const json*> lines;
   for (const auto& [output, j] : own) lines.push_back(&j);
@@ -496,19 +510,44 @@ int run_population(const PopulationRequest& r) {
                    [](const json* a, const json* b) { return a->value("seed", 0LL) < b->value("seed", 0LL); });
   std::string all;
   for (const json* j : lines) all += j->dump() + "\n";
-  if (Status s = write_file_atomically(manifest.string(), std::span(reinterpret_cast<const unsigned char*>(all.data()), all.size()));
-      !s.ok())
-    return usage(s.message);
+  return write_file_atomically(manifest.string(), std::span(reinterpret_cast<const unsigned char*>(all.data()), all.size()));
+}
 
+}  // namespace
+
+ExitCode run_population(const CompileRequest& r) {
+  Population p{r, {}, {}, {}, {}, {}, {}, {}, nullptr, {}, {}};
+  if (auto code = check_arguments(r, p)) return *code;
+  if (auto code = check_spec(p)) return *code;
+  std::map<std::string, json> own;  // this manifest's entries by output, the last line winning
+  const std::vector<Recorded> recorded = recorded_runs(p.manifest, own);
+  std::vector<Outcome> outcomes(p.seeds.size());
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < p.seeds.size(); ++i) {
+    Outcome& o = outcomes[i];
+    o.seed = p.seeds[i];
+    o.output = fs::path(expand_output_template(r.output, p.name, o.seed)).lexically_normal().string();
+    if (std::none_of(recorded.begin(), recorded.end(), [&](const Recorded& j) { return still_written(p, j, o); }))
+      todo.push_back(i);
+  }
+  const std::size_t skipped = p.seeds.size() - todo.size();
+  if (!r.quiet && skipped)
+    std::cerr << "reefc: skipping " << skipped << " of " << p.seeds.size()
+              << " seeds: their files are as a manifest records them\n";
+  std::ofstream log(p.manifest, std::ios::app);
+  if (!log) return refuse(p.manifest.string() + ": cannot write the manifest: " + std::strerror(errno));
+  run_seeds(p, outcomes, todo, log);
+  log.close();
+  if (const Status s = write_manifest(p.manifest, own, outcomes); !s.ok()) return refuse(s.message);
   std::size_t failed = 0;
   for (const Outcome& o : outcomes) failed += o.ok ? 0 : 1;
   if (!r.quiet || failed)
-    std::cerr << "reefc: " << mine.size() << " seeds" << (shard.count > 1 ? " in shard " + r.shard : "") << ": "
-              << mine.size() - skipped - failed << " written, " << skipped << " skipped, " << failed
-              << " failed; manifest " << manifest.string() << "\n";
+    std::cerr << "reefc: " << p.seeds.size() << " seeds" << (p.shard.count > 1 ? " in shard " + r.shard : "") << ": "
+              << p.seeds.size() - skipped - failed << " written, " << skipped << " skipped, " << failed
+              << " failed; manifest " << p.manifest.string() << "\n";
   for (const Outcome& o : outcomes)
     if (!o.ok) std::cerr << "reefc: seed " << o.seed << " failed: " << o.error << "\n";
-  return failed ? kFailed : kOk;
+  return failed ? ExitCode::invalid : ExitCode::ok;
 }
 
 }  // namespace reef::compiler

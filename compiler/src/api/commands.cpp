@@ -1,6 +1,7 @@
 // reefc's commands: load, check, mesh and write, with reefc's messages and exit codes.
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <tuple>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/api/console.hpp"
+#include "reef/compiler/api/pipeline.hpp"
 #include "reef/compiler/api/report.hpp"
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/dump/golden.hpp"
@@ -15,7 +17,6 @@
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/compiler/source/sarif.hpp"
 #include "reef/compiler/timeline/cli.hpp"
-#include "reef/export/html.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/mesh/heap.hpp"
 #include "reef/render/render.hpp"
@@ -54,12 +55,11 @@ ExitCode io_error(const Status& s) {
 }
 
 // The items that did not mesh, as diagnostics at the items in the spec.
-void report_failures(const CompileRequest& a, const LoadedSpec& loaded, const std::vector<ItemMesh>& results,
-                     ColourMode colour) {
+void report_failures(const std::string& spec, const LoadedSpec& loaded, const Built& built, ColourMode colour) {
   LoadedSpec failures;
   failures.source = loaded.source;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const ItemMesh& m = results[i];
+  for (std::size_t i = 0; i < built.results.size(); ++i) {
+    const ItemMesh& m = built.results[i];
     if (m.result.status.ok()) continue;
     const StatusCode s = m.result.status.code;
     const bool limit = s == StatusCode::triangle_budget || s == StatusCode::time_limit || s == StatusCode::mesh_components;
@@ -67,74 +67,73 @@ void report_failures(const CompileRequest& a, const LoadedSpec& loaded, const st
     failures.diagnostics.error(limit ? DiagnosticCode::limit : DiagnosticCode::semantic, item.position, item.pointer,
                                "scene item '" + m.name + "': " + m.result.status.message);
   }
-  failures.diagnostics.set_file(a.spec);
+  failures.diagnostics.set_file(spec);
   print_diagnostics(failures, DiagnosticFormat::text, colour, std::cerr, STDERR_FILENO);
 }
 
-CompileOptions compile_options(const CompileRequest& a, const Progress& progress, const Clock& mesh_clock) {
-  CompileOptions opt;
-  opt.time_limit_seconds = a.time_limit;
-  opt.threads = a.threads;
-  opt.parallel_mesher = a.parallel_mesher;
-  opt.progress = [&progress, &mesh_clock](const std::string& item, std::size_t e, std::size_t expected) {
-    progress.meshing(item, e, expected, mesh_clock.seconds());
-  };
-  return opt;
-}
-
-// Compiles a spec to meshes; fills `meshes` or returns an exit code.
-std::optional<ExitCode> compile_meshes(const CompileRequest& a, LoadedSpec& loaded, std::vector<NamedMesh>& meshes,
-                                       nlohmann::ordered_json& summary, QualityPreset& preset) {
-  const ColourMode colour = colour_of(a.colour);
-  const Progress progress(a.quiet || a.json);
-  Clock clock;
-  if (auto code = load_or_report(a.spec, colour, loaded)) return code;
-  summary["stages"].push_back({{"stage", "load"}, {"seconds", clock.seconds()}});
-  progress.stage("load", clock.seconds());
-  Clock mesh_clock;
-  CompileOptions opt = compile_options(a, progress, mesh_clock);
-  if (!a.quality.empty()) {
-    std::string error;
-    opt.quality = parse_quality(a.quality, error);
-    if (!opt.quality) {
-      std::cerr << "reefc: " << error << "\n";
-      return ExitCode::usage;
-    }
-  }
-  preset = opt.quality.value_or(loaded.spec->preset);
-  if (a.parallel_mesher && !a.quiet)
-    std::cerr << "reefc: warning: --unreproducible-parallel-mesh: the mesh differs from run to run\n";
-  mesh_clock = Clock{};
-  const std::vector<ItemMesh> results = mesh_spec(*loaded.spec, opt);
-  progress.stage("mesh", mesh_clock.seconds());
-  summary["stages"].push_back({{"stage", "mesh"}, {"seconds", mesh_clock.seconds()}});
-  bool failed = false;
-  for (const ItemMesh& m : results) {
-    if (!m.result.status.ok()) {
-      failed = true;
-      continue;
-    }
-    summary["items"].push_back(item_report(m, *loaded.spec));
-    meshes.push_back({m.name, m.result.mesh});
-  }
-  report_failures(a, loaded, results, colour);
-  if (failed) return ExitCode::invalid;
+std::optional<ExitCode> quality_of(const std::string& name, std::optional<QualityPreset>& quality) {
+  if (name.empty()) return std::nullopt;
+  std::string error;
+  quality = parse_quality(name, error);
+  if (!quality) return refuse(error);
   return std::nullopt;
 }
 
-TimelineCliArgs timeline_args(const CompileRequest& a) {
-  return {a.spec, a.output, a.quality, a.threads, a.time_limit, a.quiet, a.json};
+// Loads and meshes one spec (static or a timeline); the exit code when that failed.
+std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& step, const Writer* writer,
+                                      LoadedSpec& loaded, Built& built, nlohmann::ordered_json& summary) {
+  const ColourMode colour = colour_of(a.colour);
+  const Progress progress(step.quiet);
+  Clock clock;
+  loaded = load_spec(a.spec, {}, a.threads);
+  print_diagnostics(loaded, DiagnosticFormat::text, colour, std::cerr, STDERR_FILENO);
+  if (!loaded.spec) return loaded.io_failed ? ExitCode::usage : ExitCode::invalid;
+  if (writer)
+    if (const std::string why = cannot_carry(*writer, loaded, a.parallel_mesher); !why.empty()) return refuse(why);
+  summary["stages"].push_back({{"stage", "load"}, {"seconds", clock.seconds()}});
+  progress.stage("load", clock.seconds());
+  if (a.parallel_mesher && !a.quiet)
+    std::cerr << "reefc: warning: --unreproducible-parallel-mesh: the mesh differs from run to run\n";
+  Clock mesh_clock;
+  built = mesh_loaded(loaded, a.spec, step);
+  progress.stage("mesh", mesh_clock.seconds());
+  summary["stages"].push_back({{"stage", "mesh"}, {"seconds", mesh_clock.seconds()}});
+  if (loaded.timeline) {
+    if (built.status.ok()) return std::nullopt;
+    std::cerr << a.spec << ": error: " << built.status.message << "\n";
+    return ExitCode::invalid;
+  }
+  for (const ItemMesh& m : built.results)
+    if (m.result.status.ok()) summary["items"].push_back(item_report(m, *loaded.spec));
+  report_failures(a.spec, loaded, built, colour);
+  if (!built.status.ok()) return ExitCode::invalid;
+  return std::nullopt;
 }
 
-Status write_meshes(const CompileRequest& a, const LoadedSpec& loaded, const std::vector<NamedMesh>& meshes,
-                    QualityPreset preset) {
-  const GltfOptions gltf = gltf_options_for(*loaded.spec, loaded.hash, preset, !a.parallel_mesher);
-  if (std::filesystem::path(a.output).extension() != ".html") return write_gltf(meshes, gltf, a.output);
-  // A viewer page around the very .glb, captioned with the spec's name.
-  HtmlOptions html;
-  html.title = std::filesystem::path(a.spec).stem().string();
-  html.generator = gltf.generator;
-  return write_html(meshes, gltf, html, a.output);
+void add_timeline_summary(nlohmann::ordered_json& j, const TimelineResult& result, std::size_t bytes) {
+  j["frames"] = result.frames;
+  j["item_frames"] = result.item_frames;
+  j["meshes"] = result.meshed;
+  j["reused_share"] = result.reused_share();
+  j["lower_seconds"] = result.lower_seconds;
+  j["mesh_seconds"] = result.mesh_seconds;
+  j["bytes"] = bytes;
+  for (const AnimationClip& c : result.book.clips)
+    j["animations"].push_back({{"name", c.name}, {"first_frame", c.first}, {"last_frame", c.last}});
+}
+
+// Everything refused before loading: the quality, the writer, the destination.
+std::optional<ExitCode> check_compile(const CompileRequest& a, std::optional<QualityPreset>& quality, const Writer*& writer) {
+  if (auto code = quality_of(a.quality, quality)) return code;
+  if (!a.shard.empty() || !a.manifest.empty()) return refuse("--shard and --manifest need --seeds");
+  std::string error;
+  writer = choose_writer(a.output, a.format, error);
+  if (!writer) return refuse(error);
+  if (a.output == "-" && a.json) return refuse("--json prints to stdout, where -o - writes the file");
+  if (a.output == "-") return std::nullopt;
+  // A .gltf's .bin goes into the same folder: one check covers both.
+  if (const std::string why = unwritable(a.output); !why.empty()) return refuse(why);
+  return std::nullopt;
 }
 
 }  // namespace
@@ -202,18 +201,23 @@ ExitCode run_tree(const TreeRequest& r) {
 }
 
 ExitCode run_compile(const CompileRequest& a) {
-  if (has_timeline(a.spec)) return static_cast<ExitCode>(timeline_compile(timeline_args(a)));  // an animated .glb
+  if (a.seeds) return run_population(a);
+  std::optional<QualityPreset> quality;
+  const Writer* writer = nullptr;
+  if (auto code = check_compile(a, quality, writer)) return *code;
   LoadedSpec loaded;
-  std::vector<NamedMesh> meshes;
+  Built built;
   nlohmann::ordered_json summary;
-  QualityPreset preset = QualityPreset::preview;
+  const MeshStep step = mesh_step(a, quality);
   Clock total;
-  if (auto code = compile_meshes(a, loaded, meshes, summary, preset)) return *code;
+  if (auto code = load_and_mesh(a, step, writer, loaded, built, summary)) return *code;
   Clock write_clock;
-  if (const Status s = write_meshes(a, loaded, meshes, preset); !s.ok()) return io_error(s);
-  Progress(a.quiet || a.json).stage("write", write_clock.seconds());
+  const std::vector<FileBytes> files = writer->encode(built.scene(), a.output);
+  if (const Status s = write_files(files, a.output == "-"); !s.ok()) return io_error(s);
+  Progress(step.quiet).stage("write", write_clock.seconds());
   summary["stages"].push_back({{"stage", "write"}, {"seconds", write_clock.seconds()}});
-  add_output(summary, a.output, preset);
+  add_output(summary, a.output, built.preset);
+  if (built.timeline) add_timeline_summary(summary, *built.timeline, files.back().bytes.size());
   summary["reproducible"] = !a.parallel_mesher;
   summary["seconds"] = total.seconds();
   if (a.json) std::cout << summary.dump(2) << "\n";
@@ -221,40 +225,52 @@ ExitCode run_compile(const CompileRequest& a) {
   return ExitCode::ok;
 }
 
+namespace {
+
+bool has_extension(const std::string& path, std::string_view ext) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e == ext;
+}
+
+// Everything `render` refuses before any work; fills the settings.
+std::optional<ExitCode> check_render(const RenderRequest& r, RenderSettings& rs, std::optional<QualityPreset>& quality) {
+  std::string error;
+  const auto size = parse_image_size(r.size, error);
+  if (!size) return refuse(error);
+  std::tie(rs.width, rs.height) = *size;
+  const auto v = view_from_name(r.view);
+  if (!v) return refuse("unknown view '" + r.view + "' (expected front, top, side, iso or three_quarter)");
+  rs.view = *v;
+  rs.sheet = r.sheet;
+  if (auto code = quality_of(r.compile.quality, quality)) return code;
+  if (!has_extension(r.compile.output, ".png")) return refuse("render writes a .png, found '" + r.compile.output + "'");
+  if (!r.gif.empty() && !has_extension(r.gif, ".gif")) return refuse("--gif writes a .gif, found '" + r.gif + "'");
+  for (const std::string& out : {r.compile.output, r.gif})
+    if (const std::string why = out.empty() ? "" : unwritable(out); !why.empty()) return refuse(why);
+  if (r.from.empty() && r.compile.spec.empty()) return refuse("give a SPEC or --from FILE.glb");
+  return std::nullopt;
+}
+
+}  // namespace
+
 ExitCode run_render(const RenderRequest& r) {
   const CompileRequest& a = r.compile;
   RenderSettings rs;
-  std::string error;
-  const auto size = parse_image_size(r.size, error);
-  if (!size) {
-    std::cerr << "reefc render: " << error << "\n";
-    return ExitCode::usage;
-  }
-  std::tie(rs.width, rs.height) = *size;
-  const auto v = view_from_name(r.view);
-  if (!v) {
-    std::cerr << "reefc render: unknown view '" << r.view << "' (expected front, top, side, iso or three_quarter)\n";
-    return ExitCode::usage;
-  }
-  rs.view = *v;
-  rs.sheet = r.sheet;
+  std::optional<QualityPreset> quality;
+  if (auto code = check_render(r, rs, quality)) return *code;
   std::vector<Mesh> meshes;
   if (!r.from.empty()) {
     std::vector<NamedMesh> read;
     if (Status s = read_gltf(r.from, read); !s.ok()) return io_error(s);
     for (auto& nm : read) meshes.push_back(std::move(nm.mesh));
   } else {
-    if (a.spec.empty()) {
-      std::cerr << "reefc render: give a SPEC or --from FILE.glb\n";
-      return ExitCode::usage;
-    }
-    if (has_timeline(a.spec)) return static_cast<ExitCode>(timeline_render(timeline_args(a), rs, r.gif));  // a phase sheet and a GIF
     LoadedSpec loaded;
-    std::vector<NamedMesh> named;
+    Built built;
     nlohmann::ordered_json summary;
-    QualityPreset preset = QualityPreset::preview;
-    if (auto code = compile_meshes(a, loaded, named, summary, preset)) return *code;
-    for (auto& nm : named) meshes.push_back(std::move(nm.mesh));
+    if (auto code = load_and_mesh(a, mesh_step(a, quality), nullptr, loaded, built, summary)) return *code;
+    if (built.timeline) return static_cast<ExitCode>(timeline_render(loaded, *built.timeline, rs, a.output, r.gif, a.quiet));
+    for (auto& nm : built.items) meshes.push_back(std::move(nm.mesh));
   }
   if (Status s = write_png(render(meshes, rs), a.output); !s.ok()) return io_error(s);
   return ExitCode::ok;

@@ -6,7 +6,6 @@
 #include <iostream>
 
 #include "reef/compiler/api.hpp"
-#include "reef/compiler/population.hpp"
 #include "reef/compiler/version.hpp"
 
 using namespace reef::compiler;
@@ -15,10 +14,14 @@ namespace {
 
 constexpr const char* kColourHelp = "Colour text diagnostics: auto (on a terminal, unless NO_COLOR is set), always or never";
 
-CLI::App* add_compile(CLI::App& app, CompileRequest& ca, PopulationRequest& pop) {
+CLI::App* add_compile(CLI::App& app, CompileRequest& ca, std::string& seeds) {
   auto* compile = app.add_subcommand("compile", "Compile a spec to a .glb, .gltf or .html");
   compile->add_option("spec", ca.spec, "The spec file (YAML or JSON)")->required();
-  compile->add_option("-o,--output", ca.output, "The output file (.glb, .gltf with a .bin beside it, or .html: a page to look at)")->required();
+  compile->add_option("-o,--output", ca.output,
+                      "The output file, its extension (in any case) choosing the writer: .glb, .gltf with a .bin beside "
+                      "it, or .html (a page to look at, playing a timeline); - for stdout")
+      ->required();
+  compile->add_option("--format", ca.format, "glb, gltf or html: what -o - writes (default glb); with a file name it must agree");
   compile->add_option("--quality", ca.quality, "Override the spec's mesh preset: draft, preview or final");
   compile->add_option("--time-limit", ca.time_limit, "Give up after this many seconds of meshing")->check(CLI::NonNegativeNumber);
   compile->add_option("--threads", ca.threads, "Scene items meshed at once (default: all cores)");
@@ -28,9 +31,9 @@ CLI::App* add_compile(CLI::App& app, CompileRequest& ca, PopulationRequest& pop)
   compile->add_flag("--json", ca.json, "Print a machine-readable summary to stdout");
   compile->add_flag("--report", ca.report, "Print the mesh report to stderr");
   compile->add_flag("-q,--quiet", ca.quiet, "No progress output");
-  compile->add_option("--seeds", pop.seeds, "Compile once per seed (1-100, 1,5,9, 3-7,20); -o is then a template with {name} and {seed}");
-  compile->add_option("--shard", pop.shard, "With --seeds: only the K-th of N shards, K/N (round-robin over the sorted seeds)");
-  compile->add_option("--manifest", pop.manifest, "With --seeds: the JSON Lines manifest (default: manifest.jsonl beside the outputs)");
+  compile->add_option("--seeds", seeds, "Compile once per seed (1-100, 1,5,9, 3-7,20); -o is then a template with {name} and {seed}");
+  compile->add_option("--shard", ca.shard, "With --seeds: only the K-th of N shards, K/N (round-robin over the sorted seeds)");
+  compile->add_option("--manifest", ca.manifest, "With --seeds: the JSON Lines manifest (default: manifest.jsonl beside the outputs)");
   compile->add_option("--color", ca.colour, kColourHelp)->check(CLI::IsMember({"auto", "always", "never"}));
   return compile;
 }
@@ -79,12 +82,6 @@ CLI::App* add_render(CLI::App& app, RenderRequest& r) {
   return rend;
 }
 
-PopulationRequest population_of(const CompileRequest& ca, PopulationRequest pop) {
-  pop.spec = ca.spec, pop.output = ca.output, pop.quality = ca.quality, pop.time_limit = ca.time_limit;
-  pop.threads = ca.threads, pop.quiet = ca.quiet, pop.json = ca.json, pop.parallel_mesher = ca.parallel_mesher;
-  return pop;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,11 +90,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("reefc ") + kReefVersion);
   app.require_subcommand(1);
   CompileRequest ca;
-  PopulationRequest pop;
+  std::string seeds;
   ValidateRequest vr;
   TreeRequest tr;
   RenderRequest rr;
-  CLI::App* compile = add_compile(app, ca, pop);
+  CLI::App* compile = add_compile(app, ca, seeds);
   CLI::App* validate = add_validate(app, vr);
   CLI::App* tree = add_tree(app, tr);
   CLI::App* rend = add_render(app, rr);
@@ -110,8 +107,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : static_cast<int>(ExitCode::usage);
   }
   const auto command = [&]() -> ExitCode {
-    if (*compile && pop.seeds.empty() && pop.shard.empty() && pop.manifest.empty()) return run_compile(ca);
-    if (*compile) return static_cast<ExitCode>(run_population(population_of(ca, pop)));
+    // Given at all, --seeds makes a population: an empty one is refused, not ignored.
+    if (compile->count("--seeds")) ca.seeds = seeds;
+    if (*compile) return run_compile(ca);
     if (*validate) return run_validate(vr);
     if (*tree) return run_tree(tr);
     if (*rend) return run_render(rr);

@@ -30,15 +30,24 @@ std::optional<QualityPreset> parse_quality(const std::string& name, std::string&
 std::optional<std::pair<int, int>> parse_image_size(const std::string& text, std::string& error);
 
 struct CompileRequest {
-  std::string spec, output;
+  std::string spec;
+  std::string output;   // its extension picks the writer (see --help); "-": stdout
+  std::string format;   // glb, gltf or html: the writer for stdout; with a file name it must agree
   std::string quality;  // empty: the spec's own preset
   std::string colour = "auto";
   double time_limit = 0;  // seconds; 0: none
   unsigned threads = 0;   // 0: every core
   bool json = false, report = false, quiet = false;
   bool parallel_mesher = false;  // --unreproducible-parallel-mesh
+  // --seeds: once per seed, `output` then a template with {name} and {seed}.
+  std::optional<std::string> seeds;
+  std::string shard, manifest;  // with seeds only
+  // Called as each spec's mesh step starts: tests count it to see that a refusal meshed nothing.
+  std::function<void(const std::string& spec)> on_mesh;
 };
-// `reefc compile`: a .glb, .gltf or .html; a spec with a timeline, an animated .glb.
+// `reefc compile`: one spec, or one per seed, to whatever its output's writer carries: a
+// .glb, a .gltf with its .bin, or an .html page; a timeline animated (.glb, .html).
+// Everything that can be refused is refused before any meshing, with ExitCode::usage.
 ExitCode run_compile(const CompileRequest& request);
 
 struct ValidateRequest {

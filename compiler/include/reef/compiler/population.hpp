@@ -1,7 +1,7 @@
 #pragma once
-// Populations: one spec compiled under many seeds (`reefc compile SPEC --seeds 1-100 -o
-// 'out/{name}-{seed}.glb'`), the seeds meshed side by side, a JSON Lines manifest of what
-// was written, and re-runs that skip what is already there.
+// Populations' pieces: one spec compiled under many seeds (`reefc compile SPEC --seeds 1-100
+// -o 'out/{name}-{seed}.glb'`, run by reef/compiler/api.hpp's run_compile): seed lists,
+// shards, output templates, the seed written into the spec's text, and the manifest's hashes.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -42,18 +42,5 @@ std::string text_with_seed(const std::string& text, const SeedSlot& slot, std::u
 
 // SHA-256 of bytes, lower-case hex (as sha256sum prints it).
 std::string sha256_hex(std::span<const unsigned char> bytes);
-
-// What `reefc compile --seeds` was given.
-struct PopulationRequest {
-  std::string spec, output, quality, seeds, shard, manifest;
-  double time_limit = 0;
-  unsigned threads = 0;  // seeds meshed at once; 0: every core
-  bool quiet = false, json = false, parallel_mesher = false;
-};
-
-// Runs a population; the exit code: 0 every seed written or skipped, 1 an invalid spec or
-// a failed seed (the others still written, the failures listed on stderr), 2 a usage or
-// I/O error.
-int run_population(const PopulationRequest& request);
 
 }  // namespace reef::compiler

@@ -1,0 +1,168 @@
+#include "reef/compiler/api/pipeline.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+#include "reef/compiler/api/console.hpp"
+#include "reef/format.hpp"
+#include "reef/io/atomic_file.hpp"
+
+namespace reef::compiler {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Frames done and time left: a live line on a terminal, a line per tenth otherwise.
+struct FrameProgress {
+  bool quiet, live;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::size_t last_tenth = 0;
+  explicit FrameProgress(bool q) : quiet(q), live(live_progress(q)) {}
+  void operator()(std::size_t meshes_done, std::size_t meshes, std::size_t frames_done, std::size_t frames) {
+    if (quiet) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double left = meshes_done ? elapsed * double(meshes - meshes_done) / double(meshes_done) : 0.0;
+    const std::size_t tenth = meshes ? 10 * meshes_done / meshes : 10;
+    if (!live && tenth == last_tenth && meshes_done != meshes) return;
+    last_tenth = tenth;
+    std::fprintf(stderr, "%sreefc: frames %zu/%zu done (mesh %zu/%zu), ~%.1f s left%s", live ? "\r\033[K" : "", frames_done,
+                 frames, meshes_done, meshes, left, live ? "" : "\n");
+    std::fflush(stderr);
+  }
+  void finish() const {
+    if (live) std::fprintf(stderr, "\r\033[K");
+  }
+};
+
+void mesh_static(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
+  CompileOptions opt;
+  opt.quality = step.quality;
+  opt.time_limit_seconds = step.time_limit;
+  opt.threads = step.threads;
+  opt.parallel_mesher = step.parallel_mesher;
+  const Progress progress(step.quiet);
+  const Clock clock;
+  if (!step.quiet)
+    opt.progress = [&](const std::string& item, std::size_t e, std::size_t expected) {
+      progress.meshing(item, e, expected, clock.seconds());
+    };
+  b.results = mesh_spec(*loaded.spec, opt);
+  for (const ItemMesh& m : b.results) {
+    if (m.result.status.ok()) b.items.push_back({m.name, m.result.mesh});
+    else if (b.status.ok()) b.status = Status::error(m.result.status.code, "scene item '" + m.name + "': " + m.result.status.message);
+  }
+  b.gltf = gltf_options_for(*loaded.spec, loaded.hash, b.preset, !step.parallel_mesher);
+}
+
+void mesh_frames(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
+  TimelineOptions opt;
+  opt.quality = step.quality;
+  opt.threads = step.threads;
+  opt.time_limit_seconds = step.time_limit;
+  FrameProgress progress(step.quiet);
+  opt.progress = [&](std::size_t md, std::size_t m, std::size_t fd, std::size_t f) { progress(md, m, fd, f); };
+  b.timeline = mesh_timeline(loaded, opt);
+  progress.finish();
+  const TimelineResult& r = *b.timeline;
+  b.status = r.status;
+  if (r.status.ok() && !step.quiet)
+    std::fprintf(stderr, "reefc: %zu frames, %zu meshes made for %zu item-frames (%.0f %% reused), mesh %.2f s (%.2f frames/s)\n",
+                 r.frames, r.meshed, r.item_frames, 100 * r.reused_share(), r.mesh_seconds,
+                 r.mesh_seconds > 0 ? double(r.frames) / r.mesh_seconds : 0.0);
+  b.gltf = gltf_options_for(*loaded.spec, loaded.hash, b.preset);
+  b.gltf.extras["frames"] = std::to_string(r.frames);
+  b.gltf.extras["fps"] = format_number(loaded.timeline->fps);
+  b.gltf.quantise = true;  // a flipbook holds many meshes: quantised attributes keep the file small
+}
+
+}  // namespace
+
+ExitCode refuse(const std::string& message) {
+  std::cerr << "reefc: error: " << message << "\n";
+  return ExitCode::usage;
+}
+
+const Writer* choose_writer(const std::string& output, const std::string& format, std::string& error) {
+  const bool to_stdout = output == "-";
+  const Writer* named = format.empty() ? nullptr : writer_named(format);
+  if (!format.empty() && !named) {
+    error = "--format '" + format + "' names no writer; supported:" + supported_writers();
+    return nullptr;
+  }
+  const Writer* w = to_stdout ? (named ? named : writer_named("glb")) : writer_for_path(output);
+  if (!w) {
+    const std::string ext = fs::path(output).extension().string();
+    error = "cannot write '" + output + "': " + (ext.empty() ? "it has no extension" : "no writer for '" + ext + "'") +
+            " (a file is what its name says); supported:" + supported_writers();
+  } else if (named && named != w) {
+    error = "--format " + format + " but '" + output + "' names a " + std::string(w->extension) + " file";
+    w = nullptr;
+  } else if (to_stdout && !w->single_file) {
+    error = "a " + std::string(w->extension) + " is more than one file and cannot go to stdout; supported there:" +
+            supported_writers([](const Writer& x) { return x.single_file; });
+    w = nullptr;
+  }
+  return w;
+}
+
+std::string unwritable(const std::string& path) {
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) return "cannot write '" + path + "': it is a folder";
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    return "cannot write into folder '" + dir.string() + "': " + std::strerror(errno);
+  return {};
+}
+
+std::string cannot_carry(const Writer& w, const LoadedSpec& loaded, bool parallel_mesher) {
+  if (!loaded.timeline) return {};
+  if (!w.animation)
+    return "a " + std::string(w.extension) + " cannot carry a timeline's animation; a timeline writes:" +
+           supported_writers([](const Writer& x) { return x.animation; });
+  if (parallel_mesher) return "--unreproducible-parallel-mesh does not go with a timeline";
+  return {};
+}
+
+MeshStep mesh_step(const CompileRequest& r, std::optional<QualityPreset> quality) {
+  MeshStep s;
+  s.quality = quality;
+  s.time_limit = r.time_limit;
+  s.threads = r.threads;
+  s.parallel_mesher = r.parallel_mesher;
+  s.quiet = r.quiet || r.json;
+  s.on_mesh = r.on_mesh;
+  return s;
+}
+
+Built mesh_loaded(const LoadedSpec& loaded, const std::string& spec_path, const MeshStep& step) {
+  Built b;
+  b.preset = step.quality.value_or(loaded.spec->preset);
+  b.title = fs::path(spec_path).stem().string();
+  if (step.on_mesh) step.on_mesh(spec_path);
+  if (loaded.timeline) mesh_frames(loaded, step, b);
+  else mesh_static(loaded, step, b);
+  return b;
+}
+
+Status write_files(const std::vector<FileBytes>& files, bool to_stdout) {
+  if (to_stdout) {
+    const std::vector<unsigned char>& bytes = files.back().bytes;
+    std::cout.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    std::cout.flush();
+    if (!std::cout) return Status::error(StatusCode::io_error, std::string("cannot write to stdout: ") + std::strerror(errno));
+    return Status::success();
+  }
+  for (const FileBytes& f : files)
+    if (Status s = write_file_atomically(f.path, f.bytes); !s.ok()) return s;
+  return Status::success();
+}
+
+}  // namespace reef::compiler

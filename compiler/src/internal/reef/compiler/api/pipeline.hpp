@@ -1,0 +1,59 @@
+#pragma once
+// The one pipeline under every command that meshes: checks (before any work) -> load ->
+// lower (static, or a timeline's frames) -> mesh -> encode with the writer table -> write.
+// `compile`, `compile --seeds` and `render` are thin shapes of it.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reef/compiler/api.hpp"
+#include "reef/compiler/api/writers.hpp"
+#include "reef/compiler/compile.hpp"
+#include "reef/compiler/timeline/frames.hpp"
+
+namespace reef::compiler {
+
+// Prints "reefc: error: MESSAGE" and gives the usage exit code.
+ExitCode refuse(const std::string& message);
+
+// The writer for a file name (or, for "-", the --format one), refused with the list of what
+// is supported when there is none or it cannot take this destination.
+const Writer* choose_writer(const std::string& output, const std::string& format, std::string& error);
+// Why nothing could be written at `path` (its folder missing or read-only, or a folder in
+// its place), with the system's reason; empty when it can be.
+std::string unwritable(const std::string& path);
+// Why this writer cannot take this spec (a timeline to a writer without animation); empty when it can.
+std::string cannot_carry(const Writer& writer, const LoadedSpec& loaded, bool parallel_mesher);
+
+// How every shape meshes.
+struct MeshStep {
+  std::optional<QualityPreset> quality;  // overrides the spec's preset
+  double time_limit = 0;
+  unsigned threads = 0;
+  bool parallel_mesher = false;
+  bool quiet = true;  // no progress on stderr
+  std::function<void(const std::string& spec)> on_mesh;
+};
+MeshStep mesh_step(const CompileRequest& request, std::optional<QualityPreset> quality);
+
+// One spec meshed, ready for its writer.
+struct Built {
+  QualityPreset preset = QualityPreset::preview;
+  std::vector<ItemMesh> results;          // a static spec: every item's, failed ones too
+  std::vector<NamedMesh> items;           // a static spec: the meshed items
+  std::optional<TimelineResult> timeline;  // a timeline: its flipbook
+  GltfOptions gltf;
+  std::string title;  // the spec file's stem
+  Status status;      // the first failure, "scene item 'x': ..." for items
+  Scene scene() const { return {items, timeline ? &timeline->book : nullptr, gltf, title}; }
+};
+Built mesh_loaded(const LoadedSpec& loaded, const std::string& spec_path, const MeshStep& step);
+
+// The files at their paths, companions first, each atomically; or the one file to stdout.
+Status write_files(const std::vector<FileBytes>& files, bool to_stdout);
+
+// `reefc compile --seeds`: the request's output is a template.
+ExitCode run_population(const CompileRequest& request);
+
+}  // namespace reef::compiler
