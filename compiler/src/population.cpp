@@ -325,6 +325,7 @@ std::optional<ExitCode> check_arguments(const CompileRequest& r, Population& p) 
   // The manifest's hashes are what re-runs trust, so the mesh must be the same every time.
   if (r.parallel_mesher) return refuse("--unreproducible-parallel-mesh does not go with --seeds");
   if (r.output == "-") return refuse("--seeds writes a file per seed, not stdout");
+  if (r.frame || r.time) return refuse("--frame and --time do not go with --seeds");
   const auto seeds = parse_seed_list(*r.seeds, error);
   if (!seeds) return refuse("--seeds: " + error);
   if (!r.shard.empty()) {

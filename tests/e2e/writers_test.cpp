@@ -341,6 +341,34 @@ TEST(Writers, RefusalsNeverReachTheMeshStep) {
   EXPECT_EQ(meshed, 3u);
 }
 
+// --frame N and --time T: one frame of a timeline as an ordinary static file, through the
+// same pipeline (any writer); the frame at N/fps seconds is frame N, and frames differ.
+TEST(Writers, OneFrameOfATimelineIsAStaticFile) {
+  const Folder f("frame");
+  const std::string timeline = write(f / "grow.yaml", kTimeline), spec = write(f / "star.yaml", kStatic);
+  for (const std::string& args : {"--frame 0 -o " + f / "first.glb", "--frame 4 -o " + f / "last.glb",
+                                  "--time 1 -o " + f / "at_1s.glb", "--frame 4 -o " + f / "last.gltf"}) {
+    const test::ReefcRun r = reefc("compile " + timeline + " -q " + args);
+    ASSERT_EQ(r.code, 0) << args << "\n" << r.err;
+  }
+  for (const char* out : {"first.glb", "last.glb", "last.gltf"}) expect_file_is(f / out, false);
+  EXPECT_EQ(glb_json(read_text(f / "last.glb"))["nodes"].size(), 2u);
+  EXPECT_NE(read_text(f / "first.glb"), read_text(f / "last.glb"));
+  EXPECT_EQ(read_text(f / "at_1s.glb"), read_text(f / "last.glb"));  // fps 4: frame 4 is at 1 s
+  const std::vector<Refusal> refused{
+      {timeline + " --frame 5 -o " + f / "x.glb", "--frame must be from 0 to 4, found 5"},
+      {timeline + " --time 2 -o " + f / "x.glb", "--time must be from 0 to 1 s, found 2"},
+      {spec + " --frame 0 -o " + f / "x.glb", "need a spec with a timeline"},
+      {timeline + " --frame 0 --seeds 1-2 -o '" + f / "{seed}.glb" + "'", "do not go with --seeds"},
+  };
+  for (const Refusal& r : refused) {
+    const test::ReefcRun run = reefc("compile " + r.args);
+    EXPECT_EQ(run.code, 2) << r.args;
+    EXPECT_NE(run.err.find(r.message), std::string::npos) << run.err;
+  }
+  EXPECT_FALSE(fs::exists(f / "x.glb"));
+}
+
 // --- The timeline's page in headless Chromium ---
 
 struct BrowserRun {

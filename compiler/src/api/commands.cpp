@@ -79,6 +79,25 @@ std::optional<ExitCode> quality_of(const std::string& name, std::optional<Qualit
   return std::nullopt;
 }
 
+// --frame or --time: the timeline's one frame lowered in place of the spec, a static scene from then on.
+std::optional<ExitCode> keep_one_frame(const CompileRequest& a, LoadedSpec& loaded) {
+  if (!loaded.timeline) return refuse("--frame and --time need a spec with a timeline: " + a.spec + " has none");
+  std::string error;
+  const std::optional<double> t = frame_time(*loaded.timeline, a.frame, a.time, error);
+  if (!t) return refuse(error);
+  Diagnostics d;
+  std::optional<CompiledSpec> frame = lower_frame(*loaded.document, *loaded.timeline, *t, d);
+  d.set_file(a.spec);
+  LoadedSpec shown;
+  shown.source = loaded.source;
+  shown.diagnostics = d;
+  print_diagnostics(shown, DiagnosticFormat::text, colour_of(a.colour), std::cerr, STDERR_FILENO);
+  if (!frame) return ExitCode::invalid;
+  loaded.spec = std::move(frame);
+  loaded.timeline.reset();
+  return std::nullopt;
+}
+
 // Loads and meshes one spec (static or a timeline); the exit code when that failed.
 std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& step, const Writer* writer,
                                       LoadedSpec& loaded, Built& built, nlohmann::ordered_json& summary) {
@@ -88,6 +107,8 @@ std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& s
   loaded = load_spec(a.spec, {}, a.threads);
   print_diagnostics(loaded, DiagnosticFormat::text, colour, std::cerr, STDERR_FILENO);
   if (!loaded.spec) return loaded.io_failed ? ExitCode::usage : ExitCode::invalid;
+  if (a.frame || a.time)
+    if (auto code = keep_one_frame(a, loaded)) return code;
   if (writer)
     if (const std::string why = cannot_carry(*writer, loaded, a.parallel_mesher); !why.empty()) return refuse(why);
   summary["stages"].push_back({{"stage", "load"}, {"seconds", clock.seconds()}});

@@ -31,6 +31,8 @@ CLI::App* add_compile(CLI::App& app, CompileRequest& ca, std::string& seeds) {
   compile->add_flag("--json", ca.json, "Print a machine-readable summary to stdout");
   compile->add_flag("--report", ca.report, "Print the mesh report to stderr");
   compile->add_flag("-q,--quiet", ca.quiet, "No progress output");
+  compile->add_option("--frame", ca.frame, "A timeline's frame N (from 0) alone, as a static file");
+  compile->add_option("--time", ca.time, "A timeline's frame at T seconds alone, as a static file");
   compile->add_option("--seeds", seeds, "Compile once per seed (1-100, 1,5,9, 3-7,20); -o is then a template with {name} and {seed}");
   compile->add_option("--shard", ca.shard, "With --seeds: only the K-th of N shards, K/N (round-robin over the sorted seeds)");
   compile->add_option("--manifest", ca.manifest, "With --seeds: the JSON Lines manifest (default: manifest.jsonl beside the outputs)");

@@ -19,6 +19,18 @@ std::size_t phase_frame(const Timeline& tl, const Phase& p) { return tl.frame_at
 
 }  // namespace
 
+std::optional<double> frame_time(const Timeline& tl, std::optional<long> frame, std::optional<double> time, std::string& error) {
+  if (frame) {
+    if (*frame >= 0 && std::size_t(*frame) < tl.frame_count()) return tl.frame_time(std::size_t(*frame));
+    error = "--frame must be from 0 to " + std::to_string(tl.frame_count() - 1) + ", found " + std::to_string(*frame);
+    return std::nullopt;
+  }
+  const double t = time.value_or(0.0);
+  if (t >= 0 && t <= tl.duration()) return t;
+  error = "--time must be from 0 to " + format_number(tl.duration()) + " s, found " + format_number(t);
+  return std::nullopt;
+}
+
 int timeline_render(const LoadedSpec& loaded, const TimelineResult& result, RenderSettings rs, const std::string& out,
                     const std::string& gif_path, bool quiet) {
   const Timeline& tl = *loaded.timeline;
@@ -83,20 +95,14 @@ int timeline_tree(const std::string& spec, std::optional<long> frame, std::optio
     std::cerr << "reefc: error: " << spec << " has no timeline\n";
     return kUsage;
   }
-  const Timeline& tl = *loaded.timeline;
-  double t = time.value_or(0.0);
-  if (frame) {
-    if (*frame < 0 || std::size_t(*frame) >= tl.frame_count()) {
-      std::cerr << "reefc tree: --frame must be from 0 to " << tl.frame_count() - 1 << ", found " << *frame << "\n";
-      return kUsage;
-    }
-    t = tl.frame_time(std::size_t(*frame));
-  } else if (t < 0 || t > tl.duration()) {
-    std::cerr << "reefc tree: --time must be from 0 to " << format_number(tl.duration()) << " s, found " << format_number(t) << "\n";
+  std::string error;
+  const std::optional<double> t = frame_time(*loaded.timeline, frame, time, error);
+  if (!t) {
+    std::cerr << "reefc tree: " << error << "\n";
     return kUsage;
   }
   Diagnostics d;
-  const std::string dump = dump_frame(loaded, t, d);
+  const std::string dump = dump_frame(loaded, *t, d);
   d.set_file(spec);
   for (const Diagnostic& x : d.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";
   if (dump.empty()) return kInvalid;

@@ -42,6 +42,9 @@ struct CompileRequest {
   // --seeds: once per seed, `output` then a template with {name} and {seed}.
   std::optional<std::string> seeds;
   std::string shard, manifest;  // with seeds only
+  // A timeline's one frame, by number or at a time in seconds, written as a static scene.
+  std::optional<long> frame;
+  std::optional<double> time;
   // Called as each spec's mesh step starts: tests count it to see that a refusal meshed nothing.
   std::function<void(const std::string& spec)> on_mesh;
 };

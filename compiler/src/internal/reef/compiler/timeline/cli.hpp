@@ -1,6 +1,6 @@
 #pragma once
 // reefc's timeline commands beside the pipeline: a timeline's phase sheet and animated GIF,
-// and one frame's tree dump.
+// one frame's tree dump, and which time --frame or --time names.
 #include <optional>
 #include <string>
 
@@ -8,6 +8,11 @@
 #include "reef/render/render.hpp"
 
 namespace reef::compiler {
+
+// The time of frame `frame`, or `time` itself, when it lies in the timeline; else nullopt
+// and `error` says the range.
+std::optional<double> frame_time(const Timeline& timeline, std::optional<long> frame, std::optional<double> time,
+                                 std::string& error);
 
 // Exit codes as reefc's: 0 success, 1 invalid spec or failed mesh, 2 usage or I/O error.
 // `out` gets a sheet of one frame per phase; `gif` (default: beside `out`) the animated preview.
