@@ -64,6 +64,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 include(GNUInstallDirs)
+# The front door: the only headers installed (tests/consumer checks that every other header
+# of the source tree stays out of the install, and that a project builds with these alone).
+set(REEF_FRONT_DOOR compiler/include/reef/reef.hpp runtime/include/reef/status.hpp)
 add_subdirectory(runtime)
 add_subdirectory(compiler)
 
@@ -76,7 +79,7 @@ if(REEF_FUZZ)
 endif()
 
 # Reef as a library: `cmake --install build --prefix P` installs reefc, the static
-# libraries with their public headers, the schema and a CMake package, so that another
+# libraries with the front door's headers, the schema and a CMake package, so that another
 # project can find_package(Reef) and link Reef::compiler (or Reef::runtime alone).
 include(CMakePackageConfigHelpers)
 set(REEF_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Reef)
@@ -91,3 +94,4 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/ReefConfigVersion.cmake C
 install(FILES ${PROJECT_BINARY_DIR}/ReefConfig.cmake ${PROJECT_BINARY_DIR}/ReefConfigVersion.cmake
   DESTINATION ${REEF_INSTALL_CMAKEDIR})
 install(FILES schema/reef.schema.json schema/REFERENCE.md DESTINATION ${CMAKE_INSTALL_DATADIR}/reef)
+install(FILES ${REEF_FRONT_DOOR} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef)

@@ -18,7 +18,7 @@ add_library(reef_compiler
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
   src/timeline/timeline.cpp src/timeline/schema.cpp src/timeline/frames.cpp src/timeline/cli.cpp
-  src/api/commands.cpp src/api/console.cpp src/api/report.cpp src/api/pipeline.cpp src/api/writers.cpp
+  src/api/commands.cpp src/api/console.cpp src/api/report.cpp src/api/pipeline.cpp src/api/writers.cpp src/api/front_door.cpp
 )
 target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/creatures ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(reef_compiler PUBLIC
@@ -36,14 +36,6 @@ set_target_properties(reef_compiler PROPERTIES EXPORT_NAME compiler)
 install(TARGETS reef_compiler EXPORT ReefTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The public headers, listed: the compile pipeline and reefc's commands as a library, and
-# what they include. The creature generators' headers are for the build only.
-set(REEF_COMPILER_PUBLIC_HEADERS
-  api.hpp compile.hpp population.hpp
-  lower/lower.hpp source/diagnostic.hpp source/document.hpp source/reader.hpp timeline/timeline.hpp)
-foreach(h ${REEF_COMPILER_PUBLIC_HEADERS})
-  get_filename_component(dir ${h} DIRECTORY)
-  install(FILES include/reef/compiler/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef/compiler/${dir})
-endforeach()
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef/compiler)
+# Its headers are the build's: the one installed (reef/reef.hpp) is in the top-level
+# REEF_FRONT_DOOR list.
 install(TARGETS reefc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -80,19 +80,5 @@ set_target_properties(reef_runtime PROPERTIES EXPORT_NAME runtime)
 install(TARGETS reef_runtime EXPORT ReefTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The public headers, listed: the tree, evaluation, meshing and export, and what they
-# include. The tree's node kinds are the folders field/, ops/ and warp/ (tree.hpp includes
-# each kind's header), installed whole so that a new kind needs no line here. Every other
-# header under include/ is for the build only; tests/consumer compiles each installed one.
-set(REEF_RUNTIME_PUBLIC_HEADERS
-  reef/math.hpp reef/status.hpp reef/tree.hpp reef/kind.hpp reef/format.hpp
-  reef/attr/colour.hpp reef/attr/feature.hpp reef/attr/material.hpp reef/attr/pattern.hpp
-  reef/eval/evaluate.hpp reef/eval/features.hpp
-  reef/mesh/mesh.hpp reef/mesh/mesh_check.hpp reef/mesh/mesher.hpp reef/mesh/mesh_tree.hpp
-  reef/export/gltf.hpp reef/export/html.hpp)
-foreach(h ${REEF_RUNTIME_PUBLIC_HEADERS})
-  get_filename_component(dir ${h} DIRECTORY)
-  install(FILES include/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir})
-endforeach()
-install(DIRECTORY include/reef/field include/reef/ops include/reef/warp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reef
-  FILES_MATCHING PATTERN "*.hpp")
+# Its headers are the build's: the one installed (reef/status.hpp) is in the top-level
+# REEF_FRONT_DOOR list.

@@ -195,5 +195,6 @@ add_dependencies(reef_docs_tests reefc)
 add_test(NAME consumer.find_package
   COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DREEF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -DREEF_CXX=${CMAKE_CXX_COMPILER} "-DREEF_GENERATOR=${CMAKE_GENERATOR}"
+    -DREEF_SOURCE_DIR=${PROJECT_SOURCE_DIR} "-DREEF_FRONT_DOOR=${REEF_FRONT_DOOR}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600)

@@ -1,9 +1,10 @@
-// Reef as a library: a spec's text to a checked mesh, printing its triangle count.
+// Reef as a library, through its front door alone: a spec's text compiled, meshed and
+// written as a .glb to memory and as a page to a file, printing the triangle count.
 #include <cstdio>
+#include <sstream>
 #include <string>
 
-#include <reef/compiler/compile.hpp>
-#include <reef/mesh/mesh_check.hpp>
+#include <reef/reef.hpp>
 
 int main() {
   const std::string spec =
@@ -15,28 +16,35 @@ int main() {
       "    children:\n"
       "      - {kind: point, centre: [-0.6, 0, 0], radius: 1}\n"
       "      - {kind: point, centre: [0.6, 0, 0], radius: 1}\n";
-  const reef::compiler::LoadedSpec loaded = reef::compiler::load_spec_text(spec, "consumer.yaml");
-  if (!loaded.spec) {
-    for (const reef::compiler::Diagnostic& d : loaded.diagnostics.list())
-      std::fprintf(stderr, "%s\n", reef::compiler::format_diagnostic(d, reef::compiler::DiagnosticFormat::text).c_str());
+  // A misspelt key is a value to look at, not an exception.
+  const reef::Compiled bad = reef::compile_text("version: 1\nscene:\n  - kind: point\n    radus: 1\n", "bad.yaml");
+  bool at_the_key = false;
+  for (const reef::Message& m : bad.messages) at_the_key |= m.line == 4 && m.column == 5 && m.pointer == "/scene/0/radus";
+  if (bad.scene || !at_the_key) {
+    std::fprintf(stderr, "the misspelt spec was not reported at its line\n");
     return 1;
   }
-  reef::compiler::CompileOptions options;
-  options.threads = 1;
-  std::size_t triangles = 0;
-  for (const reef::compiler::ItemMesh& item : reef::compiler::mesh_spec(*loaded.spec, options)) {
-    if (!item.result.status.ok()) {
-      std::fprintf(stderr, "%s: %s\n", item.name.c_str(), item.result.status.message.c_str());
-      return 1;
-    }
-    const reef::TopologyCheck topology =
-        reef::check_topology(item.result.mesh.positions.size(), item.result.mesh.triangles, true);
-    if (!topology.manifold()) {
-      std::fprintf(stderr, "%s: %s\n", item.name.c_str(), topology.describe().c_str());
-      return 1;
-    }
-    triangles += item.result.mesh.triangles.size();
+  const reef::Compiled compiled = reef::compile_text(spec, "consumer.yaml");
+  if (!compiled.scene) {
+    for (const reef::Message& m : compiled.messages) std::fprintf(stderr, "%s\n", m.text.c_str());
+    return 1;
   }
-  std::printf("triangles: %zu\n", triangles);
-  return triangles > 0 ? 0 : 1;
+  reef::MeshSettings options;
+  options.threads = 1;
+  const reef::Meshed meshed = reef::mesh(*compiled.scene, options);
+  if (!meshed.meshes) {
+    std::fprintf(stderr, "%s\n", meshed.status.message.c_str());
+    return 1;
+  }
+  std::ostringstream glb;
+  if (const reef::Status s = reef::write(*meshed.meshes, glb); !s.ok() || glb.str().rfind("glTF", 0) != 0) {
+    std::fprintf(stderr, "no .glb written: %s\n", s.message.c_str());
+    return 1;
+  }
+  if (reef::write(*meshed.meshes, "consumer.obj").ok()) {
+    std::fprintf(stderr, "a .obj was written, which no writer makes\n");
+    return 1;
+  }
+  std::printf("triangles: %zu\n", meshed.meshes->triangles());
+  return meshed.meshes->triangles() > 0 ? 0 : 1;
 }

@@ -4,8 +4,9 @@
 # when its compile read a CGAL (or tinygltf, yaml-cpp) header.
 #
 #   cmake -DREEF_BUILD_DIR=build -DREEF_CONSUMER_SOURCE=tests/consumer -DREEF_WORK_DIR=DIR
+#         -DREEF_SOURCE_DIR=. "-DREEF_FRONT_DOOR=compiler/include/reef/reef.hpp;..."
 #         [-DREEF_CXX=c++] [-DREEF_GENERATOR=...] -P tests/consumer/run_consumer.cmake
-foreach(var REEF_BUILD_DIR REEF_CONSUMER_SOURCE REEF_WORK_DIR)
+foreach(var REEF_BUILD_DIR REEF_CONSUMER_SOURCE REEF_WORK_DIR REEF_SOURCE_DIR REEF_FRONT_DOOR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
   endif()
@@ -34,20 +35,42 @@ function(run what)
 endfunction()
 
 run("install" ${CMAKE_COMMAND} --install ${REEF_BUILD_DIR} --prefix ${prefix})
-foreach(f bin/reefc include/reef/tree.hpp include/reef/compiler/compile.hpp)
+set(front_door)
+foreach(f ${REEF_FRONT_DOOR})
+  get_filename_component(name ${f} NAME)
+  list(APPEND front_door reef/${name})
+endforeach()
+foreach(f bin/reefc include/reef/reef.hpp)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "consumer: the install lacks ${f}")
   endif()
 endforeach()
 
-# The public API is a short list: the build's private headers stay out of the install.
-foreach(f include/reef/mesh/heap.hpp include/reef/mesh/value_cache.hpp include/reef/mesh/sizing.hpp
-          include/reef/compiler/lower/access.hpp include/reef/compiler/lower/context.hpp
-          include/reef/compiler/lower/stomphia.hpp include/reef/compiler/source/excerpt.hpp)
-  if(EXISTS ${prefix}/${f})
-    message(FATAL_ERROR "consumer: the install holds the private header ${f}")
+# The front door only: every other header of the source tree (the kinds, descriptors,
+# registry, heap tuning, the pipeline's own) stays out of the install, at any path.
+file(GLOB_RECURSE source_headers RELATIVE ${REEF_SOURCE_DIR} ${REEF_SOURCE_DIR}/runtime/*.hpp ${REEF_SOURCE_DIR}/compiler/*.hpp)
+list(LENGTH source_headers source_count)
+if(source_count LESS 40)
+  message(FATAL_ERROR "consumer: only ${source_count} headers found under ${REEF_SOURCE_DIR}")
+endif()
+foreach(h ${source_headers})
+  list(FIND REEF_FRONT_DOOR ${h} public)
+  string(REGEX REPLACE "^.*/(reef/.*)$" "\\1" installed_as ${h})
+  if(public EQUAL -1 AND EXISTS ${prefix}/include/${installed_as})
+    message(FATAL_ERROR "consumer: the install holds the private header ${installed_as} (${h})")
   endif()
 endforeach()
+file(GLOB_RECURSE installed_all RELATIVE ${prefix}/include ${prefix}/include/*)
+foreach(h ${installed_all})
+  list(FIND front_door ${h} public)
+  if(public EQUAL -1)
+    message(FATAL_ERROR "consumer: the install holds ${h}, which is not in the front door (${front_door})")
+  endif()
+endforeach()
+list(LENGTH installed_all installed_count)
+if(installed_count GREATER 12)
+  message(FATAL_ERROR "consumer: ${installed_count} installed headers, more than the front door's 12")
+endif()
 # Every installed header compiles on its own, against the install alone: none includes a
 # header left out of it.
 file(GLOB_RECURSE installed RELATIVE ${prefix}/include ${prefix}/include/reef/*.hpp)
