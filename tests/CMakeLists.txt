@@ -187,6 +187,12 @@ target_compile_definitions(reef_html_tests PRIVATE REEF_VIEWER_HTML="${REEF_VIEW
 # requires the .glb's, so both come first.
 set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_REQUIRED e2e_stomphia_coccinea_72_draft)
 gtest_discover_tests(reef_html_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED e2e_viewer LABELS browser)
+# The writer table under every command shape, the refusals before the mesh step, and a
+# timeline's page played in headless Chromium (skipped without it).
+reef_test(reef_writers_tests e2e/writers_test.cpp)
+target_link_libraries(reef_writers_tests PRIVATE PkgConfig::STB)
+target_compile_definitions(reef_writers_tests PRIVATE REEF_CHROMIUM="${REEF_CHROMIUM}")
+add_dependencies(reef_writers_tests reefc)
 
 # An animated timeline played in three.js: Debian's libjs-three, whose folder the runtime
 # found (REEF_THREE_DIR) to inline it in the viewer page.
@@ -241,5 +247,6 @@ add_dependencies(reef_docs_tests reefc)
 add_test(NAME consumer.find_package
   COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DREEF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -DREEF_CXX=${CMAKE_CXX_COMPILER} "-DREEF_GENERATOR=${CMAKE_GENERATOR}"
+    -DREEF_SOURCE_DIR=${PROJECT_SOURCE_DIR} "-DREEF_FRONT_DOOR=${REEF_FRONT_DOOR}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600 LABELS e2e)
