@@ -1,4 +1,6 @@
 # The compiler: spec reading, validation, lowering, creature generators and reefc.
+# SARIF's informationUri and the docs' address: where this copy of Reef is published.
+set(REEF_HOMEPAGE_URL "https://example.invalid/reef" CACHE STRING "Where Reef's documentation lives (a URL)")
 configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/reef/compiler/version.hpp @ONLY)
 
 # A creature is a folder under creatures/: its sources join the library without a line here.
@@ -10,15 +12,15 @@ add_library(reef_compiler_internal INTERFACE)
 target_include_directories(reef_compiler_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/internal)
 
 add_library(reef_compiler
-  src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
-  src/check/schema.cpp src/check/describe.cpp src/schema/vocabulary.cpp src/schema/spec_schema.cpp
+  src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp src/source/input.cpp
+  src/check/schema.cpp src/check/describe.cpp src/check/warnings.cpp src/schema/vocabulary.cpp src/schema/spec_schema.cpp
   src/lower/access.cpp src/lower/raw_spec.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/pattern_schema.cpp src/lower/surface_scatter.cpp
   creatures/registry.cpp ${REEF_CREATURE_SOURCES}
   src/schema/kind_schema.cpp
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
   src/timeline/timeline.cpp src/timeline/schema.cpp src/timeline/frames.cpp src/timeline/cli.cpp
-  src/api/commands.cpp src/api/console.cpp src/api/report.cpp
+  src/api/commands.cpp src/api/console.cpp src/api/explain.cpp src/api/report.cpp
 )
 target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/creatures ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(reef_compiler PUBLIC

@@ -55,6 +55,10 @@ add_dependencies(reef_population_tests reefc)
 reef_test(reef_diagnostics_tests compiler/excerpt_test.cpp compiler/sarif_test.cpp)
 reef_test(reef_diagnostics_cli_tests e2e/diagnostics_cli_test.cpp)
 add_dependencies(reef_diagnostics_cli_tests reefc)
+# Input and output at their edges: bounded reads, I/O errors, strict JSON, printable text,
+# stdin, and the command-line conventions (issue 26).
+reef_test(reef_edges_cli_tests e2e/edges_cli_test.cpp)
+add_dependencies(reef_edges_cli_tests reefc)
 
 # Under ThreadSanitizer only what runs threads: scene items meshed side by side at 1 and 2
 # threads, and each mesh's checks and error report beside its shading.
@@ -167,6 +171,11 @@ add_test(NAME e2e.timeline.validator COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=$
   $<TARGET_FILE:reef_timeline_tests> --gtest_filter=Timeline.EveryFrame*)
 add_test(NAME spec.ajv_agreement COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_compiler_tests> --gtest_filter=AjvAgreement.*)
+# reefc's SARIF judged by Microsoft's SARIF multitool (npm @microsoft/sarif-multitool-linux in
+# tests/tools) with GitHub code scanning's rules and its own (--rule-kind "Gh;Sarif").
+set(REEF_SARIF_MULTITOOL ${CMAKE_CURRENT_SOURCE_DIR}/tools/node_modules/@microsoft/sarif-multitool-linux/Sarif.Multitool)
+add_test(NAME spec.sarif_github_rules COMMAND ${CMAKE_COMMAND} -E env REEF_SARIF_MULTITOOL=${REEF_SARIF_MULTITOOL}
+  $<TARGET_FILE:reef_edges_cli_tests> --gtest_filter=SarifMultitool.*)
 # reefc's SARIF judged by ajv against the SARIF 2.1.0 schema of tests/tools/node_modules.
 add_test(NAME spec.sarif_schema COMMAND ${CMAKE_COMMAND} -E env REEF_NODE=${NODE_EXECUTABLE}
   $<TARGET_FILE:reef_diagnostics_cli_tests> --gtest_filter=SarifSchema.*)

@@ -7,7 +7,8 @@
 #include <thread>
 
 #include "reef/compiler/check/schema.hpp"
-#include "reef/io/read_file.hpp"
+#include "reef/compiler/check/warnings.hpp"
+#include "reef/compiler/source/input.hpp"
 
 namespace reef::compiler {
 
@@ -43,6 +44,7 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   Diagnostics local;
   if (validate_against_schema(*doc, local)) {
     out.spec = lower_spec(*doc, local);
+    if (out.spec) warn_about(*doc, *out.spec, local);
     if (out.spec && doc->find("timeline")) check_timeline(*doc, out, local, threads);
   }
   local.set_file(name);
@@ -52,12 +54,19 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
 }
 
 LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits, unsigned threads) {
-  const std::optional<std::string> text = read_file(path);
-  if (text) return load_spec_text(*text, path, limits, threads);
+  const SourceRead read = read_source(path, limits.max_bytes);
+  if (read.text) return load_spec_text(*read.text, source_name(path), limits, threads);
   LoadedSpec out;
-  out.io_failed = true;
-  out.diagnostics.error(DiagnosticCode::io_error, {}, "", "cannot open the file");
-  out.diagnostics.set_file(path);
+  if (read.too_large) {
+    const std::string size = read.size > limits.max_bytes + 1 ? std::to_string(read.size) : "more than " + std::to_string(limits.max_bytes);
+    out.diagnostics.error(DiagnosticCode::file_too_large, {}, "",
+                          "the file has " + size + " bytes, over the limit of " + std::to_string(limits.max_bytes),
+                          "a spec is a few kilobytes; split a large scene, or check that this is the file meant");
+  } else {
+    out.io_failed = true;
+    out.diagnostics.error(DiagnosticCode::io_error, {}, "", "cannot read the file: " + read.error);
+  }
+  out.diagnostics.set_file(source_name(path));
   return out;
 }
 

@@ -19,6 +19,7 @@
 #include "reef/compiler/source/reader.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
+#include "reef/compiler/source/input.hpp"
 #include "reef/io/read_file.hpp"
 
 namespace reef::compiler {
@@ -322,9 +323,9 @@ int run_population(const PopulationRequest& r) {
     if (!quality) return usage(error);
   }
 
-  const std::optional<std::string> read = read_file(r.spec);
-  if (!read) return usage(r.spec + ": cannot open the file");
-  const std::string& text = *read;
+  const SourceRead read = read_source(r.spec, ReaderLimits{}.max_bytes);
+  if (!read.text) return usage(r.spec + (read.too_large ? ": the file is over the size limit of " + std::to_string(ReaderLimits{}.max_bytes) + " bytes" : ": cannot read the file: " + read.error));
+  const std::string& text = *read.text;
   // The spec as written must be valid; a seed cannot repair it.
   const LoadedSpec base = load_spec_text(text, r.spec);
   for (const Diagnostic& x : base.diagnostics.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";

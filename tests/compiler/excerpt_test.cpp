@@ -56,16 +56,18 @@ Diagnostic at(int line, int column, bool token = false) {
 }
 
 TEST(Excerpt, UnknownKeyUnderlinesTheKey) {
-  EXPECT_EQ(first_printed("unknown_key_radus.yaml", false, 1),
-            "unknown_key_radus.yaml:5:5: error: /scene/0/radus: unknown key 'radus' (did you mean 'radius'?) [unknown-key]\n"
+  // The misspelt key is the one error: the required key it stands for is not reported missing as well.
+  EXPECT_EQ(first_printed("unknown_key_radus.yaml", false),
+            "unknown_key_radus.yaml:5:5: error: /scene/0/radus: unknown key 'radus' (did you mean 'radius'? 'radius' is "
+            "required, and missing here) [unknown-key]\n"
             "  5 |     radus: 1\n"
             "    |     ^~~~~\n");
 }
 
 TEST(Excerpt, MissingKeyPointsAtTheMappingWithACaretAlone) {
-  EXPECT_EQ(first_printed("unknown_key_radus.yaml", false),
-            "unknown_key_radus.yaml:4:5: error: /scene/0: missing the required key 'radius' [missing-key]\n"
-            "  4 |   - kind: point\n"
+  EXPECT_EQ(first_printed("missing_segment_end.json", false),
+            "missing_segment_end.json:4:5: error: /scene/0: missing the required key 'b' [missing-key]\n"
+            "  4 |     {\"kind\": \"segment\", \"name\": \"rod\", \"a\": [0, 0, 0], \"radius\": 0.5}\n"
             "    |     ^\n");
 }
 
@@ -104,11 +106,11 @@ TEST(Excerpt, ATabIsExpandedAndTheCaretStaysUnderIt) {
 }
 
 TEST(Excerpt, ColouredIsBoldRedErrorAndAGreenCaretAndTheSameTextOtherwise) {
-  const std::string plain = first_printed("unknown_key_radus.yaml", false, 1);
-  const std::string coloured = first_printed("unknown_key_radus.yaml", true, 1);
+  const std::string plain = first_printed("unknown_key_radus.yaml", false);
+  const std::string coloured = first_printed("unknown_key_radus.yaml", true);
   EXPECT_EQ(coloured,
             "\033[1munknown_key_radus.yaml:5:5:\033[0m \033[1;31merror:\033[0m \033[1m/scene/0/radus: unknown key "
-            "'radus' (did you mean 'radius'?)\033[0m [unknown-key]\n"
+            "'radus' (did you mean 'radius'? 'radius' is required, and missing here)\033[0m [unknown-key]\n"
             "  5 |     radus: 1\n"
             "    |     \033[1;32m^~~~~\033[0m\n");
   EXPECT_EQ(strip_ansi(coloured), plain);
@@ -173,7 +175,7 @@ TEST(Excerpt, NoPositionOrNoSuchLineGivesNoCaretBlock) {
   LoadedSpec missing = load_spec("/nonexistent/reef_spec.yaml");
   ASSERT_FALSE(missing.diagnostics.empty());
   EXPECT_EQ(format_text_diagnostic(missing.diagnostics.list().front(), SourceLines(missing.source), false),
-            "/nonexistent/reef_spec.yaml: error: cannot open the file [io-error]\n");
+            "/nonexistent/reef_spec.yaml: error: cannot read the file: No such file or directory [io-error]\n");
 }
 
 TEST(Excerpt, APositionAtTheEndOfTheLineOrFileSitsJustPastItsLastCharacter) {
@@ -265,6 +267,9 @@ TEST(Colour, OnlyOnATerminalAndNotWhenNoColorIsSet) {
   EXPECT_FALSE(use_colour(ColourMode::automatic, false, nullptr));
   EXPECT_TRUE(use_colour(ColourMode::always, false, "1"));  // asked for by name
   EXPECT_FALSE(use_colour(ColourMode::never, true, nullptr));
+  EXPECT_FALSE(use_colour(ColourMode::automatic, true, nullptr, "dumb"));  // a terminal that takes no escapes
+  EXPECT_TRUE(use_colour(ColourMode::automatic, true, nullptr, "xterm-256color"));
+  EXPECT_TRUE(use_colour(ColourMode::always, true, nullptr, "dumb"));
   EXPECT_EQ(colour_mode_from("auto"), ColourMode::automatic);
   EXPECT_EQ(colour_mode_from("always"), ColourMode::always);
   EXPECT_EQ(colour_mode_from("never"), ColourMode::never);
@@ -272,4 +277,14 @@ TEST(Colour, OnlyOnATerminalAndNotWhenNoColorIsSet) {
 }
 
 }  // namespace
+// What a spec or a file name contributes reaches a terminal with its control characters
+// written as escapes, and nothing else changed.
+TEST(Printable, ControlCharactersAreEscapedAndTheRestKept) {
+  EXPECT_EQ(printable("radus\x1b]0;PWNED\x07\x1b[2J"), "radus\\e]0;PWNED\\a\\e[2J");
+  EXPECT_EQ(printable("a\tb\nc\rd\x7f\x01"), "a\\tb\\nc\\rd\\x7f\\x01");
+  EXPECT_EQ(printable("\xc2\x9b" "2J"), "\\u009b2J");      // C1 CSI, as UTF-8
+  EXPECT_EQ(printable("\xc3\xa9t\xc3\xa9 \xe2\x86\x92"), "\xc3\xa9t\xc3\xa9 \xe2\x86\x92");  // letters and arrows stay
+  EXPECT_EQ(printable("plain/key_1"), "plain/key_1");
+}
+
 }  // namespace reef::compiler

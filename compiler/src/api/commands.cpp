@@ -44,12 +44,12 @@ std::optional<ExitCode> load_or_report(const std::string& path, ColourMode colou
 ExitCode write_text(const std::string& path, const std::string& text) {
   const Status s = write_file_atomically(path, std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
   if (s.ok()) return ExitCode::ok;
-  std::cerr << "reefc: error: " << s.message << "\n";
+  std::cerr << "reefc: error: " << printable(s.message) << "\n";
   return ExitCode::usage;
 }
 
 ExitCode io_error(const Status& s) {
-  std::cerr << "reefc: error: " << s.message << "\n";
+  std::cerr << "reefc: error: " << printable(s.message) << "\n";
   return ExitCode::usage;
 }
 
@@ -97,7 +97,7 @@ std::optional<ExitCode> compile_meshes(const CompileRequest& a, LoadedSpec& load
     std::string error;
     opt.quality = parse_quality(a.quality, error);
     if (!opt.quality) {
-      std::cerr << "reefc: " << error << "\n";
+      std::cerr << "reefc: " << printable(error) << "\n";
       return ExitCode::usage;
     }
   }
@@ -123,7 +123,7 @@ std::optional<ExitCode> compile_meshes(const CompileRequest& a, LoadedSpec& load
 }
 
 TimelineCliArgs timeline_args(const CompileRequest& a) {
-  return {a.spec, a.output, a.quality, a.threads, a.time_limit, a.quiet, a.json};
+  return {a.spec, a.output, a.quality, a.threads, a.time_limit, a.quiet, a.json, a.colour};
 }
 
 Status write_meshes(const CompileRequest& a, const LoadedSpec& loaded, const std::vector<NamedMesh>& meshes,
@@ -167,7 +167,7 @@ ExitCode run_validate(const ValidateRequest& r) {
   const bool sarif = r.format == "sarif";  // one log for all the files, printed at the end
   const auto format = format_from(r.format);
   if (!format && !sarif) {
-    std::cerr << "reefc validate: unknown format '" << r.format << "' (expected text, json, github or sarif)\n";
+    std::cerr << "reefc validate: unknown format '" << printable(r.format) << "' (expected text, json, github or sarif)\n";
     return ExitCode::usage;
   }
   ExitCode code = ExitCode::ok;
@@ -191,7 +191,7 @@ ExitCode run_validate(const ValidateRequest& r) {
 }
 
 ExitCode run_tree(const TreeRequest& r) {
-  if (r.frame || r.time) return static_cast<ExitCode>(timeline_tree(r.spec, r.frame, r.time, r.output));
+  if (r.frame || r.time) return static_cast<ExitCode>(timeline_tree(r.spec, r.frame, r.time, r.output, r.colour));
   LoadedSpec loaded;
   if (auto code = load_or_report(r.spec, colour_of(r.colour), loaded)) return *code;
   const std::string dump = dump_tree(*loaded.spec);
@@ -227,13 +227,13 @@ ExitCode run_render(const RenderRequest& r) {
   std::string error;
   const auto size = parse_image_size(r.size, error);
   if (!size) {
-    std::cerr << "reefc render: " << error << "\n";
+    std::cerr << "reefc render: " << printable(error) << "\n";
     return ExitCode::usage;
   }
   std::tie(rs.width, rs.height) = *size;
   const auto v = view_from_name(r.view);
   if (!v) {
-    std::cerr << "reefc render: unknown view '" << r.view << "' (expected front, top, side, iso or three_quarter)\n";
+    std::cerr << "reefc render: unknown view '" << printable(r.view) << "' (expected front, top, side, iso or three_quarter)\n";
     return ExitCode::usage;
   }
   rs.view = *v;

@@ -26,19 +26,21 @@ void Progress::meshing(const std::string& item, std::size_t evaluations, std::si
   const int width = 24, filled = static_cast<int>(done * width);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(width, '.');
+  const std::string shown = printable(item);  // a spec's item name
   if (done > 0.02 && done < 1.0)
-    std::fprintf(stderr, "\r\033[Kreefc: meshing %s [%s] %3.0f%% ~%.1f s left", item.c_str(), bar.c_str(), 100 * done,
+    std::fprintf(stderr, "\r\033[Kreefc: meshing %s [%s] %3.0f%% ~%.1f s left", shown.c_str(), bar.c_str(), 100 * done,
                  elapsed * (1 - done) / done);
   else
-    std::fprintf(stderr, "\r\033[Kreefc: meshing %s [%s] %s", item.c_str(), bar.c_str(), done >= 1.0 ? "finishing" : "");
+    std::fprintf(stderr, "\r\033[Kreefc: meshing %s [%s] %s", shown.c_str(), bar.c_str(), done >= 1.0 ? "finishing" : "");
   std::fflush(stderr);
 }
 
 void print_diagnostics(const LoadedSpec& loaded, DiagnosticFormat format, ColourMode colour, std::ostream& os, int fd) {
-  const bool coloured = use_colour(colour, isatty(fd) == 1, std::getenv("NO_COLOR"));
+  const bool coloured = use_colour(colour, isatty(fd) == 1, std::getenv("NO_COLOR"), std::getenv("TERM"));
   const SourceLines lines(loaded.source);
   for (const Diagnostic& x : loaded.diagnostics.list())
-    os << (format == DiagnosticFormat::text ? format_text_diagnostic(x, lines, coloured) : format_diagnostic(x, format) + "\n");
+    os << (format == DiagnosticFormat::text ? format_text_diagnostic(x, lines, coloured)
+                                            : format_diagnostic(as_shown(x, lines), format) + "\n");
 }
 
 }  // namespace reef::compiler

@@ -58,7 +58,7 @@ void add_output(nlohmann::ordered_json& summary, const std::string& output, Qual
 void print_text_report(const nlohmann::ordered_json& summary, std::ostream& err) {
   if (!summary.contains("items")) return;
   for (const auto& item : summary["items"]) {
-    err << "reefc: " << item["name"].get<std::string>() << ": " << item["triangles"] << " triangles, " << item["components"]
+    err << "reefc: " << printable(item["name"].get<std::string>()) << ": " << item["triangles"] << " triangles, " << item["components"]
         << " component(s), genus " << item["genus"] << ", surface error max "
         << item["max_error_relative"].get<double>() * 100 << " % of the diagonal (mean vertex "
         << item["mean_vertex_error"].get<double>() << ")";

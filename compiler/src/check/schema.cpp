@@ -229,23 +229,43 @@ class Checker {
   bool check_object(const json& s, Value& v, const std::string& ptr) {
     bool ok = true;
     const json* props = s.contains("properties") ? &s["properties"] : nullptr;
+    const bool closed = s.contains("additionalProperties") && s["additionalProperties"].is_boolean() &&
+                        !s["additionalProperties"].get<bool>();
+    std::vector<std::string> names;
+    if (props) for (auto it = props->begin(); it != props->end(); ++it) names.push_back(it.key());
+    // Each unknown key's closest allowed one: a misspelt required key is one error (the
+    // unknown key, saying the key it stands for is required), not a second for the absence.
+    std::vector<std::string> guesses(v.members.size());
+    std::set<std::string> missing;
+    if (s.contains("required"))
+      for (const json& r : s["required"])
+        if (!v.find(r.get<std::string>())) missing.insert(r.get<std::string>());
+    std::set<std::string> misspelt;
+    for (std::size_t i = 0; i < v.members.size(); ++i)
+      if (closed && !(props && props->contains(v.members[i].key))) {
+        guesses[i] = v.members[i].key == "on" && props && props->contains("onto") ? "onto" : closest_match(v.members[i].key, names);
+        if (missing.count(guesses[i])) misspelt.insert(guesses[i]);
+      }
     if (s.contains("required"))
       for (const json& r : s["required"]) {
         const std::string key = r.get<std::string>();
-        if (!v.find(key)) ok = fail(DiagnosticCode::missing_key, v, ptr, "missing the required key '" + key + "'");
+        if (missing.count(key) && !misspelt.count(key))
+          ok = fail(DiagnosticCode::missing_key, v, ptr, "missing the required key '" + key + "'");
       }
-    for (Member& m : v.members) {
+    for (std::size_t i = 0; i < v.members.size(); ++i) {
+      Member& m = v.members[i];
       if (props && props->contains(m.key)) {
         ok = check((*props)[m.key], m.value, pointer_append(ptr, m.key)) && ok;
-      } else if (s.contains("additionalProperties") && s["additionalProperties"].is_boolean() &&
-                 !s["additionalProperties"].get<bool>()) {
-        std::vector<std::string> names;
-        if (props) for (auto it = props->begin(); it != props->end(); ++it) names.push_back(it.key());
-        const std::string guess = closest_match(m.key, names);
+      } else if (closed) {
+        const std::string& guess = guesses[i];
+        std::string hint = guess.empty() ? "" : "did you mean '" + guess + "'?";
+        if (misspelt.count(guess)) hint += " '" + guess + "' is required, and missing here";
+        if (m.key == "on" && props && props->contains("onto"))  // renamed: YAML 1.1 reads the key on as true
+          hint = "did you mean 'onto'? The key 'on' was renamed 'onto': YAML 1.1 loaders such as PyYAML read on as the "
+                 "boolean true";
         Value at;
         at.position = m.key_position;
-        ok = fail(DiagnosticCode::unknown_key, at, pointer_append(ptr, m.key), "unknown key '" + m.key + "'",
-                  guess.empty() ? "" : "did you mean '" + guess + "'?") && ok;
+        ok = fail(DiagnosticCode::unknown_key, at, pointer_append(ptr, m.key), "unknown key '" + m.key + "'", hint) && ok;
       }
     }
     if (fill_ && props) {

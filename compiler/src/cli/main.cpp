@@ -3,10 +3,16 @@
 // 3 an internal error (a bug in Reef).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/population.hpp"
+#include "reef/compiler/source/diagnostic.hpp"
 #include "reef/compiler/version.hpp"
 
 using namespace reef::compiler;
@@ -79,6 +85,34 @@ CLI::App* add_render(CLI::App& app, RenderRequest& r) {
   return rend;
 }
 
+// A first argument that is no option and names no subcommand: said with the closest name
+// (CLI11 would only say that a subcommand is required).
+std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return std::nullopt;
+  const std::string word = argv[1];
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+  if (std::find(names.begin(), names.end(), word) != names.end()) return std::nullopt;
+  std::string out = "reefc: unknown command '" + printable(word) + "'";
+  if (const std::string guess = closest_match(word, names); !guess.empty()) out += " (did you mean '" + guess + "'?)";
+  out += "; the commands are";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? " " : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out + " (reefc --help)\n";
+}
+
+// Each line printable, line breaks kept.
+std::string printable_lines(const std::string& text) {
+  std::string out;
+  std::size_t from = 0;
+  while (from < text.size()) {
+    const std::size_t nl = std::min(text.find('\n', from), text.size());
+    out += printable(std::string_view(text).substr(from, nl - from));
+    if (nl < text.size()) out += '\n';
+    from = nl + 1;
+  }
+  return out;
+}
+
 PopulationRequest population_of(const CompileRequest& ca, PopulationRequest pop) {
   pop.spec = ca.spec, pop.output = ca.output, pop.quality = ca.quality, pop.time_limit = ca.time_limit;
   pop.threads = ca.threads, pop.quiet = ca.quiet, pop.json = ca.json, pop.parallel_mesher = ca.parallel_mesher;
@@ -104,10 +138,22 @@ int main(int argc, char** argv) {
   bool markdown = false;
   auto* schema = app.add_subcommand("schema", "Print the spec's JSON Schema");
   schema->add_flag("--markdown", markdown, "Print the readable reference instead");
+  std::string code;
+  auto* explain = app.add_subcommand("explain", "Explain a diagnostic code (unknown-key, syntax-error, ...); all codes without one");
+  explain->add_option("code", code, "The code, as diagnostics print it in [brackets]");
+  if (const auto unknown = unknown_command(app, argc, argv)) {
+    std::cerr << *unknown;
+    return static_cast<int>(ExitCode::usage);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : static_cast<int>(ExitCode::usage);
+    // CLI11's messages quote the arguments: printable, as every text reefc is given.
+    std::ostringstream out, err;
+    const int status = app.exit(e, out, err);
+    std::cout << out.str();
+    std::cerr << printable_lines(err.str());
+    return status == 0 ? 0 : static_cast<int>(ExitCode::usage);
   }
   const auto command = [&]() -> ExitCode {
     if (*compile && pop.seeds.empty() && pop.shard.empty() && pop.manifest.empty()) return run_compile(ca);
@@ -116,6 +162,7 @@ int main(int argc, char** argv) {
     if (*tree) return run_tree(tr);
     if (*rend) return run_render(rr);
     if (*schema) return run_schema(markdown);
+    if (*explain) return run_explain(code);
     return ExitCode::usage;
   };
   return static_cast<int>(run_guarded(command, std::cerr));

@@ -18,6 +18,15 @@ namespace {
 constexpr int kOk = 0, kMismatch = 1, kIo = 2;
 
 int write_golden(const std::string& dump, const std::string& golden, const char* verb, std::ostream& err) {
+  // A golden for a new spec often goes in a folder of its own: --update makes it.
+  if (const auto parent = std::filesystem::path(golden).parent_path(); !parent.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec) {
+      err << "reefc: error: cannot create the folder " << parent.string() << ": " << ec.message() << "\n";
+      return kIo;
+    }
+  }
   const Status s =
       write_file_atomically(golden, std::span(reinterpret_cast<const unsigned char*>(dump.data()), dump.size()));
   if (!s.ok()) {

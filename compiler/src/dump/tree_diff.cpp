@@ -164,22 +164,24 @@ std::string id_list(const std::vector<std::string>& ids) {
 }  // namespace
 
 std::string TreeChange::describe() const {
+  // The empty pointer is the whole document: said in words, never as nothing.
+  const std::string at = pointer.empty() ? "the document root" : pointer;
   const auto under = [this] { return count > 1 ? ", with " + std::to_string(count - 1) + " more under it" : std::string(); };
   switch (kind) {
     case Kind::changed:
-      return pointer + ": " + before + " -> " + after + (id.empty() ? "" : " (node " + id + ")");
+      return at + ": " + before + " -> " + after + (id.empty() ? "" : " (node " + id + ")");
     case Kind::added_node:
-      return "added node " + id + " (" + after + ") at " + pointer + under();
+      return "added node " + id + " (" + after + ") at " + at + under();
     case Kind::removed_node:
-      return "removed node " + id + " (" + before + ") from " + pointer + under();
+      return "removed node " + id + " (" + before + ") from " + at + under();
     case Kind::moved_node:
-      return "moved node " + id + " from under " + before + " to under " + after + ", now at " + pointer;
+      return "moved node " + id + " from under " + before + " to under " + after + ", now at " + at;
     case Kind::reordered_children:
-      return "reordered the children of node " + id + " at " + pointer + ": " + before + " -> " + after;
+      return "reordered the children of node " + id + " at " + at + ": " + before + " -> " + after;
     case Kind::added_item:
-      return "added item " + id + " (" + after + ") at " + pointer + ", " + std::to_string(count) + " nodes";
+      return "added item " + id + " (" + after + ") at " + at + ", " + std::to_string(count) + " nodes";
     case Kind::removed_item:
-      return "removed item " + id + " (" + before + ") from " + pointer + ", " + std::to_string(count) + " nodes";
+      return "removed item " + id + " (" + before + ") from " + at + ", " + std::to_string(count) + " nodes";
   }
   return {};
 }

@@ -69,9 +69,10 @@ std::optional<ColourMode> colour_mode_from(std::string_view name) {
   return std::nullopt;
 }
 
-bool use_colour(ColourMode mode, bool is_terminal, const char* no_color) {
+bool use_colour(ColourMode mode, bool is_terminal, const char* no_color, const char* term) {
   if (mode != ColourMode::automatic) return mode == ColourMode::always;
-  return is_terminal && (no_color == nullptr || *no_color == '\0');
+  const bool dumb = term != nullptr && std::string_view(term) == "dumb";  // a terminal that takes no escapes
+  return is_terminal && !dumb && (no_color == nullptr || *no_color == '\0');
 }
 
 SourceLines::SourceLines(std::string_view text) : text_(text) {
@@ -88,6 +89,21 @@ std::optional<std::string_view> SourceLines::line(int n) const {
   if (end == std::string_view::npos) end = text_.size();
   if (end > begin && text_[end - 1] == '\r') --end;
   return text_.substr(begin, end - begin);
+}
+
+int code_point_column(std::string_view line, int column) {
+  int out = 1;
+  const std::size_t stop = static_cast<std::size_t>(std::max(column - 1, 0));
+  for (std::size_t i = 0; i < stop; ++i)
+    if (i >= line.size() || (static_cast<unsigned char>(line[i]) & 0xc0) != 0x80) ++out;
+  return out;
+}
+
+Diagnostic as_shown(const Diagnostic& d, const SourceLines& source) {
+  Diagnostic out = d;
+  if (const auto line = source.line(d.position.line); line && d.position.column > 0)
+    out.position.column = code_point_column(*line, d.position.column);
+  return out;
 }
 
 int token_end_column(std::string_view line, int column) {
@@ -121,7 +137,7 @@ int token_end_column(std::string_view line, int column) {
 }
 
 std::string diagnostic_line(const Diagnostic& d, bool colour) {
-  std::string where = d.file;
+  std::string where = printable(d.file);
   if (d.position.line > 0) where += ":" + std::to_string(d.position.line) + ":" + std::to_string(d.position.column);
   where += ":";
   const bool error = d.severity == Severity::error;
@@ -129,6 +145,7 @@ std::string diagnostic_line(const Diagnostic& d, bool colour) {
   if (!d.pointer.empty()) body += d.pointer + ": ";
   body += d.message;
   if (!d.hint.empty()) body += " (" + d.hint + ")";
+  body = printable(body);  // a key or file name may hold escape sequences
   return paint(where, kBold, colour) + " " + paint(error ? "error:" : "warning:", error ? kRed : kMagenta, colour) + " " +
          paint(body, kBold, colour) + " [" + std::string(code_text(d.code)) + "]";
 }
@@ -168,7 +185,7 @@ std::string source_excerpt(const Diagnostic& d, const SourceLines& source, bool 
 }
 
 std::string format_text_diagnostic(const Diagnostic& d, const SourceLines& source, bool colour) {
-  return diagnostic_line(d, colour) + "\n" + source_excerpt(d, source, colour);
+  return diagnostic_line(as_shown(d, source), colour) + "\n" + source_excerpt(d, source, colour);
 }
 
 }  // namespace reef::compiler

@@ -4,8 +4,11 @@
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/parser.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -48,6 +51,15 @@ class SourceText {
     if (p.line > lines()) return text_.size();
     const std::size_t at = starts_[static_cast<std::size_t>(p.line - 1)] + static_cast<std::size_t>(std::max(0, p.column - 1));
     return std::min(at, text_.size());
+  }
+
+  // The line and byte column of byte `at`.
+  Position position_at(std::size_t at) const {
+    if (lines() == 0) return {1, 1};
+    at = std::min(at, text_.size());
+    const auto it = std::upper_bound(starts_.begin(), starts_.end(), at);
+    const std::size_t index = static_cast<std::size_t>(it - starts_.begin());
+    return {static_cast<int>(index), static_cast<int>(at - starts_[index - 1]) + 1};
   }
 
   // Never past the last line: the end of the file is the end of its last line.
@@ -724,6 +736,173 @@ Explained explain(const YAML::Exception& e, const SourceText& source, const PreS
   return x;
 }
 
+// A .json spec is JSON: YAML would also take comments, single quotes, bare words and a
+// trailing comma, which jq and ajv refuse. nlohmann's SAX parser (iterative, so depth is
+// no danger) judges the text; yaml-cpp then reads it as before, for the positions.
+class JsonPath : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::optional<std::size_t> error_at;  // chars read when the parser stopped
+  std::string error_text;
+
+  std::string pointer() const {
+    std::string out;
+    for (const Level& l : levels_) {
+      if (l.object && !l.have_key) break;
+      out = l.object ? pointer_append(out, l.key) : pointer_append(out, l.index);
+    }
+    return out;
+  }
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    levels_.push_back(Level{true, false, {}, 0});
+    return true;
+  }
+  bool key(string_t& k) override {
+    levels_.back().key = k;
+    levels_.back().have_key = true;
+    return true;
+  }
+  bool end_object() override {
+    levels_.pop_back();
+    return value();
+  }
+  bool start_array(std::size_t) override {
+    levels_.push_back(Level{false, false, {}, 0});
+    return true;
+  }
+  bool end_array() override {
+    levels_.pop_back();
+    return value();
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
+    error_at = position;  // the characters read: the offending one is the last of them
+    error_text = e.what();
+    in_object = !levels_.empty() && levels_.back().object;
+    return false;
+  }
+  bool in_object = false;  // the parser stopped inside an object (else an array, or at the top)
+
+ private:
+  struct Level {
+    bool object = false;
+    bool have_key = false;
+    std::string key;
+    std::size_t index = 0;
+  };
+  // A value ended: the next in an array has the next index, an object's next needs its key.
+  bool value() {
+    if (levels_.empty()) return true;
+    Level& l = levels_.back();
+    if (l.object) l.have_key = false;
+    else ++l.index;
+    return true;
+  }
+  std::vector<Level> levels_;
+};
+
+bool is_json_name(const std::string& file) {
+  if (file.size() < 5) return false;
+  std::string ext = file.substr(file.size() - 5);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".json";
+}
+
+bool is_word_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.' || c == '-' || c == '+';
+}
+
+// Where the token the parser stopped at starts, from the characters it read: a string or
+// a word is shown whole from its first character.
+std::size_t offending_token(std::string_view text, std::size_t read, const std::string& why) {
+  if (read == 0 || text.empty()) return 0;
+  std::size_t at = std::min(read, text.size()) - 1;
+  if (read > text.size()) return text.size();  // the end of the text
+  // An invalid literal ('tru,'): the lexer read one past the word.
+  if (!is_word_char(text[at]) && at > 0 && is_word_char(text[at - 1]) && why.find("invalid literal") != std::string::npos) --at;
+  if (text[at] == '"' && why.find("string literal") != std::string::npos) {
+    // A whole string the parser did not expect: back to its opening quote.
+    std::size_t open = at;
+    while (open > 0) {
+      --open;
+      if (text[open] != '"') continue;
+      std::size_t slashes = 0;
+      while (open >= slashes + 1 && text[open - slashes - 1] == '\\') ++slashes;
+      if (slashes % 2 == 0) return open;
+    }
+    return at;
+  }
+  while (at > 0 && is_word_char(text[at]) && is_word_char(text[at - 1])) --at;
+  return at;
+}
+
+// The first offence against strict JSON, in Reef's words; nothing when the text is JSON.
+// at_end: the text stopped short, which the YAML reader explains better (it points at the
+// bracket left open).
+struct JsonOffence {
+  Explained x;
+  bool at_end = false;
+};
+
+std::optional<JsonOffence> check_strict_json(std::string_view text, const SourceText& source) {
+  JsonPath sax;
+  nlohmann::json::sax_parse(text.begin(), text.end(), &sax);
+  if (!sax.error_at) return std::nullopt;
+  std::string why = sax.error_text;  // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
+  if (const std::size_t cut = why.find("syntax error"); cut != std::string::npos) why = why.substr(cut);
+  const std::size_t at = offending_token(text, *sax.error_at, why);
+  JsonOffence out;
+  Explained& x = out.x;
+  x.pointer = sax.pointer();
+  const auto say = [&](std::size_t where, const std::string& message, const std::string& hint) {
+    x.position = source.position_at(where);
+    x.message = message + " (" + why + ")";
+    x.hint = hint;
+  };
+  std::size_t before = at;
+  while (before > 0 && std::isspace(static_cast<unsigned char>(text[before - 1]))) --before;
+  const char previous = before > 0 ? text[before - 1] : '\0';
+  if (at >= text.size() || text.find_first_not_of(" \t\r\n", at) == std::string_view::npos) {
+    out.at_end = true;
+    say(text.size(), "the JSON ends before its value does: expected the rest of it, and a '}' or ']' for each opened",
+        "close every '{' and '[' that was opened");
+    return out;
+  }
+  const char c = text[at];
+  const std::string found = source.found_at(source.position_at(at));
+  const std::string word = found.size() > 2 ? found.substr(1, found.size() - 2) : "";
+  if ((c == '}' || c == ']') && previous == ',') {
+    say(before - 1, std::string("found a comma after the last ") + (c == '}' ? "entry of an object" : "item of an array") +
+                        ": JSON allows none before '" + std::string(1, c) + "'",
+        "remove the trailing comma");
+  } else if (c == '#' || (c == '/' && at + 1 < text.size() && (text[at + 1] == '/' || text[at + 1] == '*'))) {
+    say(at, "found a comment: JSON has no comments", "remove it, or write the spec as YAML, which has '#' comments");
+  } else if (c == '\'') {
+    say(at, "found " + found + ", a single-quoted string: JSON strings take double quotes", "write it in double quotes");
+  } else if (word == "NaN" || word == "Infinity" || word == "-Infinity" || word == "+Infinity") {
+    x.code = DiagnosticCode::not_finite;
+    say(at, "found " + word + ", which JSON does not allow: expected a finite number",
+        "NaN and infinities have no meaning in a model; Python's json.dumps writes them, but they are not JSON");
+  } else if (std::strchr("\"{[-0123456789", c) != nullptr && std::strchr("\"}]0123456789el", previous) != nullptr) {
+    say(at, "found " + found + " right after a value: expected ',' between two " +
+                (sax.in_object ? "entries of an object, or '}' to close it" : "items of an array, or ']' to close it"),
+        "add the comma");
+  } else if (std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_') {
+    say(at, "found " + found + ", which JSON cannot read: expected a string in double quotes, a number, true, false or "
+                               "null",
+        "quote the text: JSON has no bare words");
+  } else {
+    say(at, "found " + found + " where the JSON cannot be read further", "");
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<Value> read_document(std::string_view text, const std::string& file, Diagnostics& diagnostics,
@@ -731,9 +910,14 @@ std::optional<Value> read_document(std::string_view text, const std::string& fil
   Diagnostics local;
   std::optional<Value> out;
   const SourceText source(text);
+  const std::optional<JsonOffence> json =
+      text.size() <= limits.max_bytes && is_json_name(file) && !source.blank_from(0) ? check_strict_json(text, source)
+                                                                                       : std::nullopt;
   if (text.size() > limits.max_bytes) {
     local.error(DiagnosticCode::file_too_large, {}, "",
                 "the file has " + std::to_string(text.size()) + " bytes, over the limit of " + std::to_string(limits.max_bytes));
+  } else if (json && !json->at_end) {
+    local.error(json->x.code, json->x.position, json->x.pointer, json->x.message, json->x.hint);
   } else if (const PreScan scan = pre_scan(text); scan.depth > limits.max_depth) {
     local.error(DiagnosticCode::too_deep, scan.where, "",
                 "found values nested deeper than " + std::to_string(limits.max_depth) + " levels, expected at most " +
@@ -764,6 +948,11 @@ std::optional<Value> read_document(std::string_view text, const std::string& fil
       local.error(x.code, x.position, x.pointer, x.message, x.hint);
       out.reset();
     }
+  }
+  // A JSON text that stopped short, which YAML somehow read: still not JSON.
+  if (json && json->at_end && !local.has_errors()) {
+    local.error(json->x.code, json->x.position, json->x.pointer, json->x.message, json->x.hint);
+    out.reset();
   }
   for (Diagnostic d : local.list()) {
     d.file = file;

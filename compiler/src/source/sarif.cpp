@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reef/compiler/source/excerpt.hpp"
+#include "reef/compiler/version.hpp"
 
 namespace reef::compiler {
 
@@ -10,27 +11,17 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// Code points before byte column `column` (1-based) of `line`, plus one: the same column in
-// SARIF's unicodeCodePoints terms. Past the end each byte counts one.
-int code_point_column(std::string_view line, int column) {
-  int out = 1;
-  const std::size_t stop = static_cast<std::size_t>(std::max(column - 1, 0));
-  for (std::size_t i = 0; i < stop; ++i)
-    if (i >= line.size() || (static_cast<unsigned char>(line[i]) & 0xc0) != 0x80) ++out;
-  return out;
-}
-
 ordered_json rules() {
   ordered_json out = ordered_json::array();
-#define REEF_X(name, text)                                                                 \
-  {                                                                                        \
-    ordered_json rule{{"id", text}};                                                       \
-    if (const std::string_view d = code_description(DiagnosticCode::name); !d.empty())     \
-      rule["shortDescription"] = {{"text", std::string(d)}};                               \
-    out.push_back(std::move(rule));                                                        \
+  for (const DiagnosticCode code : all_codes()) {
+    const std::string id(code_text(code)), summary(code_description(code)), explanation(code_explanation(code));
+    out.push_back({{"id", id},
+                   {"shortDescription", {{"text", summary}}},
+                   {"fullDescription", {{"text", explanation}}},
+                   {"help", {{"text", explanation + " (reefc explain " + id + ")"},
+                             {"markdown", "**" + summary + "**\n\n" + explanation + "\n\n`reefc explain " + id + "` prints this text."}}},
+                   {"defaultConfiguration", {{"level", code == DiagnosticCode::has_no_effect || code == DiagnosticCode::outside_bounds ? "warning" : "error"}}}});
   }
-  REEF_DIAGNOSTIC_CODES(REEF_X)
-#undef REEF_X
   return out;
 }
 
@@ -95,7 +86,11 @@ std::string format_sarif(const std::vector<Diagnostic>& diagnostics, const Sourc
       {"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
       {"version", "2.1.0"},
       {"runs", ordered_json::array({ordered_json{
-                   {"tool", {{"driver", {{"name", "reefc"}, {"version", std::string(tool_version)}, {"rules", rules()}}}}},
+                   {"tool", {{"driver", {{"name", "reefc"},
+                                         {"version", std::string(tool_version)},
+                                         {"semanticVersion", std::string(tool_version)},
+                                         {"informationUri", std::string(kReefHomepage)},
+                                         {"rules", rules()}}}}},
                    {"columnKind", "unicodeCodePoints"},
                    {"results", std::move(results)}}})}};
   return log.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);

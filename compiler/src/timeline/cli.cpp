@@ -1,5 +1,7 @@
 #include "reef/compiler/timeline/cli.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -9,9 +11,9 @@
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/api/console.hpp"
 #include "reef/compiler/api/report.hpp"
+#include "reef/compiler/source/input.hpp"
 #include "reef/compiler/timeline/frames.hpp"
 #include "reef/io/atomic_file.hpp"
-#include "reef/io/read_file.hpp"
 #include "reef/render/gif.hpp"
 
 namespace reef::compiler {
@@ -20,12 +22,13 @@ namespace {
 
 constexpr int kOk = 0, kInvalid = 1, kUsage = 2;
 
-std::optional<int> load(const std::string& path, LoadedSpec& loaded, unsigned threads = 0) {
+std::optional<int> load(const std::string& path, const std::string& colour, LoadedSpec& loaded, unsigned threads = 0) {
   loaded = load_spec(path, {}, threads);
-  for (const Diagnostic& d : loaded.diagnostics.list()) std::cerr << format_diagnostic(d, DiagnosticFormat::text) << "\n";
+  print_diagnostics(loaded, DiagnosticFormat::text, colour_mode_from(colour).value_or(ColourMode::automatic), std::cerr,
+                    STDERR_FILENO);
   if (!loaded.spec) return loaded.io_failed ? kUsage : kInvalid;
   if (!loaded.timeline) {
-    std::cerr << "reefc: error: " << path << " has no timeline\n";
+    std::cerr << "reefc: error: " << printable(path) << " has no timeline\n";
     return kUsage;
   }
   return std::nullopt;
@@ -54,7 +57,7 @@ struct FrameProgress {
 };
 
 std::optional<int> mesh(const TimelineCliArgs& a, LoadedSpec& loaded, TimelineResult& result, QualityPreset& preset) {
-  if (auto code = load(a.spec, loaded, a.threads)) return code;
+  if (auto code = load(a.spec, a.colour, loaded, a.threads)) return code;
   TimelineOptions opt;
   if (!a.quality.empty()) {
     std::string error;
@@ -72,7 +75,7 @@ std::optional<int> mesh(const TimelineCliArgs& a, LoadedSpec& loaded, TimelineRe
   result = mesh_timeline(loaded, opt);
   progress.finish();
   if (!result.status.ok()) {
-    std::cerr << a.spec << ": error: " << result.status.message << "\n";
+    std::cerr << printable(a.spec) << ": error: " << printable(result.status.message) << "\n";
     return kInvalid;
   }
   if (!a.quiet && !a.json)
@@ -88,7 +91,7 @@ std::size_t phase_frame(const Timeline& tl, const Phase& p) { return tl.frame_at
 }  // namespace
 
 bool has_timeline(const std::string& path) {
-  const std::optional<std::string> text = read_file(path);
+  const std::optional<std::string> text = read_source(path, ReaderLimits{}.max_bytes).text;
   if (!text) return false;
   Diagnostics d;
   std::optional<Value> doc = read_document(*text, path, d);
@@ -97,7 +100,7 @@ bool has_timeline(const std::string& path) {
 
 int timeline_compile(const TimelineCliArgs& a) {
   if (std::filesystem::path(a.out).extension() == ".gltf") {
-    std::cerr << "reefc: error: a timeline compiles to a .glb only, found '" << a.out << "'\n";
+    std::cerr << "reefc: error: a timeline compiles to a .glb only, found '" << printable(a.out) << "'\n";
     return kUsage;
   }
   LoadedSpec loaded;
@@ -110,7 +113,7 @@ int timeline_compile(const TimelineCliArgs& a) {
   go.quantise = true;  // a flipbook holds many meshes: quantised attributes keep the file small
   const std::vector<unsigned char> bytes = encode_animated_glb(result.book, go);
   if (Status s = write_file_atomically(a.out, bytes); !s.ok()) {
-    std::cerr << "reefc: error: " << s.message << "\n";
+    std::cerr << "reefc: error: " << printable(s.message) << "\n";
     return kUsage;
   }
   if (a.json) {
@@ -171,7 +174,7 @@ int timeline_render(const TimelineCliArgs& a, RenderSettings rs, const std::stri
                   sheet.rgb.begin() + std::ptrdiff_t(3 * (std::size_t(oy + y) * std::size_t(sheet.width) + std::size_t(ox))));
   }
   if (Status s = write_png(sheet, a.out); !s.ok()) {
-    std::cerr << "reefc: error: " << s.message << "\n";
+    std::cerr << "reefc: error: " << printable(s.message) << "\n";
     return kUsage;
   }
   // The animated preview: every frame at a quarter of the sheet's area per frame.
@@ -182,16 +185,17 @@ int timeline_render(const TimelineCliArgs& a, RenderSettings rs, const std::stri
   for (std::size_t f = 0; f < result.frames; ++f) frames.push_back(render(frame_meshes(result.book, f), anim));
   const std::string gif = gif_path.empty() ? std::filesystem::path(a.out).replace_extension(".gif").string() : gif_path;
   if (Status s = write_gif(frames, 1.0 / tl.fps, gif); !s.ok()) {
-    std::cerr << "reefc: error: " << s.message << "\n";
+    std::cerr << "reefc: error: " << printable(s.message) << "\n";
     return kUsage;
   }
   if (!a.quiet) std::fprintf(stderr, "reefc: wrote %s (one frame per phase) and %s (%zu frames)\n", a.out.c_str(), gif.c_str(), frames.size());
   return kOk;
 }
 
-int timeline_tree(const std::string& spec, std::optional<long> frame, std::optional<double> time, const std::string& out) {
+int timeline_tree(const std::string& spec, std::optional<long> frame, std::optional<double> time, const std::string& out,
+                  const std::string& colour) {
   LoadedSpec loaded;
-  if (auto code = load(spec, loaded)) return *code;
+  if (auto code = load(spec, colour, loaded)) return *code;
   const Timeline& tl = *loaded.timeline;
   double t = time.value_or(0.0);
   if (frame) {
@@ -204,17 +208,19 @@ int timeline_tree(const std::string& spec, std::optional<long> frame, std::optio
     std::cerr << "reefc tree: --time must be from 0 to " << format_number(tl.duration()) << " s, found " << format_number(t) << "\n";
     return kUsage;
   }
-  Diagnostics d;
-  const std::string dump = dump_frame(loaded, t, d);
-  d.set_file(spec);
-  for (const Diagnostic& x : d.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";
+  LoadedSpec frame_diagnostics;  // the frame's own, shown under the spec's lines
+  frame_diagnostics.source = loaded.source;
+  const std::string dump = dump_frame(loaded, t, frame_diagnostics.diagnostics);
+  frame_diagnostics.diagnostics.set_file(source_name(spec));
+  print_diagnostics(frame_diagnostics, DiagnosticFormat::text, colour_mode_from(colour).value_or(ColourMode::automatic),
+                    std::cerr, STDERR_FILENO);
   if (dump.empty()) return kInvalid;
   if (out.empty() || out == "-") {
     std::cout << dump;
     return kOk;
   }
   if (Status s = write_file_atomically(out, std::span(reinterpret_cast<const unsigned char*>(dump.data()), dump.size())); !s.ok()) {
-    std::cerr << "reefc: error: " << s.message << "\n";
+    std::cerr << "reefc: error: " << printable(s.message) << "\n";
     return kUsage;
   }
   return kOk;

@@ -71,6 +71,9 @@ ExitCode run_render(const RenderRequest& request);
 // `reefc schema [--markdown]`.
 ExitCode run_schema(bool markdown);
 
+// `reefc explain [CODE]`: a diagnostic code's explanation; every code's summary without one.
+ExitCode run_explain(const std::string& code);
+
 // Runs a command; an exception escaping it is a bug in Reef, not in the spec: `err` gets
 // the error, says so with a hint to report it, and the result is ExitCode::internal.
 ExitCode run_guarded(const std::function<ExitCode()>& command, std::ostream& err);

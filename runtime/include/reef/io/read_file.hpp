@@ -4,7 +4,7 @@
 
 namespace reef {
 
-// A file's bytes; nullopt when it cannot be opened. A folder reads as "" (as a stream does).
+// A file's bytes; nullopt when it cannot be opened or a read fails (a folder, an I/O error).
 std::optional<std::string> read_file(const std::string& path);
 
 }  // namespace reef

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,7 +34,9 @@ enum class Severity : std::uint8_t { error, warning };
   X(unknown_name, "unknown-name")         /* a reference to a name that is not defined */ \
   X(duplicate_name, "duplicate-name")     /* two nodes with one name */               \
   X(limit, "limit")                       /* a size limit of the compiled model */    \
-  X(empty_document, "empty-document")     /* the file holds no document */
+  X(empty_document, "empty-document")     /* the file holds no document */         \
+  X(has_no_effect, "has-no-effect")       /* a value that changes nothing (a warning) */ \
+  X(outside_bounds, "outside-bounds")     /* an item that misses mesh.bounds (a warning) */
 
 enum class DiagnosticCode : std::uint8_t {
 #define REEF_X(name, text) name,
@@ -41,8 +44,14 @@ enum class DiagnosticCode : std::uint8_t {
 #undef REEF_X
 };
 std::string_view code_text(DiagnosticCode code);
-// What a code means, in a few words (SARIF's rule descriptions).
+// What a code means, in a few words (SARIF's shortDescription), and at length: why it is
+// reported and what to do (SARIF's fullDescription and help, `reefc explain CODE`).
 std::string_view code_description(DiagnosticCode code);
+std::string_view code_explanation(DiagnosticCode code);
+// The code a text such as "unknown-key" names.
+std::optional<DiagnosticCode> code_from_text(std::string_view text);
+// Every code, in the order of REEF_DIAGNOSTIC_CODES.
+std::vector<DiagnosticCode> all_codes();
 
 struct Diagnostic {
   DiagnosticCode code = DiagnosticCode::semantic;
@@ -74,6 +83,11 @@ class Diagnostics {
 
 enum class DiagnosticFormat : std::uint8_t { text, json, github };
 std::string format_diagnostic(const Diagnostic& d, DiagnosticFormat format);
+
+// Text a spec or a file name contributes, safe to print on a terminal or in a workflow
+// command: control characters (C0, DEL, C1) written as escapes (\e, \a, \n, \x7f, \u009b);
+// everything else as it is.
+std::string printable(std::string_view text);
 
 // The runtime's, so that a kind's builder and the compiler print numbers alike.
 using reef::format_number;

@@ -16,8 +16,9 @@ enum class ColourMode : std::uint8_t { automatic, always, never };
 // "auto", "always" or "never"; nullopt for anything else.
 std::optional<ColourMode> colour_mode_from(std::string_view name);
 // always and never as said; auto colours a terminal only, and not when NO_COLOR is set to
-// anything but "" (no-color.org). `no_color` is getenv("NO_COLOR"), null when unset.
-bool use_colour(ColourMode mode, bool is_terminal, const char* no_color);
+// anything but "" (no-color.org) nor when TERM is "dumb". `no_color` and `term` are
+// getenv("NO_COLOR") and getenv("TERM"), null when unset.
+bool use_colour(ColourMode mode, bool is_terminal, const char* no_color, const char* term = nullptr);
 
 // A file's text split into lines once, for many diagnostics. Views into `text`, which must
 // outlive it. A final line break starts no line, as in the reader.
@@ -32,6 +33,12 @@ class SourceLines {
   std::string_view text_;
   std::vector<std::size_t> starts_;
 };
+
+// Every format shows columns as Unicode code points from 1 (SARIF's columnKind
+// unicodeCodePoints); the reader counts bytes. Byte column `column` of `line` in code
+// points (past the end each byte counts one), and a diagnostic with its column so.
+int code_point_column(std::string_view line, int column);
+Diagnostic as_shown(const Diagnostic& d, const SourceLines& source);
 
 // Where the key or scalar written at byte column `column` (1-based) of `line` ends: the
 // byte column just past it (quotes included), or `column` itself when no such token starts

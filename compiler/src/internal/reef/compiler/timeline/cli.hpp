@@ -16,6 +16,7 @@ struct TimelineCliArgs {
   unsigned threads = 0;
   double time_limit = 0;
   bool quiet = false, json = false;
+  std::string colour = "auto";  // of the diagnostics: auto, always or never
 };
 
 // Exit codes as reefc's: 0 success, 1 invalid spec or failed mesh, 2 usage or I/O error.
@@ -23,6 +24,7 @@ int timeline_compile(const TimelineCliArgs& args);
 // `out` gets a sheet of one frame per phase; `gif` (default: beside `out`) the animated preview.
 int timeline_render(const TimelineCliArgs& args, RenderSettings settings, const std::string& gif);
 // One frame's canonical tree: at frame `frame`, or at `time` seconds.
-int timeline_tree(const std::string& spec, std::optional<long> frame, std::optional<double> time, const std::string& out);
+int timeline_tree(const std::string& spec, std::optional<long> frame, std::optional<double> time, const std::string& out,
+                  const std::string& colour);
 
 }  // namespace reef::compiler
