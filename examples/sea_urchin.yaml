@@ -16,7 +16,7 @@ scene:
     join: controlled
     spacing: 0.5
     inset: [0.02, 0.1]
-    on:
+    onto:
       kind: point
       radius: 2.4
       colour: "#4a1d46"

@@ -36,7 +36,7 @@ const std::string kHead = "version: 1\nseed: 5\nscene:\n";
 const std::string kSegment = "    child: {kind: segment, a: [0, 0, 0], b: [0, 0.4, 0], radius: 0.05}\n";
 
 std::string scatter(const std::string& extra) {
-  return kHead + "  - kind: scatter\n    spacing: 0.6\n    on: {kind: point, radius: 2}\n" + extra + kSegment;
+  return kHead + "  - kind: scatter\n    spacing: 0.6\n    onto: {kind: point, radius: 2}\n" + extra + kSegment;
 }
 
 TEST(PatternOptions, ScatterOrientTurnsTheAxisOntoTheNormalOrKeepsIt) {
@@ -113,7 +113,7 @@ TEST(SurfaceScatter, RoomIsTheLeastOverEveryKeptCopyWhateverTheCells) {
 }
 
 TEST(PatternOptions, AGridTooFineForItsTargetIsAnError) {
-  const LoadedSpec s = load_spec_text(kHead + "  - {kind: scatter, method: grid, spacing: 0.01, on: {kind: point, radius: 2}, "
+  const LoadedSpec s = load_spec_text(kHead + "  - {kind: scatter, method: grid, spacing: 0.01, onto: {kind: point, radius: 2}, "
                                               "child: {kind: point, radius: 0.1}}\n",
                                       "p.yaml");
   ASSERT_FALSE(s.spec);

@@ -72,7 +72,7 @@ TEST(Pattern, GridCopiesAreSpacedAsAsked) {
 
 const std::string kScatter =
     "  - kind: scatter\n    spacing: 0.5\n    inset: [0.05, 0.15]\n    join: controlled\n"
-    "    on: {kind: point, radius: RADIUS}\n"
+    "    onto: {kind: point, radius: RADIUS}\n"
     "    child: {kind: cone, a: [0, 0, 0], b: [0, 1, 0], radius_a: 0.08, radius_b: 0.02}\n";
 
 std::string scatter_on(double radius) {
@@ -101,7 +101,7 @@ TEST(Pattern, ScatterFillsUntilThereIsNoMoreRoom) {
 TEST(Pattern, ControlledJoinBlendsCopiesWithTheBaseNeverWithEachOther) {
   // Thick copies closer than their supports reach, so that neighbours overlap.
   const CompiledSpec c = compile_text(kHead +
-      "  - kind: scatter\n    spacing: 0.3\n    join: controlled\n    on: {kind: point, radius: 1.5}\n"
+      "  - kind: scatter\n    spacing: 0.3\n    join: controlled\n    onto: {kind: point, radius: 1.5}\n"
       "    child: {kind: cone, a: [0, 0, 0], b: [0, 1, 0], radius_a: 0.15, radius_b: 0.05}\n");
   const Node& top = c.tree.node(c.items[0].root);
   ASSERT_EQ(kind_of(top.data), NodeKind::k_sum);
@@ -192,12 +192,12 @@ TEST(Pattern, ErrorsNameWhereAndWhat) {
   EXPECT_EQ(negative.pointer, "/scene/0/vary/0");
   EXPECT_EQ(negative.position.line, 4);
   // A target with no surface, and a spacing larger than the target.
-  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 0.2, on: {kind: difference, children: [{kind: point, radius: 1}, {kind: point, radius: 2}]}, "
+  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 0.2, onto: {kind: difference, children: [{kind: point, radius: 1}, {kind: point, radius: 2}]}, "
                           "child: {kind: point, radius: 0.1}}\n").pointer,
-            "/scene/0/on");
-  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 50, on: {kind: point, radius: 1}, child: {kind: point, radius: 0.1}}\n").pointer,
+            "/scene/0/onto");
+  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 50, onto: {kind: point, radius: 1}, child: {kind: point, radius: 0.1}}\n").pointer,
             "/scene/0/spacing");
-  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 1, count: 500, on: {kind: point, radius: 1}, child: {kind: point, radius: 0.1}}\n").pointer,
+  EXPECT_EQ(first(kHead + "  - {kind: scatter, spacing: 1, count: 500, onto: {kind: point, radius: 1}, child: {kind: point, radius: 0.1}}\n").pointer,
             "/scene/0/count");
 }
 
@@ -262,7 +262,7 @@ TEST(PhyllotaxisPattern, SizesVaryByCycle) {
 
 TEST(PhyllotaxisPattern, OnANodeCopiesSitOnItsSurfaceAlongTheNormal) {
   const CompiledSpec c = compile_text(
-      "version: 1\nscene:\n  - kind: phyllotaxis\n    join: controlled\n    on: {kind: point, radius: 2}\n"
+      "version: 1\nscene:\n  - kind: phyllotaxis\n    join: controlled\n    onto: {kind: point, radius: 2}\n"
       "    span: [0.1, 0.9]\n    size: 0.3\n    child: {kind: point, radius: 0.2}\n");
   const auto placed = copies(c);
   ASSERT_GT(placed.size(), 20u);

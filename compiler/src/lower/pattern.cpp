@@ -272,11 +272,11 @@ std::vector<Spot> scatter_on_target(LowerContext& cx, const Value& v, const std:
   auto error = [&](const std::string& key, const std::string& message) {
     cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
   };
-  base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
+  base = lower_node(cx, member(v, "onto"), pointer_append(ptr, "onto"));
   const Box box = cx.tree.node(*base).bounds;
   const double spacing = number(v, "spacing");
   if (box.empty() || cx.diagnostics.list().size() > errors_before) {
-    if (cx.diagnostics.list().size() == errors_before) error("on", "the scatter's target has no surface to place copies on");
+    if (cx.diagnostics.list().size() == errors_before) error("onto", "the scatter's target has no surface to place copies on");
     return {};
   }
   if (spacing > glm::length(box.size())) {
@@ -293,7 +293,7 @@ std::vector<Spot> scatter_on_target(LowerContext& cx, const Value& v, const std:
   std::vector<Spot> placements = scatter_placements(v, cx.tree, *base, rng);
   const std::size_t wanted = static_cast<std::size_t>(number(v, "count"));
   if (placements.empty())
-    error("on", "no copy could be placed on the target's surface: expected a target with a surface and a "
+    error("onto", "no copy could be placed on the target's surface: expected a target with a surface and a "
                 "spacing below its size (found spacing " + format_number(spacing) + ")");
   else if (wanted && placements.size() < wanted)
     error("count", "only " + std::to_string(placements.size()) + " copies fit on the target at spacing " + format_number(spacing) +
@@ -381,10 +381,10 @@ std::optional<RevolutionCurve> phyllotaxis_curve(LowerContext& cx, const Value& 
       }
     return RevolutionCurve::polyline(points);
   }
-  base = lower_node(cx, member(v, "on"), pointer_append(ptr, "on"));
+  base = lower_node(cx, member(v, "onto"), pointer_append(ptr, "onto"));
   auto meridian = meridian_of(cx.tree, *base, centre);
   if (!meridian)
-    error("on", "the node has no surface around the vertical line through its centre: expected a closed shape "
+    error("onto", "the node has no surface around the vertical line through its centre: expected a closed shape "
                 "that holds its box's centre");
   return meridian;
 }
@@ -406,7 +406,7 @@ std::vector<Spot> phyllotaxis_placements(LowerContext& cx, const Value& v, const
   const auto curve = phyllotaxis_curve(cx, v, ptr, base, centre);
   if (!curve) return {};
   if (curve->length() <= 0) {
-    error(has(v, "profile") ? "profile" : "on", "the generating curve has no length");
+    error(has(v, "profile") ? "profile" : "onto", "the generating curve has no length");
     return {};
   }
   ps.curve = *curve;
@@ -457,9 +457,9 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
   if (kind == "ring") placements = ring_placements(v);
   else if (kind == "grid") placements = grid_placements(v, cx.limits.max_primitives);
   else if (kind == "phyllotaxis") {
-    if (has(v, "profile") == has(v, "on"))
+    if (has(v, "profile") == has(v, "onto"))
       cx.diagnostics.error(DiagnosticCode::semantic, v.position, ptr,
-                           "a phyllotaxis needs its surface: expected either a profile or an on node, not both");
+                           "a phyllotaxis needs its surface: expected either a profile or an onto node, not both");
     else placements = phyllotaxis_placements(cx, v, ptr, base, rng);
   } else {
     placements = scatter_on_target(cx, v, ptr, base, rng, errors_before);
@@ -475,7 +475,7 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
   if (text(v, "join") == "controlled" && !base && cx.diagnostics.list().size() == errors_before)
     cx.diagnostics.error(DiagnosticCode::semantic, member(v, "join").position, pointer_append(ptr, "join"),
                          "join: controlled blends each copy with the node it sits on, and this pattern has none: "
-                         "expected an on node, or join sum or union");
+                         "expected an onto node, or join sum or union");
   if (cx.diagnostics.list().size() > errors_before) return add_node(cx.tree, Union{}, {}, ptr);
 
   const Value& child = member(v, "child");

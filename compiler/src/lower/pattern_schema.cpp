@@ -108,7 +108,7 @@ Json cycles() {
 Json phyllotaxis_placement() {
   return {
       {"profile", profile()},
-      {"on", ref("node",
+      {"onto", ref("node",
                  "Instead of a profile: the node whose surface the copies sit on, read as a surface of revolution about "
                  "the vertical line through its box's centre, from its bottom up; each copy is moved onto the real "
                  "surface by surface search. It is part of the pattern's result.")},
@@ -144,7 +144,7 @@ KindSchema phyllotaxis() {
       "placement as the anemone's crown) on a surface of revolution about the y axis: each new copy sits at the next "
       "multiple of the divergence angle on the current ring; when it collides, the rest of the ring is searched, and a "
       "full ring moves placement along the generating curve by a copy's diameter (then by epsilon). The surface is a "
-      "generating curve (profile) or the surface of another node (on), found by surface search.",
+      "generating curve (profile) or the surface of another node (onto), found by surface search.",
       std::move(props), true, {"size", "child"});
 }
 
@@ -153,7 +153,7 @@ KindSchema scatter() {
       "Copies of child over the surface of another node with a minimum spacing, each moved onto the surface by surface "
       "search and pushed in by a seeded offset: the star's bump method (section 5.2), which the leather star's bumps "
       "use too.",
-      {{"on", ref("node", "The node the copies sit on: they are moved onto its surface by surface search. It is part "
+      {{"onto", ref("node", "The node the copies sit on: they are moved onto its surface by surface search. It is part "
                           "of the pattern's result.")},
        {"spacing", num("Smallest distance between two copies.", {.exmin = 0, .max = 100000})},
        {"method", enumeration("Where the searches start: poisson, seeded darts uniform in the target's box (a "
@@ -164,7 +164,7 @@ KindSchema scatter() {
        {"inset", range_with_default({0, 0}, "[low, high]: each copy is pushed into the surface by a seeded distance "
                                             "from this range, so that some sink in.")},
        {"orient", boolean("Turn each copy so that its +y is the surface normal; otherwise only move it.", true)}},
-      true, {"on", "spacing", "child"});
+      true, {"onto", "spacing", "child"});
 }
 
 }  // namespace
