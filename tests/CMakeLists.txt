@@ -101,6 +101,10 @@ add_dependencies(reef_population_tests reefc)
 reef_test(reef_diagnostics_tests compiler/excerpt_test.cpp compiler/sarif_test.cpp)
 reef_test(reef_diagnostics_cli_tests e2e/diagnostics_cli_test.cpp)
 add_dependencies(reef_diagnostics_cli_tests reefc)
+# Input and output at their edges: bounded reads, I/O errors, strict JSON, printable text,
+# stdin, and the command-line conventions (issue 26).
+reef_test(reef_edges_cli_tests e2e/edges_cli_test.cpp)
+add_dependencies(reef_edges_cli_tests reefc)
 
 # Under ThreadSanitizer only what runs threads: scene items meshed side by side at 1 and 2
 # threads, and each mesh's checks and error report beside its shading.

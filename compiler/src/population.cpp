@@ -21,6 +21,7 @@
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/source/reader.hpp"
 #include "reef/io/atomic_file.hpp"
+#include "reef/compiler/source/input.hpp"
 #include "reef/io/read_file.hpp"
 
 namespace reef::compiler {
@@ -350,9 +351,11 @@ std::optional<ExitCode> check_arguments(const CompileRequest& r, Population& p) 
 std::optional<ExitCode> check_spec(Population& p) {
   const CompileRequest& r = p.request;
   std::string error;
-  const std::optional<std::string> read = read_file(r.spec);
-  if (!read) return refuse(r.spec + ": cannot open the file");
-  p.text = *read;
+  const SourceRead read = read_source(r.spec, ReaderLimits{}.max_bytes);
+  if (!read.text)
+    return refuse(r.spec + (read.too_large ? ": the file is over the size limit of " + std::to_string(ReaderLimits{}.max_bytes) + " bytes"
+                                           : ": cannot read the file: " + read.error));
+  p.text = *read.text;
   const LoadedSpec base = load_spec_text(p.text, r.spec, {}, r.threads);
   for (const Diagnostic& x : base.diagnostics.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";
   if (!base.spec) return ExitCode::invalid;

@@ -45,12 +45,12 @@ std::optional<ExitCode> load_or_report(const std::string& path, ColourMode colou
 ExitCode write_text(const std::string& path, const std::string& text) {
   const Status s = write_file_atomically(path, std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
   if (s.ok()) return ExitCode::ok;
-  std::cerr << "reefc: error: " << s.message << "\n";
+  std::cerr << "reefc: error: " << printable(s.message) << "\n";
   return ExitCode::usage;
 }
 
 ExitCode io_error(const Status& s) {
-  std::cerr << "reefc: error: " << s.message << "\n";
+  std::cerr << "reefc: error: " << printable(s.message) << "\n";
   return ExitCode::usage;
 }
 
@@ -121,7 +121,7 @@ std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& s
   summary["stages"].push_back({{"stage", "mesh"}, {"seconds", mesh_clock.seconds()}});
   if (loaded.timeline) {
     if (built.status.ok()) return std::nullopt;
-    std::cerr << a.spec << ": error: " << built.status.message << "\n";
+    std::cerr << printable(a.spec) << ": error: " << printable(built.status.message) << "\n";
     return ExitCode::invalid;
   }
   for (const ItemMesh& m : built.results)
@@ -187,7 +187,7 @@ ExitCode run_validate(const ValidateRequest& r) {
   const bool sarif = r.format == "sarif";  // one log for all the files, printed at the end
   const auto format = format_from(r.format);
   if (!format && !sarif) {
-    std::cerr << "reefc validate: unknown format '" << r.format << "' (expected text, json, github or sarif)\n";
+    std::cerr << "reefc validate: unknown format '" << printable(r.format) << "' (expected text, json, github or sarif)\n";
     return ExitCode::usage;
   }
   ExitCode code = ExitCode::ok;
@@ -211,7 +211,7 @@ ExitCode run_validate(const ValidateRequest& r) {
 }
 
 ExitCode run_tree(const TreeRequest& r) {
-  if (r.frame || r.time) return static_cast<ExitCode>(timeline_tree(r.spec, r.frame, r.time, r.output));
+  if (r.frame || r.time) return static_cast<ExitCode>(timeline_tree(r.spec, r.frame, r.time, r.output, r.colour));
   LoadedSpec loaded;
   if (auto code = load_or_report(r.spec, colour_of(r.colour), loaded)) return *code;
   const std::string dump = dump_tree(*loaded.spec);

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "reef/compiler/api/console.hpp"
+#include "reef/compiler/source/diagnostic.hpp"
 #include "reef/format.hpp"
 #include "reef/io/atomic_file.hpp"
 
@@ -85,7 +86,7 @@ void mesh_frames(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
 }  // namespace
 
 ExitCode refuse(const std::string& message) {
-  std::cerr << "reefc: error: " << message << "\n";
+  std::cerr << "reefc: error: " << printable(message) << "\n";
   return ExitCode::usage;
 }
 

@@ -1,9 +1,13 @@
 #include "reef/compiler/timeline/cli.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "reef/compiler/api/console.hpp"
+#include "reef/compiler/source/input.hpp"
 #include "reef/compiler/timeline/frames.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/render/gif.hpp"
@@ -69,7 +73,7 @@ int timeline_render(const LoadedSpec& loaded, const TimelineResult& result, Rend
                   sheet.rgb.begin() + std::ptrdiff_t(3 * (std::size_t(oy + y) * std::size_t(sheet.width) + std::size_t(ox))));
   }
   if (Status s = write_png(sheet, out); !s.ok()) {
-    std::cerr << "reefc: error: " << s.message << "\n";
+    std::cerr << "reefc: error: " << printable(s.message) << "\n";
     return kUsage;
   }
   // The animated preview: every frame at a quarter of the sheet's area per frame.
@@ -80,38 +84,41 @@ int timeline_render(const LoadedSpec& loaded, const TimelineResult& result, Rend
   for (std::size_t f = 0; f < result.frames; ++f) frames.push_back(render(frame_meshes(result.book, f), anim));
   const std::string gif = gif_path.empty() ? std::filesystem::path(out).replace_extension(".gif").string() : gif_path;
   if (Status s = write_gif(frames, 1.0 / tl.fps, gif); !s.ok()) {
-    std::cerr << "reefc: error: " << s.message << "\n";
+    std::cerr << "reefc: error: " << printable(s.message) << "\n";
     return kUsage;
   }
   if (!quiet) std::fprintf(stderr, "reefc: wrote %s (one frame per phase) and %s (%zu frames)\n", out.c_str(), gif.c_str(), frames.size());
   return kOk;
 }
 
-int timeline_tree(const std::string& spec, std::optional<long> frame, std::optional<double> time, const std::string& out) {
+int timeline_tree(const std::string& spec, std::optional<long> frame, std::optional<double> time, const std::string& out,
+                  const std::string& colour) {
+  const ColourMode mode = colour_mode_from(colour).value_or(ColourMode::automatic);
   const LoadedSpec loaded = load_spec(spec);
-  for (const Diagnostic& d : loaded.diagnostics.list()) std::cerr << format_diagnostic(d, DiagnosticFormat::text) << "\n";
+  print_diagnostics(loaded, DiagnosticFormat::text, mode, std::cerr, STDERR_FILENO);
   if (!loaded.spec) return loaded.io_failed ? kUsage : kInvalid;
   if (!loaded.timeline) {
-    std::cerr << "reefc: error: " << spec << " has no timeline\n";
+    std::cerr << "reefc: error: " << printable(spec) << " has no timeline\n";
     return kUsage;
   }
   std::string error;
   const std::optional<double> t = frame_time(*loaded.timeline, frame, time, error);
   if (!t) {
-    std::cerr << "reefc tree: " << error << "\n";
+    std::cerr << "reefc tree: " << printable(error) << "\n";
     return kUsage;
   }
-  Diagnostics d;
-  const std::string dump = dump_frame(loaded, *t, d);
-  d.set_file(spec);
-  for (const Diagnostic& x : d.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";
+  LoadedSpec frame_diagnostics;  // the frame's own, shown under the spec's lines
+  frame_diagnostics.source = loaded.source;
+  const std::string dump = dump_frame(loaded, *t, frame_diagnostics.diagnostics);
+  frame_diagnostics.diagnostics.set_file(source_name(spec));
+  print_diagnostics(frame_diagnostics, DiagnosticFormat::text, mode, std::cerr, STDERR_FILENO);
   if (dump.empty()) return kInvalid;
   if (out.empty() || out == "-") {
     std::cout << dump;
     return kOk;
   }
   if (Status s = write_file_atomically(out, std::span(reinterpret_cast<const unsigned char*>(dump.data()), dump.size())); !s.ok()) {
-    std::cerr << "reefc: error: " << s.message << "\n";
+    std::cerr << "reefc: error: " << printable(s.message) << "\n";
     return kUsage;
   }
   return kOk;

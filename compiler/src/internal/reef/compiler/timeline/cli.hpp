@@ -19,6 +19,7 @@ std::optional<double> frame_time(const Timeline& timeline, std::optional<long> f
 int timeline_render(const LoadedSpec& loaded, const TimelineResult& result, RenderSettings settings, const std::string& out,
                     const std::string& gif, bool quiet);
 // One frame's canonical tree: at frame `frame`, or at `time` seconds.
-int timeline_tree(const std::string& spec, std::optional<long> frame, std::optional<double> time, const std::string& out);
+int timeline_tree(const std::string& spec, std::optional<long> frame, std::optional<double> time, const std::string& out,
+                  const std::string& colour);
 
 }  // namespace reef::compiler
