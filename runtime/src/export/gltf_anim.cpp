@@ -1,5 +1,6 @@
 // The animated .glb, written straight from its JSON and binary chunks (no tinygltf: the
-// flipbook needs only meshes, nodes and animations, and their layout is fixed here).
+// flipbook needs only meshes, nodes, materials and animations, and their layout is fixed
+// here). Materials and primitives per part are the static export's.
 #include "reef/export/gltf_anim.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "gltf_buffer.hpp"
 #include "reef/io/atomic_file.hpp"
+#include "reef/mesh/parts.hpp"
 
 namespace reef {
 
@@ -44,15 +46,37 @@ struct AddedMesh {
   gltf::VertexAttributes attributes;
 };
 
-AddedMesh add_mesh(gltf::Buffer& b, const Mesh& mesh, const std::string& name, double mpu, bool quantise) {
+// One primitive per material part, all over the same vertex attributes, as in the static file.
+AddedMesh add_mesh(gltf::Buffer& b, const Mesh& mesh, const std::string& name, const GltfOptions& opt,
+                   gltf::MaterialTable& materials) {
   AddedMesh out;
-  out.attributes = gltf::add_vertex_attributes(b, mesh, mpu, quantise);
+  out.attributes = gltf::add_vertex_attributes(b, mesh, opt.metres_per_unit, opt.quantise);
   ojson attributes{{"POSITION", out.attributes.position}, {"NORMAL", out.attributes.normal}};
   if (out.attributes.colour >= 0) attributes["COLOR_0"] = out.attributes.colour;
-  const int indices = gltf::add_indices(b, mesh);
-  out.mesh = ojson{{"name", name},
-                   {"primitives", ojson::array({ojson{{"attributes", attributes}, {"indices", indices}, {"material", 0}, {"mode", 4}}})}};
+  const std::vector<std::vector<std::uint32_t>> parts = triangles_by_part(mesh);
+  ojson primitives = ojson::array();
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    if (parts[k].empty() && !mesh.parts.empty()) continue;
+    const int material = mesh.parts.empty() ? 0 : materials.index_of(mesh.parts[k]);
+    const int indices = gltf::add_indices(b, mesh, &parts[k]);
+    primitives.push_back(ojson{{"attributes", attributes}, {"indices", indices}, {"material", material}, {"mode", 4}});
+  }
+  out.mesh = ojson{{"name", name}, {"primitives", primitives}};
   return out;
+}
+
+ojson material_json(const gltf::MaterialRecord& r) {
+  ojson m{{"name", r.name},
+          {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", r.roughness}}}};
+  if (r.transmission) m["extensions"]["KHR_materials_transmission"] = {{"transmissionFactor", *r.transmission}};
+  if (r.thickness) {
+    ojson volume{{"thicknessFactor", *r.thickness}};
+    if (r.attenuation_distance) volume["attenuationDistance"] = *r.attenuation_distance;
+    if (r.attenuation_colour) volume["attenuationColor"] = *r.attenuation_colour;
+    m["extensions"]["KHR_materials_volume"] = volume;
+  }
+  if (r.ior) m["extensions"]["KHR_materials_ior"] = {{"ior", *r.ior}};
+  return m;
 }
 
 // A float accessor of animation data (no buffer target), with min and max when asked.
@@ -84,12 +108,7 @@ std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfO
     asset["extras"] = extras;
   }
   gltf["asset"] = asset;
-  ojson material{{"name", "wet_skin"},
-                 {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", opt.roughness}}}};
-  if (opt.transmission) {
-    material["extensions"]["KHR_materials_transmission"] = {{"transmissionFactor", opt.transmission_factor}};
-    gltf["extensionsUsed"] = ojson::array({"KHR_materials_transmission"});
-  }
+  gltf::MaterialTable materials(opt);
   ojson meshes = ojson::array(), nodes = ojson::array(), roots = ojson::array();
   const double mpu = opt.metres_per_unit;
   const std::size_t frames = book.times.size();
@@ -126,7 +145,7 @@ std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfO
     ojson children = ojson::array();
     for (std::size_t m = 0; m < item.meshes.size(); ++m) {
       const std::string name = item.meshes.size() == 1 ? item.name + "_mesh" : item.name + "_mesh_" + std::to_string(m);
-      AddedMesh added = add_mesh(w, item.meshes[m], name, mpu, opt.quantise);
+      AddedMesh added = add_mesh(w, item.meshes[m], name, opt, materials);
       meshes.push_back(std::move(added.mesh));
       ojson nj{{"name", name}, {"mesh", static_cast<int>(meshes.size() - 1)}};
       if (added.attributes.quantised) {
@@ -172,18 +191,19 @@ std::vector<unsigned char> encode_animated_glb(const Flipbook& book, const GltfO
   }
 
   w.pad();
-  if (opt.quantise) {
-    // Integer attributes are not core glTF: a viewer that cannot read them must refuse the file.
-    ojson used = gltf.contains("extensionsUsed") ? gltf["extensionsUsed"] : ojson::array();
-    used.push_back("KHR_mesh_quantization");
-    gltf["extensionsUsed"] = used;
-    gltf["extensionsRequired"] = ojson::array({"KHR_mesh_quantization"});
-  }
+  ojson used = ojson::array();
+  for (const std::string& e : materials.extensions()) used.push_back(e);
+  // Integer attributes are not core glTF: a viewer that cannot read them must refuse the file.
+  if (opt.quantise) used.push_back("KHR_mesh_quantization");
+  if (!used.empty()) gltf["extensionsUsed"] = used;
+  if (opt.quantise) gltf["extensionsRequired"] = ojson::array({"KHR_mesh_quantization"});
   gltf["scene"] = 0;
   gltf["scenes"] = ojson::array({ojson{{"name", "reef"}, {"nodes", roots}}});
   gltf["nodes"] = nodes;
   gltf["meshes"] = meshes;
-  gltf["materials"] = ojson::array({material});
+  ojson material_list = ojson::array();
+  for (const gltf::MaterialRecord& r : materials.records()) material_list.push_back(material_json(r));
+  gltf["materials"] = material_list;
   if (!animations.empty()) gltf["animations"] = animations;
   gltf["accessors"] = accessors_json(w);
   gltf["bufferViews"] = views_json(w);

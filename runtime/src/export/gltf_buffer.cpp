@@ -116,4 +116,53 @@ int add_indices(Buffer& b, const Mesh& mesh, const std::vector<std::uint32_t>* t
   return add_indices_as<std::uint32_t>(b, mesh, triangles, kUInt);
 }
 
+MaterialTable::MaterialTable(const GltfOptions& options) : options_(options) {
+  MaterialRecord skin;
+  skin.name = "wet_skin";
+  skin.roughness = options.roughness;
+  if (options.transmission) {
+    skin.transmission = options.transmission_factor;
+    use("KHR_materials_transmission");
+  }
+  records_.push_back(skin);
+}
+
+void MaterialTable::use(const std::string& extension) {
+  if (std::find(extensions_.begin(), extensions_.end(), extension) == extensions_.end()) extensions_.push_back(extension);
+}
+
+// A tagged part's material: the wet skin's PBR base with the part's own transmission,
+// volume and index of refraction. The extensions are used, never required: a viewer
+// without them draws the base colour, opaque.
+int MaterialTable::index_of(const std::optional<Material>& part) {
+  if (!part) return 0;
+  for (std::size_t i = 0; i < tagged_.size(); ++i)
+    if (tagged_[i] == *part) return static_cast<int>(i + 1);
+  tagged_.push_back(*part);
+  const Material& m = *part;
+  const double mpu = options_.metres_per_unit;
+  MaterialRecord r;
+  r.name = m.name;
+  r.roughness = m.roughness.value_or(options_.roughness);
+  if (m.translucent()) {
+    r.transmission = m.transmission;
+    use("KHR_materials_transmission");
+    if (m.thickness > 0) {
+      r.thickness = m.thickness * mpu;
+      if (m.attenuation_distance) r.attenuation_distance = *m.attenuation_distance * mpu;
+      if (m.attenuation_colour) {
+        const Colour& c = *m.attenuation_colour;
+        r.attenuation_colour = std::array<double, 3>{srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b)};
+      }
+      use("KHR_materials_volume");
+    }
+  }
+  if (m.ior != 1.5) {
+    r.ior = m.ior;
+    use("KHR_materials_ior");
+  }
+  records_.push_back(r);
+  return static_cast<int>(records_.size() - 1);
+}
+
 }  // namespace reef::gltf

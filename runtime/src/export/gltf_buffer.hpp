@@ -4,9 +4,11 @@
 // lay out a mesh's attributes and indices the same way.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "reef/export/gltf.hpp"
 #include "reef/mesh/mesh.hpp"
 
 namespace reef::gltf {
@@ -72,5 +74,34 @@ VertexAttributes add_vertex_attributes(Buffer& buffer, const Mesh& mesh, double 
 // The index accessor of the given triangles (all when null): 16-bit below 65535 vertices
 // (65535 is the primitive restart value), else 32-bit.
 int add_indices(Buffer& buffer, const Mesh& mesh, const std::vector<std::uint32_t>* triangles = nullptr);
+
+// A glTF material as written (metres, linear colour): unset extensions are not written.
+struct MaterialRecord {
+  std::string name;
+  double roughness = 0.45;
+  std::optional<double> transmission;          // KHR_materials_transmission
+  std::optional<double> thickness;             // KHR_materials_volume, with the two below
+  std::optional<double> attenuation_distance;
+  std::optional<std::array<double, 3>> attenuation_colour;
+  std::optional<double> ior;                   // KHR_materials_ior, only when not 1.5
+};
+
+// The materials of a whole file, static or animated: 0 is the wet skin, every untagged
+// part's; tagged parts add one each, shared between meshes where the tags are equal.
+class MaterialTable {
+ public:
+  explicit MaterialTable(const GltfOptions& options);
+  int index_of(const std::optional<Material>& part);
+  const std::vector<MaterialRecord>& records() const { return records_; }
+  // The extensions the materials use, in the order first met.
+  const std::vector<std::string>& extensions() const { return extensions_; }
+
+ private:
+  void use(const std::string& extension);
+  const GltfOptions& options_;
+  std::vector<Material> tagged_;
+  std::vector<MaterialRecord> records_;
+  std::vector<std::string> extensions_;
+};
 
 }  // namespace reef::gltf

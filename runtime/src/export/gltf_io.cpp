@@ -26,65 +26,38 @@ void use_extension(tinygltf::Model& model, const std::string& name) {
 
 tinygltf::Value number_value(double x) { return tinygltf::Value(x); }
 
-// The glTF material of a tagged part: the wet skin's PBR base with the part's own
-// transmission, volume and index of refraction. The extensions are used, never required:
-// a viewer without them draws the base colour, opaque.
-tinygltf::Material part_material(tinygltf::Model& model, const Material& m, const GltfOptions& opt) {
+tinygltf::Material to_tinygltf(const gltf::MaterialRecord& r) {
   tinygltf::Material mat;
-  mat.name = m.name;
+  mat.name = r.name;
   mat.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
   mat.pbrMetallicRoughness.metallicFactor = 0.0;
-  mat.pbrMetallicRoughness.roughnessFactor = m.roughness.value_or(opt.roughness);
-  if (m.translucent()) {
+  mat.pbrMetallicRoughness.roughnessFactor = r.roughness;
+  if (r.transmission) {
     tinygltf::Value::Object transmission;
-    transmission["transmissionFactor"] = number_value(m.transmission);
+    transmission["transmissionFactor"] = number_value(*r.transmission);
     mat.extensions["KHR_materials_transmission"] = tinygltf::Value(transmission);
-    use_extension(model, "KHR_materials_transmission");
-    if (m.thickness > 0) {
-      tinygltf::Value::Object volume;
-      volume["thicknessFactor"] = number_value(m.thickness * opt.metres_per_unit);
-      if (m.attenuation_distance) volume["attenuationDistance"] = number_value(*m.attenuation_distance * opt.metres_per_unit);
-      if (m.attenuation_colour) {
-        const Colour& c = *m.attenuation_colour;
-        volume["attenuationColor"] = tinygltf::Value(tinygltf::Value::Array{
-            number_value(srgb_to_linear(c.r)), number_value(srgb_to_linear(c.g)), number_value(srgb_to_linear(c.b))});
-      }
-      mat.extensions["KHR_materials_volume"] = tinygltf::Value(volume);
-      use_extension(model, "KHR_materials_volume");
-    }
   }
-  if (m.ior != 1.5) {
+  if (r.thickness) {
+    tinygltf::Value::Object volume;
+    volume["thicknessFactor"] = number_value(*r.thickness);
+    if (r.attenuation_distance) volume["attenuationDistance"] = number_value(*r.attenuation_distance);
+    if (r.attenuation_colour) {
+      const auto& c = *r.attenuation_colour;
+      volume["attenuationColor"] = tinygltf::Value(tinygltf::Value::Array{number_value(c[0]), number_value(c[1]), number_value(c[2])});
+    }
+    mat.extensions["KHR_materials_volume"] = tinygltf::Value(volume);
+  }
+  if (r.ior) {
     tinygltf::Value::Object ior;
-    ior["ior"] = number_value(m.ior);
+    ior["ior"] = number_value(*r.ior);
     mat.extensions["KHR_materials_ior"] = tinygltf::Value(ior);
-    use_extension(model, "KHR_materials_ior");
   }
   return mat;
 }
 
-// The materials of the whole file: 0 is the wet skin, every untagged part's; tagged parts
-// add one each, shared between meshes where the tags are equal.
-class Materials {
- public:
-  explicit Materials(tinygltf::Model& model, const GltfOptions& opt) : model_(model), opt_(opt) {}
-  int index_of(const std::optional<Material>& part) {
-    if (!part) return 0;
-    for (std::size_t i = 0; i < tagged_.size(); ++i)
-      if (tagged_[i] == *part) return static_cast<int>(i + 1);
-    tagged_.push_back(*part);
-    model_.materials.push_back(part_material(model_, *part, opt_));
-    return static_cast<int>(model_.materials.size() - 1);
-  }
-
- private:
-  tinygltf::Model& model_;
-  const GltfOptions& opt_;
-  std::vector<Material> tagged_;
-};
-
 // One glTF mesh and node per creature: one primitive per material part, all over the same
 // vertex attributes, so the parts together are the one closed surface.
-void add_mesh(tinygltf::Model& model, gltf::Buffer& buf, const NamedMesh& nm, const GltfOptions& opt, Materials& materials) {
+void add_mesh(tinygltf::Model& model, gltf::Buffer& buf, const NamedMesh& nm, const GltfOptions& opt, gltf::MaterialTable& materials) {
   const Mesh& mesh = nm.mesh;
   const gltf::VertexAttributes va = gltf::add_vertex_attributes(buf, mesh, opt.metres_per_unit, opt.quantise);
   std::map<std::string, int> attributes{{"POSITION", va.position}, {"NORMAL", va.normal}};
@@ -151,27 +124,17 @@ tinygltf::Model build_model(const std::vector<NamedMesh>& nodes, const GltfOptio
     for (const auto& [k, v] : opt.extras) extras[k] = tinygltf::Value(v);
     model.asset.extras = tinygltf::Value(extras);
   }
-  tinygltf::Material mat;
-  mat.name = "wet_skin";
-  mat.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
-  mat.pbrMetallicRoughness.metallicFactor = 0.0;
-  mat.pbrMetallicRoughness.roughnessFactor = opt.roughness;
-  if (opt.transmission) {
-    tinygltf::Value::Object ext;
-    ext["transmissionFactor"] = tinygltf::Value(opt.transmission_factor);
-    mat.extensions["KHR_materials_transmission"] = tinygltf::Value(ext);
-    use_extension(model, "KHR_materials_transmission");
-  }
-  model.materials.push_back(mat);
 
   gltf::Buffer buffer;
   tinygltf::Scene scene;
   scene.name = "reef";
-  Materials materials(model, opt);
+  gltf::MaterialTable materials(opt);
   for (const NamedMesh& nm : nodes) {
     add_mesh(model, buffer, nm, opt, materials);
     scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
   }
+  for (const gltf::MaterialRecord& r : materials.records()) model.materials.push_back(to_tinygltf(r));
+  for (const std::string& e : materials.extensions()) use_extension(model, e);
   put_buffer(model, buffer);
   if (opt.quantise) {
     use_extension(model, "KHR_mesh_quantization");
