@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 
 #include "reef/compiler/dump/tree_dump.hpp"
@@ -155,6 +156,77 @@ TEST(Timeline, RigidAndStaticItemsAreMeshedOnceAndReused) {
   EXPECT_NEAR(moved.y, 3.5, 0.05);
 }
 
+// Which mesh each frame shows: two frames of an item share a mesh exactly when their
+// canonical dumps are equal, and the written file's STEP scale channels show that mesh,
+// and only it, at that frame.
+TEST(Timeline, EachReusedFrameShowsTheMeshOfItsEqualTree) {
+  const LoadedSpec l = load();
+  TimelineResult r;
+  const std::vector<unsigned char> glb = glb_at(l, 2, &r);
+  ASSERT_TRUE(l.frames);
+  const std::size_t frames = l.frames->size();
+  ASSERT_EQ(r.book.items.size(), 3u);
+  EXPECT_EQ(r.book.items[0].frame_mesh, (std::vector<std::size_t>{0, 1, 2, 3, 4, 4, 4}));  // grows, then holds
+  for (std::size_t item = 0; item < 3; ++item) {
+    const FlipbookItem& it = r.book.items[item];
+    ASSERT_EQ(it.frame_mesh.size(), frames);
+    for (std::size_t f = 0; f < frames; ++f)
+      for (std::size_t g = 0; g < frames; ++g)
+        EXPECT_EQ(it.frame_mesh[f] == it.frame_mesh[g], dump_item((*l.frames)[f], item) == dump_item((*l.frames)[g], item))
+            << it.name << " frames " << f << ", " << g;
+  }
+  // In the file: the whole timeline's animation keys each of the ball's mesh parents'
+  // scale to 1 at exactly the frames that show it.
+  const json j = glb_json(glb);
+  std::uint32_t json_len = 0;
+  std::memcpy(&json_len, glb.data() + 12, 4);
+  const std::size_t bin = 20 + json_len + 8;
+  auto floats = [&](int accessor) {
+    const json& a = j["accessors"][accessor];
+    const json& v = j["bufferViews"][a["bufferView"].get<int>()];
+    const std::size_t n = a["count"].get<std::size_t>() * (a["type"] == "VEC3" ? 3 : 1);
+    std::vector<float> out(n);
+    std::memcpy(out.data(), glb.data() + bin + v.value("byteOffset", std::size_t(0)), n * sizeof(float));
+    return out;
+  };
+  const json& whole = j["animations"].back();
+  ASSERT_EQ(whole["name"], "all_of_it");
+  std::map<std::string, std::vector<float>> shown;  // mesh node name -> scale.x per frame
+  for (const json& c : whole["channels"]) {
+    if (c["target"]["path"] != "scale") continue;
+    const json& parent = j["nodes"][c["target"]["node"].get<int>()];
+    const std::string mesh_node = j["nodes"][parent["children"][0].get<int>()]["name"];
+    const std::vector<float> v = floats(whole["samplers"][c["sampler"].get<int>()]["output"].get<int>());
+    for (std::size_t f = 0; f < v.size(); f += 3) shown[mesh_node].push_back(v[f]);
+  }
+  ASSERT_EQ(shown.size(), 5u);  // the ball's five meshes; the others have one each, always shown
+  for (std::size_t m = 0; m < 5; ++m) {
+    const std::string name = "ball_mesh_" + std::to_string(m);
+    ASSERT_EQ(shown[name].size(), frames) << name;
+    for (std::size_t f = 0; f < frames; ++f)
+      EXPECT_EQ(shown[name][f], r.book.items[0].frame_mesh[f] == m ? 1.0f : 0.0f) << name << " frame " << f;
+  }
+}
+
+// The README's figure for the escape response: 35 frames of 3 items, 105 item-frames, make
+// 32 distinct meshes (the star and the rock once each, the anemone once per distinct
+// shape). Which frames share a mesh is decided by the frames' trees, not by the quality.
+TEST(Timeline, EscapeResponseMakes32MeshesFor105ItemFrames) {
+  const LoadedSpec l = load_spec(test::source_dir() + "/examples/escape_response.yaml");
+  ASSERT_TRUE(l.spec && l.timeline && l.frames);
+  ASSERT_EQ(l.frames->size(), 35u);
+  const std::size_t items = l.frames->front().items.size();
+  ASSERT_EQ(items, 3u);
+  std::size_t distinct = 0;
+  for (std::size_t i = 0; i < items; ++i) {
+    std::set<std::string> dumps;
+    for (const CompiledSpec& f : *l.frames) dumps.insert(dump_item(f, i));
+    std::cout << l.frames->front().items[i].name << ": " << dumps.size() << " distinct\n";
+    distinct += dumps.size();
+  }
+  EXPECT_EQ(distinct, 32u);
+}
+
 TEST(Timeline, AnItemInAContactIsLoweredAtEveryFrame) {
   // Moving the capsule changes how it presses the ball: not rigid any more, so each of its
   // frames is lowered with its transform, and its meshes follow its place.
@@ -181,8 +253,10 @@ TEST(Timeline, SameBytesAtOneAndTwoThreads) {
   EXPECT_EQ(glb_at(l, 1), glb_at(l, 2));
 }
 
+// Per process: ctest may run the same test from two entries at once (this file's own and
+// e2e.timeline.validator), so no two write one name.
 fs::path write_glb(const std::vector<unsigned char>& bytes, const std::string& name) {
-  const fs::path out = fs::path(test::binary_dir()) / "e2e" / name;
+  const fs::path out = fs::path(test::binary_dir()) / "e2e" / ("pid" + std::to_string(::getpid()) + "_" + name);
   fs::create_directories(out.parent_path());
   std::ofstream f(out, std::ios::binary);
   f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
@@ -204,10 +278,14 @@ TEST(Timeline, EveryFrameIsAClosedManifoldAndTheValidatorAgrees) {
     }
   }
   const char* node = std::getenv("REEF_NODE");
-  if (!node || !*node) GTEST_SKIP() << "set REEF_NODE to run the Khronos validator";
+  if (!node || !*node) {
+    for (const fs::path& out : {quantised, floats}) fs::remove(out);
+    GTEST_SKIP() << "set REEF_NODE to run the Khronos validator";
+  }
   for (const fs::path& out : {quantised, floats}) {
     const std::string cmd = std::string(node) + " " + test::source_dir() + "/tests/tools/validate_gltf.mjs " + out.string();
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    fs::remove(out);
   }
 }
 
@@ -225,8 +303,11 @@ TEST(Timeline, QuantisedMeshesKeepEveryVertexAndShrinkTheFile) {
   EXPECT_EQ(j["accessors"][prim["attributes"]["POSITION"].get<int>()]["componentType"], 5122);  // SHORT
   EXPECT_EQ(j["accessors"][prim["attributes"]["NORMAL"].get<int>()]["componentType"], 5120);    // BYTE
   std::vector<NamedMesh> q, f;
-  ASSERT_TRUE(read_gltf(write_glb(qbytes, "timeline_q.glb").string(), q).ok());
-  ASSERT_TRUE(read_gltf(write_glb(fbytes, "timeline_f.glb").string(), f).ok());
+  const fs::path qpath = write_glb(qbytes, "timeline_q.glb"), fpath = write_glb(fbytes, "timeline_f.glb");
+  ASSERT_TRUE(read_gltf(qpath.string(), q).ok());
+  ASSERT_TRUE(read_gltf(fpath.string(), f).ok());
+  fs::remove(qpath);
+  fs::remove(fpath);
   ASSERT_EQ(q.size(), f.size());
   for (std::size_t m = 0; m < q.size(); ++m) {
     SCOPED_TRACE(q[m].name);
@@ -310,6 +391,108 @@ TEST(TimelineCli, CompileAndRenderShowFramesAndTimeLeft) {
   in.read(head.data(), 6);
   EXPECT_EQ(head, "GIF89a");
   for (const fs::path& p : {spec, glb, png, gif}) fs::remove(p);
+}
+
+// `reefc render --from` of an animated file reads its meshes, not its animations: every
+// frame's mesh drawn at once, so the picture is not the first frame's alone.
+TEST(TimelineCli, RenderFromAnAnimatedFileDrawsEveryFramesMesh) {
+  const fs::path spec = scratch("from.yaml"), still = scratch("from_still.yaml");
+  const fs::path glb = scratch("from.glb"), still_glb = scratch("from_still.glb");
+  const fs::path png = scratch("from.png"), still_png = scratch("from_still.png");
+  std::ofstream(spec) << kSpec;
+  std::string first = kSpec;
+  first.erase(first.find("timeline:"));
+  std::ofstream(still) << first;  // the timeline's first frame: its tracks' values at 0 are the spec's
+  ASSERT_EQ(reefc("compile " + spec.string() + " -o " + glb.string() + " --quiet").code, 0);
+  ASSERT_EQ(reefc("compile " + still.string() + " -o " + still_glb.string() + " --quiet").code, 0);
+  const CliRun r = reefc("render --from " + glb.string() + " -o " + png.string() + " --size 96x64");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(reefc("render --from " + still_glb.string() + " -o " + still_png.string() + " --size 96x64").code, 0);
+  std::ifstream in(png, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  std::ifstream in_still(still_png, std::ios::binary);
+  const std::string still_bytes((std::istreambuf_iterator<char>(in_still)), {});
+  EXPECT_NE(bytes, still_bytes) << "the animated file drew only its first frame";
+  std::vector<NamedMesh> meshes;
+  ASSERT_TRUE(read_gltf(glb.string(), meshes).ok());
+  EXPECT_EQ(meshes.size(), 7u);  // what it draws: the ball's five, the capsule and the rock
+  for (const fs::path& p : {spec, still, glb, still_glb, png, still_png}) fs::remove(p);
+}
+
+// The animated file's materials are the static file's: an anemone at draft over two frames,
+// its first frame the very spec compiled without the timeline. Both files list the same
+// materials (the wet skin, the translucent disk and tentacles with transmission and
+// volume), and the first frame's mesh has the static mesh's primitives, material by
+// material and triangle by triangle.
+const char* kAnemoneStatic = R"(version: 1
+units: cm
+seed: 3
+mesh: {quality: draft}
+scene:
+  - kind: stomphia_coccinea
+    name: anemone
+    tentacles: {length: 1.1}
+)";
+
+json glb_file_json(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_GT(bytes.size(), 20u) << path;
+  return bytes.size() > 20 ? glb_json(bytes) : json();
+}
+
+TEST(TimelineCli, AnimatedFileCarriesTheStaticFilesMaterialsPerPrimitive) {
+  const fs::path still = scratch("anemone.yaml"), moving = scratch("anemone_moving.yaml");
+  const fs::path still_glb = scratch("anemone.glb"), moving_glb = scratch("anemone_moving.glb");
+  std::ofstream(still) << kAnemoneStatic;
+  std::ofstream(moving) << kAnemoneStatic
+                        << "timeline:\n  name: reach\n  fps: 1\n  phases: [{name: stretch, duration: 1}]\n  tracks:\n"
+                           "    - pointer: /scene/0/tentacles/length\n      keys: [{time: 0, value: 1.1}, {time: 1, value: 0.6}]\n";
+  const CliRun a = reefc("compile " + still.string() + " -o " + still_glb.string() + " --quiet");
+  ASSERT_EQ(a.code, 0) << a.err;
+  const CliRun b = reefc("compile " + moving.string() + " -o " + moving_glb.string() + " --quiet");
+  ASSERT_EQ(b.code, 0) << b.err;
+  const json s = glb_file_json(still_glb), m = glb_file_json(moving_glb);
+  // Six materials: the wet skin, the disk and a tentacle material per cycle (thickness
+  // follows the cycle's base radius).
+  ASSERT_EQ(s["materials"].size(), 6u);
+  EXPECT_EQ(m["materials"], s["materials"]);
+  for (const char* ext : {"KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_ior"}) {
+    SCOPED_TRACE(ext);
+    const json& used = m["extensionsUsed"];
+    EXPECT_NE(std::find(used.begin(), used.end(), ext), used.end());
+  }
+  std::size_t translucent = 0;
+  for (const json& mat : m["materials"])
+    if (mat.contains("extensions") && mat["extensions"].contains("KHR_materials_volume")) {
+      ++translucent;
+      const double t = mat["extensions"]["KHR_materials_transmission"]["transmissionFactor"];
+      EXPECT_EQ(t, mat["name"] == "tentacle" ? 0.7 : 0.4) << mat["name"];
+    }
+  EXPECT_EQ(translucent, 5u);
+  auto mesh_of = [](const json& doc, const std::string& node_name) -> const json& {
+    for (const json& n : doc["nodes"])
+      if (n.value("name", "") == node_name && n.contains("mesh")) return doc["meshes"][n["mesh"].get<std::size_t>()];
+    static const json none;
+    ADD_FAILURE() << "no mesh node " << node_name;
+    return none;
+  };
+  const json& sp = mesh_of(s, "anemone")["primitives"];
+  const json& mp = mesh_of(m, "anemone_mesh_0")["primitives"];  // frame 0's
+  ASSERT_EQ(mp.size(), sp.size());
+  ASSERT_EQ(sp.size(), 6u);
+  for (std::size_t k = 0; k < sp.size(); ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(mp[k]["material"], sp[k]["material"]);
+    EXPECT_EQ(m["accessors"][mp[k]["indices"].get<std::size_t>()]["count"], s["accessors"][sp[k]["indices"].get<std::size_t>()]["count"]);
+    EXPECT_EQ(mp[k]["attributes"], mp[0]["attributes"]);  // one vertex array, as in the static file
+  }
+  // The later frame's mesh is parted too, over the same materials.
+  const json& later = mesh_of(m, "anemone_mesh_1")["primitives"];
+  EXPECT_EQ(later.size(), 6u);
+  for (const fs::path& p : {still, moving, still_glb, moving_glb}) fs::remove(p);
 }
 
 }  // namespace

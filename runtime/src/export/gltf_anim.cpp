@@ -66,8 +66,8 @@ AddedMesh add_mesh(gltf::Buffer& b, const Mesh& mesh, const std::string& name, c
 }
 
 ojson material_json(const gltf::MaterialRecord& r) {
-  ojson m{{"name", r.name},
-          {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", r.roughness}}}};
+  // White, glTF's default base colour, is left out, as the static export leaves it.
+  ojson m{{"name", r.name}, {"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", r.roughness}}}};
   if (r.transmission) m["extensions"]["KHR_materials_transmission"] = {{"transmissionFactor", *r.transmission}};
   if (r.thickness) {
     ojson volume{{"thicknessFactor", *r.thickness}};
