@@ -6,6 +6,7 @@
 #include "reef/compiler/dump/tree_dump.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "reef/eval/flat_field.hpp"
+#include "reef/attr/random.hpp"
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -45,7 +46,8 @@ TEST(Stomphia, BasesSitOnTheBodySurfaceAndDoNotOverlap) {
   for (const Feature& b : bases) EXPECT_LT(std::abs(evaluate(c.tree, body, b.position).value - kIso), 1e-6);
   for (std::size_t i = 0; i < bases.size(); ++i)
     for (std::size_t j = i + 1; j < bases.size(); ++j)
-      EXPECT_GE(glm::length(bases[i].position - bases[j].position), bases[i].radius + bases[j].radius) << i << "," << j;
+      // The README's figure: at least `spacing` (1.3, the default) sums of radii apart.
+      EXPECT_GE(glm::length(bases[i].position - bases[j].position), 1.3 * (bases[i].radius + bases[j].radius)) << i << "," << j;
 }
 
 TEST(Stomphia, InnerTentaclesAreLongerAndBendOverTheDisk) {
@@ -170,6 +172,8 @@ TEST(Stomphia, MouthSlitIsDeeperThanWideAndOpenToTheSky) {
     std::cout << name << ": mouth slit " << depth << " cm deep, " << 2 * half << " cm wide\n";
     EXPECT_GE(depth, 2 * half) << name;
     EXPECT_GT(2 * half, 0.05) << name;
+    EXPECT_NEAR(2 * half, 0.14, 0.005) << name;  // the README's 0.14 cm, measured in steps of 0.002
+    EXPECT_NEAR(depth, 0.3, 0.005) << name;      // and its 0.3 cm
     EXPECT_NEAR(depth, mouth.depth, 0.05) << name;
     // From above: looking straight down anywhere along the middle half of the slit, the
     // first thing met is its floor, well below the rim (no tentacle over it).
@@ -197,6 +201,73 @@ TEST(Stomphia, BendAnglesSpreadInEveryCycle) {
   }
 }
 
+// Section 5.1's coherent noise, as an effect: each tentacle's bend, measured as the turn
+// from its collar's axis to its tip's (both carried by the tree's warps), is closer to its
+// two nearest neighbours' in the same cycle than to random members of that cycle. Within a
+// cycle, so that the cycles' different mean bends count for nothing: the bends are
+// shuffled among each cycle's tentacles 1000 times, and hardly any shuffle brings
+// neighbours as close. Independent random angles per tentacle would be one shuffle more.
+struct BendPairs {
+  std::vector<double> bend;
+  std::map<int, std::vector<std::size_t>> cycle;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;  // each tentacle and its two nearest in its cycle
+  double difference(const std::vector<double>& b) const {
+    double sum = 0;
+    for (auto [i, j] : pairs) sum += std::abs(b[i] - b[j]);
+    return sum / double(pairs.size());
+  }
+};
+
+BendPairs bend_pairs(const CompiledSpec& c) {
+  const auto collars = of_kind(c, "tentacle_collar"), tips = of_kind(c, "tentacle_tip"), bases = of_kind(c, "tentacle_base");
+  BendPairs out;
+  for (std::size_t i = 0; i < tips.size(); ++i) {
+    out.bend.push_back(std::acos(std::clamp(glm::dot(glm::normalize(collars[i].direction), glm::normalize(tips[i].direction)), -1.0, 1.0)));
+    out.cycle[bases[i].group].push_back(i);
+  }
+  for (const auto& [k, members] : out.cycle)
+    for (std::size_t i : members) {
+      std::vector<std::pair<double, std::size_t>> near;
+      for (std::size_t j : members)
+        if (j != i) near.push_back({glm::length(bases[i].position - bases[j].position), j});
+      std::sort(near.begin(), near.end());
+      for (std::size_t q = 0; q < 2 && q < near.size(); ++q) out.pairs.push_back({i, near[q].second});
+    }
+  return out;
+}
+
+TEST(Stomphia, NeighbouringTentaclesBendAlikeMoreThanShuffledOnes) {
+  std::vector<BendPairs> crowns;
+  for (const std::string& name : {std::string("stomphia_coccinea_72.yaml"), std::string("stomphia_coccinea_64.yaml")})
+    crowns.push_back(bend_pairs(compile_example(name)));
+  double actual = 0;
+  for (const BendPairs& c : crowns) actual += c.difference(c.bend);
+  Pcg32 rng(7);
+  const int rounds = 1000;
+  int as_close = 0;
+  double shuffled_mean = 0;
+  std::vector<double> per_crown(crowns.size(), 0.0);
+  for (int r = 0; r < rounds; ++r) {
+    double total = 0;
+    for (std::size_t k = 0; k < crowns.size(); ++k) {
+      std::vector<double> b = crowns[k].bend;
+      for (const auto& [cycle, members] : crowns[k].cycle)
+        for (std::size_t q = members.size(); q > 1; --q) std::swap(b[members[q - 1]], b[members[rng.below(std::uint32_t(q))]]);
+      const double d = crowns[k].difference(b);
+      per_crown[k] += d / rounds;
+      total += d;
+    }
+    shuffled_mean += total / rounds;
+    as_close += total <= actual;
+  }
+  for (std::size_t k = 0; k < crowns.size(); ++k)
+    std::cout << (k ? "64" : "72") << ": neighbours' bends differ " << crowns[k].difference(crowns[k].bend) / per_crown[k]
+              << " times as much as shuffled ones'\n";
+  std::cout << "both: " << actual / shuffled_mean << ", " << as_close << " of " << rounds << " shuffles as close\n";
+  EXPECT_LT(actual / shuffled_mean, 0.9);
+  EXPECT_LE(as_close, rounds / 100);  // p < 0.01
+}
+
 // "The addition of primordia continues until there is no more room": a larger disk holds more.
 TEST(Stomphia, EmergentCountsGrowWithTheDisk) {
   auto count = [&](const std::string& body) {
@@ -205,13 +276,18 @@ TEST(Stomphia, EmergentCountsGrowWithTheDisk) {
     for (const Feature& f : of_kind(c, "tentacle_base")) ++per[f.group];
     std::cout << "emergent" << (body.empty() ? std::string(" (default disk)") : " " + body.substr(4, body.size() - 5)) << ":";
     int total = 0;
-    for (auto [cycle, n] : per) std::cout << " " << n, total += n;
+    std::vector<int> cycles;
+    for (auto [cycle, n] : per) std::cout << " " << n, total += n, cycles.push_back(n);
     std::cout << " = " << total << "\n";
+    if (body.empty()) {
+      EXPECT_EQ(cycles, (std::vector<int>{11, 14, 19, 33})) << "the README's cycles, inner to outer";
+    }
     return total;
   };
   const int usual = count("");
   EXPECT_GE(usual, 64);
   EXPECT_LE(usual, 86);  // the paper's range: 64, usually 72, up to 86
+  EXPECT_EQ(usual, 77);  // the README's figure: the phyllotaxis is deterministic
   const int larger = count("    body: {disk_radius: 2}\n");
   const int smaller = count("    body: {disk_radius: 1.2, column_radius: 0.9}\n");
   EXPECT_GT(larger, usual + 10);

@@ -3,11 +3,45 @@
 // colours present.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <regex>
+
 #include "reef/export/gltf.hpp"
 #include "support/helpers.hpp"
 
 namespace reef {
 namespace {
+
+// Each example's items across their bounding boxes, in metres: measured at draft
+// (`reefc compile examples/NAME.yaml --quality draft`, the diagonal of each mesh's box),
+// allowed 15% either way for the other presets, so that a unit error of 10x fails. A
+// timeline's item spans the range of its frames (the escape response's anemone contracts
+// and stretches). A new example needs its line here.
+struct ExpectedSize {
+  const char* example;
+  const char* item;
+  double lo, hi;  // measured at draft, metres
+};
+constexpr ExpectedSize kSizes[] = {
+    {"dermasterias_imbricata", "dermasterias_imbricata", 0.2837, 0.2837},
+    {"dermasterias_imbricata_smooth", "dermasterias_imbricata_smooth", 0.3016, 0.3016},
+    {"sea_urchin", "sea_urchin", 0.1362, 0.1362},
+    {"stomphia_coccinea_64", "stomphia_coccinea_64", 0.0870, 0.0870},
+    {"stomphia_coccinea_72", "stomphia_coccinea", 0.0870, 0.0870},
+    {"stomphia_coccinea_bent", "stomphia_coccinea_bent", 0.1402, 0.1402},
+    {"urticina_crassicornis", "urticina_crassicornis", 0.1172, 0.1172},
+    {"tide_pool", "stomphia_coccinea", 0.0872, 0.0872},
+    {"tide_pool", "dermasterias_imbricata", 0.2779, 0.2779},
+    {"escape_response", "stomphia_coccinea", 0.0744, 0.1074},
+    {"escape_response", "dermasterias_imbricata", 0.2769, 0.2769},
+    {"escape_response", "rock", 0.3956, 0.3956},
+};
+
+const ExpectedSize* expected_size(const std::string& example, const std::string& item) {
+  for (const ExpectedSize& e : kSizes)
+    if (example == e.example && item == e.item) return &e;
+  return nullptr;
+}
 
 
 TEST(ExampleMesh, IsAClosedOrientedManifoldPerNode) {
@@ -25,9 +59,15 @@ TEST(ExampleMesh, IsAClosedOrientedManifoldPerNode) {
     ASSERT_EQ(nm.mesh.normals.size(), nm.mesh.positions.size());
     for (const vec3& n : nm.mesh.normals) ASSERT_NEAR(glm::length(n), 1.0, 1e-5);
     ASSERT_EQ(nm.mesh.colours.size(), nm.mesh.positions.size());
-    // Metres: a creature is centimetres across, not metres.
-    EXPECT_LT(nm.mesh.bounds().diagonal(), 2.0);
-    EXPECT_GT(nm.mesh.bounds().diagonal(), 0.005);
+    // Metres: each item its own size (a flipbook's meshes are named ITEM_mesh_K).
+    const std::string example = std::filesystem::path(path).filename().string().substr(
+        0, std::filesystem::path(path).filename().string().find('.'));
+    const std::string item = std::regex_replace(nm.name, std::regex("_mesh(_[0-9]+)?$"), "");
+    const ExpectedSize* want = expected_size(example, item);
+    ASSERT_NE(want, nullptr) << "no expected size for " << example << " / " << item << ": add it to kSizes";
+    const double size = nm.mesh.bounds().diagonal();
+    EXPECT_GT(size, 0.85 * want->lo) << example << " / " << item;
+    EXPECT_LT(size, 1.15 * want->hi) << example << " / " << item;
   }
 }
 

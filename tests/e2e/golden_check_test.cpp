@@ -60,6 +60,25 @@ TEST_F(GoldenCli, CheckAndUpdateRoundTrip) {
   EXPECT_EQ(check().code, 0);
 }
 
+// "--update writes atomically: a crash leaves the old one". The new golden is written
+// beside the old and renamed over it, so the old file is never truncated in place: a hard
+// link to it keeps the old bytes whole, and nothing else is left in the folder.
+TEST_F(GoldenCli, UpdateReplacesTheGoldenWithoutWritingIntoTheOldFile) {
+  write_spec("1");
+  ASSERT_EQ(check(" --update").code, 0);
+  const std::string old_bytes = read_text(golden);
+  const fs::path link = dir / "old.tree.json";
+  fs::create_hard_link(golden, link);
+  write_spec("2");
+  ASSERT_EQ(check(" --update").code, 0);
+  EXPECT_NE(read_text(golden), old_bytes);
+  EXPECT_EQ(read_text(link), old_bytes) << "the update wrote into the old file";
+  EXPECT_EQ(check().code, 0);
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(golden.parent_path())) ++entries, (void)e;
+  EXPECT_EQ(entries, 1u) << "a temporary file was left beside the golden";
+}
+
 TEST_F(GoldenCli, AnAddedNodeReadsAsOne) {
   write_spec("1");
   ASSERT_EQ(check(" --update").code, 0);

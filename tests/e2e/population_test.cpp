@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -172,9 +173,15 @@ TEST(Population, ShardsUnionIsTheWhole) {
         reefc("compile " + spec + " --seeds 1-5 --quiet --threads 1 --shard " + k + "/2 -o '" + f / "split/{seed}.glb" + "'");
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  // Round-robin: shard 1 has seeds 1, 3, 5, shard 2 has 2 and 4, each its own manifest.
-  EXPECT_EQ(manifest_lines(f / "split/manifest-1of2.jsonl").size(), 3u);
-  EXPECT_EQ(manifest_lines(f / "split/manifest-2of2.jsonl").size(), 2u);
+  // Round-robin: shard 1 has seeds 1, 3, 5, shard 2 has 2 and 4, each its own manifest
+  // (a contiguous split would give the same sizes with 1-3 and 4-5).
+  const auto seeds_of = [](const std::vector<nlohmann::json>& lines) {
+    std::vector<std::uint32_t> out;
+    for (const nlohmann::json& j : lines) out.push_back(j["seed"].get<std::uint32_t>());
+    return out;
+  };
+  EXPECT_EQ(seeds_of(manifest_lines(f / "split/manifest-1of2.jsonl")), (std::vector<std::uint32_t>{1, 3, 5}));
+  EXPECT_EQ(seeds_of(manifest_lines(f / "split/manifest-2of2.jsonl")), (std::vector<std::uint32_t>{2, 4}));
   for (int seed = 1; seed <= 5; ++seed) {
     const std::string name = std::to_string(seed) + ".glb";
     ASSERT_TRUE(fs::exists(f / ("split/" + name))) << name;
@@ -254,6 +261,53 @@ TEST(Population, CarriesOnPastFailedSeeds) {
   }
   EXPECT_GT(ok, 0);
   EXPECT_GT(failed, 0);
+}
+
+// "Lines are appended as seeds finish, so a killed run keeps its record": reefc killed
+// (SIGKILL, no chance to tidy up) once its manifest has a line; every line it left is a
+// whole JSON line for a seed whose file is complete and has the recorded digest.
+TEST(Population, AKilledRunKeepsItsRecord) {
+  const Folder f("killed");
+  const std::string spec = write(f, "balls.yaml", kBalls);
+  const std::string manifest = f / "out/manifest.jsonl";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::setenv("CI", "true", 1);
+    const std::string out = f / "out/{seed}.glb";
+    ::execl(REEF_REEFC, REEF_REEFC, "compile", spec.c_str(), "--seeds", "1-400", "--threads", "1", "--quiet", "-o",
+            out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait for the first whole line (at most a minute), then kill at once.
+  bool appeared = false;
+  for (int i = 0; i < 6000 && !appeared; ++i) {
+    appeared = read_text(manifest).find('\n') != std::string::npos;
+    if (!appeared) ::usleep(10000);
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(appeared) << "no manifest line within a minute";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "reefc finished before it was killed: give it more seeds";
+  const std::string text = read_text(manifest);
+  std::istringstream in(text);
+  std::size_t whole = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (in.eof() && text.back() != '\n') break;  // a line being written when the kill came
+    const nlohmann::json j = nlohmann::json::parse(line);
+    ++whole;
+    ASSERT_EQ(j["status"], "ok") << line;
+    const std::string out = j["output"];
+    EXPECT_EQ(run("sha256sum " + out).out.substr(0, 64), j["sha256"]) << out;
+  }
+  EXPECT_GE(whole, 1u);
+  EXPECT_LT(whole, 400u);
+  // And a re-run picks up from it: the recorded seeds are skipped.
+  const CommandResult again = reefc("compile " + spec + " --seeds 1-" + std::to_string(whole) + " -o '" + f / "out/{seed}.glb" + "'");
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.err.find("skipping " + std::to_string(whole) + " of " + std::to_string(whole) + " seeds"), std::string::npos)
+      << again.err;
 }
 
 TEST(Population, UsageErrors) {

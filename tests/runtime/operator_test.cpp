@@ -326,6 +326,32 @@ TEST(ControlledBlend, IsContinuousAcrossEverySwitchBetweenGroups) {
   EXPECT_GT(switches, 10);
 }
 
+// The gradient the mesher's normals come from, against central differences of the value,
+// on both sides of the switch A + B <-> B + C (where the winning group changes): the
+// gradient is the winning group's, not the plain sum's of all three.
+TEST(ControlledBlend, GradientMatchesFiniteDifferencesOnBothSidesOfEverySwitch) {
+  const Tree t = close_chain(graph({{0, 1}, {1, 2}}, 3));
+  const auto value = [&](vec3 p) { return evaluate(t, p).value; };
+  Pcg32 rng(47);
+  int checked[2] = {0, 0}, all_three = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const vec3 p = test::random_point(rng, t.bounds());
+    double f[3];
+    for (int k = 0; k < 3; ++k) f[k] = evaluate(t, t.node(t.root()).children[k], p).value;
+    const double margin = (f[0] + f[1]) - (f[1] + f[2]);
+    if (std::abs(margin) < 1e-3 || f[1] <= 0) continue;  // on the switch the gradient jumps
+    const int group = margin > 0 ? 0 : 1;
+    const vec3 analytic = evaluate(t, p).gradient, numeric = test::numeric_gradient(value, p, 1e-6);
+    ASSERT_LT(glm::length(analytic - numeric), 1e-5 * std::max(1.0, glm::length(numeric)))
+        << "group " << group << " at " << p.x << " " << p.y << " " << p.z;
+    ++checked[group];
+    if (f[0] > 0.01 && f[2] > 0.01) ++all_three;
+  }
+  EXPECT_GT(checked[0], 500);
+  EXPECT_GT(checked[1], 500);
+  EXPECT_GT(all_three, 100);  // where the plain sum's gradient would differ
+}
+
 TEST(ControlledBlend, AGraphWithTooManyGroupsIsRefused) {
   // The complement of a perfect matching on 2n vertices has 2^n maximal cliques.
   ControlledBlend cb;
