@@ -12,7 +12,7 @@ target_include_directories(reef_compiler_internal INTERFACE ${CMAKE_CURRENT_SOUR
 add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp
   src/check/schema.cpp src/check/describe.cpp src/schema/vocabulary.cpp src/schema/spec_schema.cpp
-  src/lower/access.cpp src/lower/raw_spec.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/pattern_schema.cpp src/lower/surface_scatter.cpp
+  src/lower/access.cpp src/lower/node_reader.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/pattern_schema.cpp src/lower/surface_scatter.cpp src/lower/settings.cpp
   creatures/registry.cpp ${REEF_CREATURE_SOURCES}
   src/schema/kind_schema.cpp
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/golden.cpp src/dump/reference.cpp
@@ -20,7 +20,7 @@ add_library(reef_compiler
   src/timeline/timeline.cpp src/timeline/schema.cpp src/timeline/frames.cpp src/timeline/cli.cpp
   src/api/commands.cpp src/api/console.cpp src/api/report.cpp
 )
-target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/creatures ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(reef_compiler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)

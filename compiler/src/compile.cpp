@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "reef/compiler/check/schema.hpp"
+#include "reef/compiler/lower/creatures.hpp"
 #include "reef/io/read_file.hpp"
 
 namespace reef::compiler {
@@ -109,15 +110,16 @@ Coverage feature_coverage(const Mesh& mesh, const std::vector<Feature>& features
   Coverage c;
   for (const Feature& f : features) {
     if (f.item != item || f.kind != kind) continue;
-    // A bump shows when the mesh rises above its centre to nearly its radius (the bare
-    // body lies at most half a radius above it). Deeper ones may rightly vanish.
-    const bool bump = kind == "bump";
-    if (bump && f.depth >= 0.5 * f.radius) continue;
+    // An apex feature (a bump) shows when the mesh rises above its centre to nearly its
+    // radius (the bare body lies at most half a radius above it). Deeper ones may rightly vanish.
+    const ReportedFeature* declared = find_reported_feature(kind);
+    const bool apex = declared && declared->check == FeatureCheck::apex;
+    if (apex && f.depth >= 0.5 * f.radius) continue;
     ++c.total;
     for (const vec3& v : mesh.positions) {
       const vec3 d = v - f.position;
       bool hit = false;
-      if (bump) {
+      if (apex) {
         const double along = glm::dot(d, f.direction);
         hit = along >= 0.8 * f.radius && along <= 3.0 * f.radius && glm::length(d - along * f.direction) <= 0.6 * f.radius;
       } else {

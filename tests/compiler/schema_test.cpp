@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "creatures/registry.hpp"
+#include "reef/compiler/lower/creatures.hpp"
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/schema/spec_schema.hpp"
 #include "reef/compiler/source/reader.hpp"

@@ -15,7 +15,7 @@ namespace reef::compiler {
 // the schema's defaults, which the validator fills in.
 NodeId lower_dermasterias(LowerContext& cx, const Value& spec, const std::string& ptr);
 
-// Its schema (schema.cpp): the keys lower_dermasterias reads, their ranges and defaults.
+// Its schema, from the parameters params.cpp declares.
 KindSchema dermasterias_schema();
 
 }  // namespace reef::compiler

@@ -41,8 +41,15 @@ struct Shape {
 class Star {
  public:
   Star(LowerContext& cx, const Spec& s, const std::string& ptr)
-      : cx_(cx), tree_(cx.tree), s_(s), ptr_(ptr), ap_(pointer_append(ptr, "arms")), bp_(pointer_append(ptr, "bumps")),
-        dp_(pointer_append(ptr, "disk")), seed_(mix_seed(cx.seed, s.seed + 0xde57)), shape_(draw_shape()),
+      : cx_(cx),
+        tree_(cx.tree),
+        s_(s),
+        ptr_(ptr),
+        arms_ptr_(origin(s, s.arms).pointer),
+        bumps_ptr_(origin(s, s.bumps).pointer),
+        disk_ptr_(origin(s, s.disk).pointer),
+        seed_(mix_seed(cx.seed, s.seed + 0xde57)),
+        shape_(draw_shape()),
         skin_pattern_(skin_pattern()) {}
 
   NodeId build();
@@ -65,7 +72,7 @@ class Star {
   LowerContext& cx_;
   Tree& tree_;
   const Spec& s_;
-  const std::string ptr_, ap_, bp_, dp_;
+  const std::string ptr_, arms_ptr_, bumps_ptr_, disk_ptr_;  // the nodes' origins: the star's, its groups'
   const std::uint64_t seed_;
   const Shape shape_;
   const Mottle skin_pattern_;
@@ -81,7 +88,7 @@ class Star {
   // The smooth body's surface, and the bumps and the madreporite already on it.
   std::optional<SurfaceScatter> surface_;
   Pcg32 bump_rng_{seed_, 33};
-  std::vector<NodeId> mad_ids_, centre_bumps_;
+  std::vector<NodeId> madreporite_ids_, centre_bumps_;
   std::vector<std::vector<NodeId>> groups_;  // each arm's bumps
 };
 
@@ -168,12 +175,12 @@ NodeId Star::make_arm(const ArmFrame& f, double support, const std::string& armp
 // neighbours.
 NodeId Star::smooth_body() {
   const int count = s_.arms.count;
-  body_children_.push_back(make_disk(shape_.disk_r / iso_, shape_.disk_h, dp_));
+  body_children_.push_back(make_disk(shape_.disk_r / iso_, shape_.disk_h, disk_ptr_));
   for (int i = 0; i < count; ++i) frames_.push_back(draw_arm(i));
   for (int i = 0; i < count; ++i) {
     const ArmFrame& f = frames_[static_cast<std::size_t>(i)];
     body_children_.push_back(
-        make_arm(f, f.base_radius / iso_ * (1.0 + 0.6 * shape_.webbing), pointer_append(ap_, "arm") + "/" + std::to_string(i), true));
+        make_arm(f, f.base_radius / iso_ * (1.0 + 0.6 * shape_.webbing), pointer_append(arms_ptr_, "arm") + "/" + std::to_string(i), true));
   }
   for (int i = 0; i < count; ++i) {
     graph_.edges.emplace_back(0u, static_cast<std::uint32_t>(1 + i));
@@ -200,21 +207,21 @@ vec3 Star::top_start(double x, double z) const {
 // The madreporite: a small light button on the disk's upper side, off centre between the
 // first two arms.
 void Star::place_madreporite() {
-  const double mad_r = s_.disk.madreporite_radius;
-  if (mad_r <= 0) return;
+  const double button_radius = s_.disk.madreporite.radius;
+  if (button_radius <= 0) return;
   const int count = s_.arms.count;
   const double a = (frames_[0].angle + 0.5 * (s_.arms.angles.empty() ? 360.0 / count : frames_[1].angle - frames_[0].angle)) * kDeg;
-  const double rho = s_.disk.madreporite_offset * shape_.disk_r;
+  const double rho = s_.disk.madreporite.offset * shape_.disk_r;
   const auto hit = surface_->land(top_start(rho * std::cos(a), rho * std::sin(a)));
   if (!hit) return;
-  const vec3 centre = pushed_in(*hit, 0.3 * mad_r);
-  mad_ids_.push_back(add_primitive(tree_, Point{centre, {Kernel::wyvill, mad_r}}, pointer_append(dp_, "madreporite"), std::nullopt,
+  const vec3 centre = pushed_in(*hit, 0.3 * button_radius);
+  madreporite_ids_.push_back(add_primitive(tree_, Point{centre, {Kernel::wyvill, button_radius}}, origin(s_, s_.disk.madreporite).pointer, std::nullopt,
                                    s_.colours.madreporite));
   ++cx_.primitives;
-  surface_->keep(hit->point, mad_r);  // bumps keep clear of it
-  NodeFeature f{"madreporite", -1, centre, hit->normal, mad_r};
-  f.depth = 0.3 * mad_r;
-  tree_.node(mad_ids_.back()).features.push_back(f);
+  surface_->keep(hit->point, button_radius);  // bumps keep clear of it
+  NodeFeature f{"madreporite", -1, centre, hit->normal, button_radius};
+  f.depth = 0.3 * button_radius;
+  tree_.node(madreporite_ids_.back()).features.push_back(f);
 }
 
 // A point primitive moved onto the surface, then pushed in by a seeded offset, by the
@@ -269,7 +276,7 @@ void Star::grid_bumps() {
         const double phi = -phi_max + 2 * phi_max * std::clamp(u, 0.0, 1.0);
         const vec3 local{r * std::sin(phi), y, r * std::cos(phi)};
         place_bump(f.to_world(local), i, group,
-                   pointer_append(bp_, "grid") + "/" + std::to_string(i) + "/" + std::to_string(group.size()), 0.85);
+                   pointer_append(bumps_ptr_, "grid") + "/" + std::to_string(i) + "/" + std::to_string(group.size()), 0.85);
       }
     }
     if (!group.empty()) tree_.node(group.front()).features.front().area = area;
@@ -284,7 +291,7 @@ void Star::centre_bumps() {
     for (int attempt = 0; attempt < 50; ++attempt) {
       const double a = bump_rng_.uniform(0.0, 2 * kPi), rho = disk_r * 0.85 * std::sqrt(bump_rng_.uniform());
       if (place_bump(top_start(rho * std::cos(a), rho * std::sin(a)), -1, centre_bumps_,
-                     pointer_append(bp_, "centre") + "/" + std::to_string(centre_bumps_.size()), 1.2))
+                     pointer_append(bumps_ptr_, "centre") + "/" + std::to_string(centre_bumps_.size()), 1.2))
         break;
     }
 }
@@ -294,7 +301,7 @@ void Star::centre_bumps() {
 // short support, so that a bump's field is most of the field at its top (its colour
 // shows) and its skirt hardly lifts the skin around it. Bumps never blend with another arm.
 NodeId Star::join_bumps(NodeId smooth) {
-  const bool any = !centre_bumps_.empty() || !mad_ids_.empty() ||
+  const bool any = !centre_bumps_.empty() || !madreporite_ids_.empty() ||
                    std::any_of(groups_.begin(), groups_.end(), [](const auto& g) { return !g.empty(); });
   if (!any) return smooth;
   const double skin_depth = 0.7 * shape_.bump_r;  // how far the thin skin's field reaches out, cm
@@ -303,27 +310,27 @@ NodeId Star::join_bumps(NodeId smooth) {
   const auto skin_disk = static_cast<std::uint32_t>(children.size());
   // The disk's skin is as high as the body's top, which the arms' fields raise above the disk's own.
   const double skin_h = top_start(0, 0).y;
-  children.push_back(make_disk(skin_depth / (1.0 - iso_) * shape_.disk_r / skin_h, skin_h, dp_ + "/skin"));
+  children.push_back(make_disk(skin_depth / (1.0 - iso_) * shape_.disk_r / skin_h, skin_h, disk_ptr_ + "/skin"));
   for (int i = 0; i < s_.arms.count; ++i) {
     const auto& group = groups_[static_cast<std::size_t>(i)];
     if (group.empty()) continue;
-    const std::string armp = pointer_append(ap_, "arm") + "/" + std::to_string(i);
+    const std::string armp = pointer_append(arms_ptr_, "arm") + "/" + std::to_string(i);
     const auto skin_arm = static_cast<std::uint32_t>(children.size());
     children.push_back(make_arm(frames_[static_cast<std::size_t>(i)], skin_depth / (1.0 - iso_) / arm_height_, armp + "/skin", false));
     const auto g = static_cast<std::uint32_t>(children.size());
-    children.push_back(add_node(tree_, Sum{}, group, pointer_append(bp_, "grid") + "/" + std::to_string(i)));
+    children.push_back(add_node(tree_, Sum{}, group, pointer_append(bumps_ptr_, "grid") + "/" + std::to_string(i)));
     graph.edges.emplace_back(skin_arm, skin_disk);
     graph.edges.emplace_back(g, skin_arm);
     graph.edges.emplace_back(g, skin_disk);
   }
   if (!centre_bumps_.empty()) {
     const auto g = static_cast<std::uint32_t>(children.size());
-    children.push_back(add_node(tree_, Sum{}, centre_bumps_, pointer_append(bp_, "centre")));
+    children.push_back(add_node(tree_, Sum{}, centre_bumps_, pointer_append(bumps_ptr_, "centre")));
     graph.edges.emplace_back(g, skin_disk);
   }
-  if (!mad_ids_.empty()) {
+  if (!madreporite_ids_.empty()) {
     const auto g = static_cast<std::uint32_t>(children.size());
-    children.push_back(mad_ids_[0]);
+    children.push_back(madreporite_ids_[0]);
     graph.edges.emplace_back(g, skin_disk);
   }
   graph.prepare(children.size());

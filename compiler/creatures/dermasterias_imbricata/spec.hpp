@@ -1,12 +1,14 @@
 #pragma once
-// The leather star's parameters, read once from the schema-filled spec, and the checks
-// that must hold before anything is built.
+// The leather star's parameters as typed values, read once from the schema-filled spec
+// through the parameters params.cpp declares, and the checks that must hold before
+// anything is built.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "reef/attr/colour.hpp"
 #include "reef/compiler/lower/context.hpp"
+#include "reef/compiler/lower/spec_params.hpp"
 
 namespace reef {
 class Pcg32;
@@ -32,13 +34,12 @@ struct Spec {
     int count = 0;
     Varying length, base_radius, tip_radius, flatten, tip_lift, bend, webbing;
     std::vector<double> lengths, angles;  // empty: every arm draws `length`, the arms are regular
-    const Value* lengths_source = nullptr;
-    const Value* angles_source = nullptr;
-    std::string lengths_pointer, angles_pointer;
   } arms;
   struct Disk {
     Varying radius, height;
-    double madreporite_radius = 0, madreporite_offset = 0;
+    struct Madreporite {
+      double radius = 0, offset = 0;
+    } madreporite;
   } disk;
   struct Bumps {
     BumpLayout layout = BumpLayout::grid;
@@ -49,9 +50,17 @@ struct Spec {
     Colour skin, blotch, outline, oral, madreporite;
     std::vector<Colour> palette;  // never empty: the blotch colour when the spec gives none
   } colours;
+  Origins origins;  // where each member was written
 };
 
-// Reads every parameter; the validator has filled each schema default, so a missing key is a bug.
+// Where the parameter that fills `member` of `s` was written, for its diagnostics and the
+// nodes it builds.
+template <class T>
+const Origins::Written& origin(const Spec& s, const T& member) {
+  return s.origins.of(s, member);
+}
+
+// Reads every parameter (params.cpp); the validator has filled each default, so a missing key is a bug.
 Spec read_spec(const Value& spec, const std::string& ptr);
 
 // Reports every semantic error of the spec; true when there is none.

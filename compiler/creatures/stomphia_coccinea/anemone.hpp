@@ -30,7 +30,7 @@ struct Body {
 };
 // Builds the body (a cylinder blended with two tori and the base's lumps) and cuts the
 // mouth (a CSG difference with a line primitive); `ptr` names the origins.
-Body build_body(Tree& tree, const Spec& s, const BodyShape& shape, std::uint64_t seed, const std::string& ptr);
+Body build_body(Tree& tree, const Spec& s, const BodyShape& shape, std::uint64_t seed);
 
 struct AxisSample {
   vec3 p;
@@ -51,7 +51,7 @@ struct Tentacle {
 
 // Places, shapes and poses the tentacles on the body of `tree`; nothing when an error
 // was reported.
-std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s, const Source& src, const Tree& tree,
+std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s, const Tree& tree,
                                                 const BodyShape& shape, const Body& body, std::uint64_t seed);
 
 // A tentacle's base, collar and tip, in the crown's space: the features its node carries.
@@ -66,7 +66,7 @@ struct BendPlan {
   std::optional<Bend> curl;
 };
 // `reach`: how far the crown reaches from the top of the axis.
-std::optional<BendPlan> plan_bend(LowerContext& cx, const Spec& s, const Source& src, const BodyShape& shape, double reach);
-NodeId build_bend(LowerContext& cx, const BendPlan& plan, const std::string& ptr, NodeId creature);
+std::optional<BendPlan> plan_bend(LowerContext& cx, const Spec& s, const BodyShape& shape, double reach);
+NodeId build_bend(LowerContext& cx, const Spec& s, const BendPlan& plan, NodeId creature);
 
 }  // namespace reef::compiler::stomphia

@@ -69,9 +69,9 @@ double disk_top(const Tree& tree, NodeId body, const BodySpec& b, const BodyShap
 
 // The line's round cross-section is stretched downward into a slit `width` across at
 // the disk and `depth` deep, centred on the top of the disk where the axis meets it.
-NodeId cut_mouth(Tree& tree, const Spec& s, NodeId body, double top, const std::string& ptr) {
+NodeId cut_mouth(Tree& tree, const Spec& s, NodeId body, double top) {
   const MouthSpec& m = s.mouth;
-  const std::string mp = pointer_append(ptr, "mouth");
+  const std::string mp = pointer_of(s, s.mouth);
   const double half_w = 0.5 * m.width;
   Node slit;
   slit.data = Segment{{-(m.length / 2 - half_w), 0, 0}, {m.length / 2 - half_w, 0, 0}, {Kernel::wyvill, half_w}};
@@ -92,8 +92,8 @@ BodyShape body_shape(const BodySpec& b) {
           std::min(0.4, 0.35 * b.column_radius)};
 }
 
-Body build_body(Tree& tree, const Spec& s, const BodyShape& shape, std::uint64_t seed, const std::string& ptr) {
-  const std::string bp = pointer_append(ptr, "body");
+Body build_body(Tree& tree, const Spec& s, const BodyShape& shape, std::uint64_t seed) {
+  const std::string bp = pointer_of(s, s.body);
   const std::string op = pointer_append(bp, "parts");
   std::vector<NodeId> parts;
   add_base(tree, s, shape, seed, op, parts);
@@ -101,7 +101,7 @@ Body build_body(Tree& tree, const Spec& s, const BodyShape& shape, std::uint64_t
   for (NodeId id : parts) tree.finalise(id);
   const NodeId body_sum = add_node(tree, Sum{}, parts, bp);
   const double top = disk_top(tree, body_sum, s.body, shape);
-  return {cut_mouth(tree, s, body_sum, top, ptr), top, parts.size() + 1};
+  return {cut_mouth(tree, s, body_sum, top), top, parts.size() + 1};
 }
 
 }  // namespace reef::compiler::stomphia

@@ -241,7 +241,7 @@ class Poser {
 
 // Poses every tentacle; in the fixed mode one that finds no room is an error, in the
 // emergent mode a primordium with no room to grow is not added.
-void pose_crown(LowerContext& cx, const Spec& s, const Source& src, std::vector<Tentacle>& all, const FieldFunction& field) {
+void pose_crown(LowerContext& cx, const Spec& s, std::vector<Tentacle>& all, const FieldFunction& field) {
   Poser poser(all, field, s.tentacles);
   for (std::size_t k = 0; k < all.size(); ++k) poser.place_with_room(k);
   for (int pass = 0; pass < 3; ++pass)
@@ -252,7 +252,7 @@ void pose_crown(LowerContext& cx, const Spec& s, const Source& src, std::vector<
       if (s.tentacles.emergent) continue;
       const std::string why = poser.pose(static_cast<std::size_t>(&t - all.data()));
       if (why.empty()) continue;
-      report(cx, src, "tentacles", "cycles",
+      report(cx, s, s.tentacles.cycles,
              "tentacle " + std::to_string(t.pl.sequence) + " (cycle " + std::to_string(t.pl.cycle + 1) +
                  ") cannot be placed: " + why + "; use a larger spacing or clear_radius, or a smaller clearance");
     }
@@ -293,7 +293,7 @@ NodeId build_tentacle(LowerContext& cx, const Spec& s, const Tentacle& t, const 
 
 }  // namespace
 
-std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s, const Source& src, const Tree& tree,
+std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s, const Tree& tree,
                                                 const BodyShape& shape, const Body& body, std::uint64_t seed) {
   const TentacleSpec& ts = s.tentacles;
   const PhyllotaxisResult placed = place_phyllotaxis(crown_settings(s, seed));
@@ -301,8 +301,8 @@ std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s,
     const std::string why = placed.failure == PhyllotaxisResult::Failure::none_fit
                                 ? "not one tentacle fits on the disk"
                                 : "the tentacles do not fit on the disk: " + placed.error;
-    report(cx, src, "tentacles", ts.emergent ? "mode" : "cycles",
-           why + "; use fewer or thinner tentacles, a smaller spacing or a larger disk");
+    const std::string message = why + "; use fewer or thinner tentacles, a smaller spacing or a larger disk";
+    report_at(cx, ts.emergent ? s.origins.of(s, ts.emergent) : s.origins.of(s, ts.cycles), message);
     return std::nullopt;
   }
   const int n_cycles = static_cast<int>(placed.counts.size());
@@ -313,14 +313,14 @@ std::optional<std::vector<Tentacle>> plan_crown(LowerContext& cx, const Spec& s,
   for (const Placement& pl : placed.placements) {
     const auto hit = onto_body(tree, with_mouth, field, pl, s.body.height, shape.disk_tube, ts.base_radius);
     if (!hit) {
-      report(cx, src, "tentacles", "cycles",
+      report(cx, s, s.tentacles.cycles,
              "tentacle " + std::to_string(pl.sequence) + " found no body surface below its place on the disk");
       continue;
     }
     all.push_back(shape_tentacle(pl, *hit, ts, noise, n_cycles));
   }
   if (cx.diagnostics.has_errors()) return std::nullopt;
-  pose_crown(cx, s, src, all, field);
+  pose_crown(cx, s, all, field);
   if (cx.diagnostics.has_errors()) return std::nullopt;
   return all;
 }
@@ -339,7 +339,7 @@ std::vector<NodeFeature> tentacle_features(const Tentacle& t) {
 }
 
 NodeId build_crown(LowerContext& cx, const Spec& s, const std::string& ptr, NodeId body, const std::vector<Tentacle>& crown) {
-  const std::string tp = pointer_append(ptr, "tentacles");
+  const std::string tp = pointer_of(s, s.tentacles);
   std::vector<NodeId> ids;
   for (const Tentacle& t : crown)
     ids.push_back(build_tentacle(cx, s, t, pointer_append(tp, "tentacle") + "/" + std::to_string(t.pl.sequence)));

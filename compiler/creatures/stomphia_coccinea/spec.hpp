@@ -1,12 +1,13 @@
 #pragma once
-// The anemone's spec as typed values: read once from the schema-filled spec, whose
-// defaults (schema.cpp) are the only ones.
+// The anemone's spec as typed values, read once from the schema-filled spec through the
+// parameters params.cpp declares (their defaults are the only ones).
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "reef/compiler/lower/context.hpp"
+#include "reef/compiler/lower/spec_params.hpp"
 
 namespace reef::compiler::stomphia {
 
@@ -43,22 +44,24 @@ struct Spec {
   TentacleSpec tentacles;
   GlobalBendSpec bend;
   Palette colours;
+  Origins origins;  // where each member was written
 };
 
-// Where a spec's key was written, for its diagnostics.
-struct Source {
-  const Value& spec;
-  std::string pointer;
-  const Value& at(std::string_view group, std::string_view key) const;
-  std::string pointer_of(std::string_view group, std::string_view key) const;
-};
+// Reads every parameter of the creature at `ptr` (params.cpp).
+Spec read_spec(const Value& spec, const std::string& ptr);
 
-Spec read_spec(const Value& spec);
-
-// Reports a semantic error at a key of the spec.
-void report(LowerContext& cx, const Source& src, std::string_view group, std::string_view key, const std::string& message);
+// Reports a semantic error at where the parameter that fills `member` of `s` was written.
+void report_at(LowerContext& cx, const Origins::Written& where, const std::string& message);
+template <class T>
+const std::string& pointer_of(const Spec& s, const T& member) {
+  return s.origins.of(s, member).pointer;
+}
+template <class T>
+void report(LowerContext& cx, const Spec& s, const T& member, const std::string& message) {
+  report_at(cx, s.origins.of(s, member), message);
+}
 
 // The checks that need no geometry; false when the spec is not to be built.
-bool check_spec(LowerContext& cx, const Spec& s, const Source& src);
+bool check_spec(LowerContext& cx, const Spec& s);
 
 }  // namespace reef::compiler::stomphia

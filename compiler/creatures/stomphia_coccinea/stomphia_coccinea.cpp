@@ -22,16 +22,15 @@ double crown_reach(const stomphia::Spec& s, const std::vector<NodeFeature>& plan
 // search and posing read its field), and only then build: an invalid spec adds nothing.
 NodeId lower_stomphia(LowerContext& cx, const Value& v, const std::string& ptr) {
   using namespace stomphia;
-  const Spec s = read_spec(v);
-  const Source src{v, ptr};
+  const Spec s = read_spec(v, ptr);
   auto nothing = [&] { return add_node(cx.tree, Sum{}, {}, ptr); };
-  if (!check_spec(cx, s, src)) return nothing();
+  if (!check_spec(cx, s)) return nothing();
   const std::uint64_t seed = mix_seed(cx.seed, static_cast<std::uint64_t>(s.seed) + 0x57a0);
   const BodyShape shape = body_shape(s.body);
 
   Tree scratch;
-  const Body measured = build_body(scratch, s, shape, seed, ptr);
-  const auto crown = plan_crown(cx, s, src, scratch, shape, measured, seed);
+  const Body measured = build_body(scratch, s, shape, seed);
+  const auto crown = plan_crown(cx, s, scratch, shape, measured, seed);
   if (!crown) return nothing();
   const NodeFeature mouth{"mouth", 0, {0, measured.disk_top, 0}, {0, 1, 0}, 0.5 * s.mouth.width, s.mouth.length,
                             s.mouth.depth};
@@ -39,14 +38,14 @@ NodeId lower_stomphia(LowerContext& cx, const Value& v, const std::string& ptr) 
   std::vector<NodeFeature> planned{mouth};
   for (const Tentacle& t : *crown)
     for (NodeFeature& f : tentacle_features(t)) planned.push_back(std::move(f));
-  const auto bend = plan_bend(cx, s, src, shape, crown_reach(s, planned));
+  const auto bend = plan_bend(cx, s, shape, crown_reach(s, planned));
   if (!bend) return nothing();
 
-  const Body body = build_body(cx.tree, s, shape, seed, ptr);
+  const Body body = build_body(cx.tree, s, shape, seed);
   cx.primitives += body.primitives;
   cx.tree.node(body.with_mouth).features.push_back(mouth);
   const NodeId creature = build_crown(cx, s, ptr, body.with_mouth, *crown);
-  return build_bend(cx, *bend, ptr, creature);
+  return build_bend(cx, s, *bend, creature);
 }
 
 }  // namespace reef::compiler

@@ -11,7 +11,7 @@ namespace reef::compiler {
 // moved onto the body by surface search and bent by seeded noise.
 NodeId lower_stomphia(LowerContext& cx, const Value& spec, const std::string& ptr);
 
-// Its schema (schema.cpp): the keys lower_stomphia reads, their ranges and defaults.
+// Its schema, from the parameters params.cpp declares.
 KindSchema stomphia_schema();
 
 }  // namespace reef::compiler

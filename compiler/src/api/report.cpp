@@ -1,21 +1,48 @@
 #include "reef/compiler/api/report.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "reef/compiler/lower/creatures.hpp"
 
 namespace reef::compiler {
 
 namespace {
 
-// The anemone's tentacles per cycle, innermost first: what the emergent mode reached.
-std::vector<int> tentacles_per_cycle(const std::string& item, const CompiledSpec& spec) {
-  std::vector<int> per_cycle;
-  for (const Feature& base : spec.features)
-    if (base.item == item && base.kind == "tentacle_base" && base.group >= 0) {
-      if (per_cycle.size() <= std::size_t(base.group)) per_cycle.resize(std::size_t(base.group) + 1, 0);
-      ++per_cycle[std::size_t(base.group)];
+// How many of the item's features of one kind each group has, from group 0 (the anemone's
+// tentacles per cycle, innermost first: what the emergent mode reached).
+std::vector<int> per_group(const std::string& item, std::string_view kind, const CompiledSpec& spec) {
+  std::vector<int> counts;
+  for (const Feature& f : spec.features)
+    if (f.item == item && f.kind == kind && f.group >= 0) {
+      if (counts.size() <= std::size_t(f.group)) counts.resize(std::size_t(f.group) + 1, 0);
+      ++counts[std::size_t(f.group)];
     }
-  return per_cycle;
+  return counts;
+}
+
+const CreatureEntry* creature_of(const std::string& item, const CompiledSpec& spec) {
+  for (const SceneItem& si : spec.items)
+    if (si.name == item) return find_creature(si.kind);
+  return nullptr;
+}
+
+// What the item's creature declares the report counts.
+void add_features(nlohmann::ordered_json& j, const ItemMesh& m, const CompiledSpec& spec) {
+  const CreatureEntry* creature = creature_of(m.name, spec);
+  if (!creature) return;
+  if (const GroupCount& g = creature->per_group; !g.feature.empty())
+    if (const std::vector<int> counts = per_group(m.name, g.feature, spec); !counts.empty())
+      j[std::string(g.report_key)] = counts;
+  for (const ReportedFeature& f : creature->features()) {
+    const Coverage c = feature_coverage(m.result.mesh, spec.features, m.name, std::string(f.kind));
+    if (c.total > 0) j[std::string(f.kind) + "s_present"] = {{"present", c.present}, {"total", c.total}, {"fraction", c.fraction()}};
+  }
+}
+
+bool ends_with(const std::string& s, std::string_view end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
 }  // namespace
@@ -41,12 +68,7 @@ nlohmann::ordered_json item_report(const ItemMesh& m, const CompiledSpec& spec) 
                            {"mesher_seconds", r.mesher_seconds},
                            {"manifold_pass", r.manifold_pass},
                            {"check_seconds", r.check_seconds}};
-  if (const std::vector<int> per_cycle = tentacles_per_cycle(m.name, spec); !per_cycle.empty())
-    j["tentacles_per_cycle"] = per_cycle;
-  for (const char* kind : {"tentacle_tip", "arm", "bump"}) {
-    const Coverage c = feature_coverage(m.result.mesh, spec.features, m.name, kind);
-    if (c.total > 0) j[std::string(kind) + "s_present"] = {{"present", c.present}, {"total", c.total}, {"fraction", c.fraction()}};
-  }
+  add_features(j, m, spec);
   return j;
 }
 
@@ -62,8 +84,8 @@ void print_text_report(const nlohmann::ordered_json& summary, std::ostream& err)
         << " component(s), genus " << item["genus"] << ", surface error max "
         << item["max_error_relative"].get<double>() * 100 << " % of the diagonal (mean vertex "
         << item["mean_vertex_error"].get<double>() << ")";
-    for (const char* kind : {"tentacle_tips_present", "arms_present", "bumps_present"})
-      if (item.contains(kind)) err << ", " << kind << " " << item[kind]["present"] << "/" << item[kind]["total"];
+    for (const auto& [key, value] : item.items())
+      if (ends_with(key, "_present")) err << ", " << key << " " << value["present"] << "/" << value["total"];
     err << "\n";
   }
 }

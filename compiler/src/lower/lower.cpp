@@ -11,8 +11,9 @@
 #include "reef/compiler/lower/context.hpp"
 #include "reef/compiler/lower/pattern.hpp"
 #include "reef/eval/features.hpp"
-#include "reef/compiler/lower/raw_spec.hpp"
-#include "registry.hpp"
+#include "reef/compiler/lower/node_reader.hpp"
+#include "reef/compiler/lower/creatures.hpp"
+#include "reef/compiler/lower/settings.hpp"
 
 namespace reef::compiler {
 
@@ -30,7 +31,7 @@ std::vector<NodeId> lower_children(LowerContext& cx, const Value& v, const std::
 // role), then a warp's check that it stays invertible over what it deforms.
 template <SpecKind T>
 NodeId lower_kind(LowerContext& cx, const Value& v, const std::string& ptr) {
-  RawSpec raw(cx.diagnostics, v, ptr, T::params);
+  SpecNodeReader raw(cx.diagnostics, v, ptr, T::params);
   Node node{build(std::type_identity<T>{}, raw), {}, {}, {}, {}, text(v, "name"), ptr, {}, {}};
   if constexpr (T::info.role == KindRole::combiner) node.children = lower_children(cx, v, ptr);
   if constexpr (T::info.role == KindRole::warp)
@@ -74,18 +75,6 @@ NodeId lower_raw(LowerContext& cx, const Value& v, const std::string& ptr, const
   const LowerKind lower = lowering_of(std::type_identity<NodeData>{}, kind);
   if (!lower) throw std::logic_error("the schema let through the node kind '" + kind + "', which no node kind builds");
   return lower(cx, v, ptr);
-}
-
-Material material_of(const Value& m) {
-  Material out;
-  out.name = text(m, "name");
-  out.transmission = number(m, "transmission", 0.0);
-  out.thickness = number(m, "thickness", 0.0);
-  out.ior = number(m, "ior", 1.5);
-  if (has(m, "roughness")) out.roughness = number(m, "roughness");
-  if (has(m, "attenuation_colour")) out.attenuation_colour = colour_from_hex(text(m, "attenuation_colour"));
-  if (has(m, "attenuation_distance")) out.attenuation_distance = number(m, "attenuation_distance");
-  return out;
 }
 
 Affine transform_of(const Value& t) {
@@ -195,7 +184,7 @@ NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
   if (const Value* colour = v.find("colour")) {
     if (const auto c = colour_from_hex(colour->text)) cx.tree.node(id).colour = *c;
   }
-  if (const Value* material = v.find("material")) cx.tree.node(id).material = material_of(*material);
+  if (const Value* material = v.find("material")) cx.tree.node(id).material = read_material(*material);
   if (const Value* t = v.find("transform")) {
     Node wrap;
     wrap.data = transform_of(*t);
@@ -214,27 +203,20 @@ NodeId lower_node(LowerContext& cx, const Value& v, const std::string& ptr) {
 
 std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnostics, const LowerLimits& limits) {
   CompiledSpec out;
-  out.units = text(spec, "units", "cm");
-  out.seed = static_cast<std::uint32_t>(number(spec, "seed", 1));
+  const Settings settings = read_settings(spec, diagnostics);
+  out.units = settings.units;
+  out.seed = settings.seed;
   out.tree.metres_per_unit = out.units == "mm" ? 0.001 : out.units == "m" ? 1.0 : 0.01;
-  const Value& mesh = member(spec, "mesh");
-  out.preset = preset_from_name(text(mesh, "quality", "preview")).value_or(QualityPreset::preview);
+  const MeshSettings& mesh = settings.mesh;
+  out.preset = mesh.quality;
   out.quality = quality_for(out.preset);
-  if (has(mesh, "surface_error")) out.quality.surface_error = number(mesh, "surface_error");
-  if (has(mesh, "facet_size")) out.quality.facet_size = number(mesh, "facet_size");
-  if (has(mesh, "facet_angle")) out.quality.facet_angle = number(mesh, "facet_angle");
-  out.max_triangles = static_cast<std::size_t>(number(mesh, "max_triangles", 5e6));
-  if (has(mesh, "bounds")) {
-    const Value& b = member(mesh, "bounds");
-    const Box box{vector3(b, "min"), vector3(b, "max")};
-    if (box.lo.x >= box.hi.x || box.lo.y >= box.hi.y || box.lo.z >= box.hi.z)
-      diagnostics.error(DiagnosticCode::semantic, member(b, "max").position, "/mesh/bounds/max",
-                        "the bounds' max must exceed their min on every axis");
-    else out.bounds = box;
-  }
-  const Value& output = member(spec, "output");
-  out.transmission = member(output, "transmission").boolean;
-  out.roughness = number(output, "roughness", 0.45);
+  out.quality.surface_error = mesh.surface_error.value_or(out.quality.surface_error);
+  out.quality.facet_size = mesh.facet_size.value_or(out.quality.facet_size);
+  out.quality.facet_angle = mesh.facet_angle.value_or(out.quality.facet_angle);
+  out.max_triangles = mesh.max_triangles;
+  out.bounds = mesh.bounds;
+  out.transmission = settings.output.transmission;
+  out.roughness = settings.output.roughness;
 
   const std::size_t errors_before = diagnostics.list().size();
   LowerContext cx{out.tree, diagnostics, out.seed, 0, limits, false};

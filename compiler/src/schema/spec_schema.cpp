@@ -3,7 +3,8 @@
 // code.
 #include "reef/compiler/schema/spec_schema.hpp"
 
-#include "registry.hpp"
+#include "reef/compiler/lower/creatures.hpp"
+#include "reef/compiler/lower/settings.hpp"
 #include "reef/compiler/schema/vocabulary.hpp"
 
 namespace reef::compiler {
@@ -34,20 +35,7 @@ Json material() {
       "the parts together stay one closed surface. Translucency is written with KHR_materials_transmission, "
       "KHR_materials_volume and KHR_materials_ior, which viewers without them ignore (they draw the base colour, "
       "opaque).",
-      {"name"},
-      {{"name", name("Name of the glTF material.")},
-       {"transmission", num("Fraction of light that passes through the surface: 0 opaque, 1 clear as glass "
-                            "(KHR_materials_transmission).",
-                            {.def = 0, .min = 0, .max = 1})},
-       {"thickness", num("Thickness of the part's volume, in the spec's units (KHR_materials_volume): about a "
-                         "tentacle's diameter; 0 a thin wall.",
-                         {.def = 0, .min = 0, .max = 1000})},
-       {"ior", num("Index of refraction (KHR_materials_ior); soft tissue is about 1.37.", {.def = 1.5, .min = 1, .max = 3})},
-       {"roughness", num("PBR roughness of the part; unset: the output's roughness.", {.min = 0, .max = 1})},
-       {"attenuation_colour", colour("The colour white light turns to after attenuation_distance inside the volume.")},
-       {"attenuation_distance", num("Distance inside the volume, in the spec's units, after which light has the "
-                                    "attenuation colour; unset: no attenuation.",
-                                    {.exmin = 0, .max = 1000000})}});
+      {"name"}, material_properties());
 }
 
 // The definitions every kind refers to.
@@ -132,30 +120,6 @@ Json definitions() {
   return defs;
 }
 
-Json mesh() {
-  return obj(
-      "How finely to mesh.",
-      {{"quality", enumeration("Preset: draft, preview or final.", {"draft", "preview", "final"}, "preview")},
-       {"surface_error", num("Largest facet distance from the surface, as a fraction of the model's bounding-box "
-                             "diagonal; overrides the preset.",
-                             {.min = 0.00005, .max = 0.05})},
-       {"facet_size", num("Largest triangle circumradius, as a fraction of the diagonal; overrides the preset.",
-                          {.min = 0.001, .max = 0.5})},
-       {"facet_angle", num("Smallest triangle angle, degrees; overrides the preset.", {.min = 5, .max = 30})},
-       {"max_triangles", num("Triangle budget per scene item; a larger mesh is an error.",
-                             {.def = 5000000, .min = 100, .max = 50000000, .integer = true})},
-       {"bounds", record("The box every scene item's surface must lie in, in the spec's units; a surface reaching "
-                         "outside it is an error.",
-                         {"min", "max"},
-                         {{"min", vec3("The box's lowest corner.")}, {"max", vec3("The box's highest corner.")}})}});
-}
-
-Json output() {
-  return obj("What the glTF holds.",
-             {{"transmission", boolean("Add KHR_materials_transmission, for translucent tissue.", false)},
-              {"roughness", num("PBR roughness of the wet skin.", {.def = 0.45, .min = 0, .max = 1})}});
-}
-
 Json scene() {
   return {{"type", "array"},
           {"minItems", 1},
@@ -187,16 +151,10 @@ Json contact() {
 }
 
 Json top_level() {
-  return {{"$schema", {{"type", "string"}, {"description", "Where editors find this schema."}}},
-          {"version", {{"const", 1}, {"description", "Spec format version; 1 is the only one."}}},
-          {"units", enumeration("Length unit of every size in the spec; the glTF is always in metres.", {"mm", "cm", "m"},
-                                "cm")},
-          {"seed", seed("Seed of all noise and randomness: the same seed gives the same model.", 1)},
-          {"mesh", mesh()},
-          {"output", output()},
-          {"scene", scene()},
-          {"contact", contact()},
-          {"timeline", timeline_schema()}};
+  Json top = {{"$schema", {{"type", "string"}, {"description", "Where editors find this schema."}}},
+              {"version", {{"const", 1}, {"description", "Spec format version; 1 is the only one."}}}};
+  top = with(top, settings_properties());  // units, seed, mesh, output
+  return with(top, {{"scene", scene()}, {"contact", contact()}, {"timeline", timeline_schema()}});
 }
 
 }  // namespace

@@ -36,14 +36,15 @@ struct CompiledSpec {
   // Collected from the tree once lowered: item by item, each item's in the order of
   // reef::features_in_world (post-order). Contact does not move them.
   std::vector<Feature> features;
-  std::string units = "cm";
-  std::uint32_t seed = 1;
-  QualityPreset preset = QualityPreset::preview;
+  // The spec's settings, whose defaults are their declarations' (lower/settings.cpp).
+  std::string units;
+  std::uint32_t seed{};
+  QualityPreset preset{};
   MeshQuality quality;
-  std::size_t max_triangles = 5'000'000;
+  std::size_t max_triangles{};
   std::optional<Box> bounds;  // mesh.bounds: every surface must lie inside
-  bool transmission = false;
-  double roughness = 0.45;
+  bool transmission{};
+  double roughness{};
 };
 
 struct LowerLimits {

@@ -1,5 +1,5 @@
 #pragma once
-// A raw node of the spec as its kind's builder reads it (reef/kind.hpp's ParamReader).
+// Reads a raw node of the spec for its kind's builder (reef/kind.hpp's ParamReader).
 #include <span>
 #include <string>
 
@@ -9,10 +9,10 @@
 
 namespace reef::compiler {
 
-class RawSpec final : public ParamReader {
+class SpecNodeReader final : public ParamReader {
  public:
   // `params` are the kind's: a key it leaves out reads as their default.
-  RawSpec(Diagnostics& diagnostics, const Value& v, const std::string& ptr, std::span<const Param> params)
+  SpecNodeReader(Diagnostics& diagnostics, const Value& v, const std::string& ptr, std::span<const Param> params)
       : diagnostics_(diagnostics), v_(v), ptr_(ptr), params_(params) {}
 
   double number(std::string_view key) override;
