@@ -21,7 +21,7 @@ namespace {
 constexpr double kDeg = kPi / 180.0;
 
 // Where one copy goes: the map from the template's space into the pattern's.
-struct Spot {
+struct CopyPlacement {
   mat4 frame{1.0};
   vec3 position{0.0};   // where coherent noise is sampled for this copy
   vec3 direction{0.0};  // outward: the ring's radius, the surface normal
@@ -165,7 +165,7 @@ mat4 place(vec3 origin, const mat3& turn) {
   return m;
 }
 
-std::vector<Spot> ring_placements(const Value& v) {
+std::vector<CopyPlacement> ring_placements(const Value& v) {
   const int count = static_cast<int>(number(v, "count"));
   const vec3 axis_in = vector3(v, "axis", {0, 1, 0});
   const vec3 axis = glm::length(axis_in) > 0 ? glm::normalize(axis_in) : vec3(0, 1, 0);
@@ -173,7 +173,7 @@ std::vector<Spot> ring_placements(const Value& v) {
   const vec3 centre = vector3(v, "centre");
   const double radius = number(v, "radius"), start = number(v, "start_angle") * kDeg;
   const bool orient = member(v, "orient").boolean;
-  std::vector<Spot> out;
+  std::vector<CopyPlacement> out;
   for (int k = 0; k < count; ++k) {
     const double a = start + 2 * kPi * k / count;
     const mat3 turn = rotation(axis, a) * base;
@@ -183,11 +183,11 @@ std::vector<Spot> ring_placements(const Value& v) {
   return out;
 }
 
-std::vector<Spot> grid_placements(const Value& v, std::size_t limit) {
+std::vector<CopyPlacement> grid_placements(const Value& v, std::size_t limit) {
   const std::vector<double> n = numbers(v, "counts");
-  if (n[0] * n[1] * n[2] > double(limit)) return std::vector<Spot>(limit + 1);  // refused by the caller, unbuilt
+  if (n[0] * n[1] * n[2] > double(limit)) return std::vector<CopyPlacement>(limit + 1);  // refused by the caller, unbuilt
   const vec3 spacing = vector3(v, "spacing", {1, 1, 1}), centre = vector3(v, "centre");
-  std::vector<Spot> out;
+  std::vector<CopyPlacement> out;
   for (int i = 0; i < static_cast<int>(n[0]); ++i)
     for (int j = 0; j < static_cast<int>(n[1]); ++j)
       for (int k = 0; k < static_cast<int>(n[2]); ++k) {
@@ -222,7 +222,7 @@ std::vector<vec3> staggered_grid(const Box& box, double h) {
 // pushed in by a seeded inset. poisson: the starts are darts, uniform in the target's
 // box; grid: the points of a staggered grid over the box at the spacing, in order (the
 // paper's grid of points, section 5.2), from the box's bottom up.
-std::vector<Spot> scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg32& rng) {
+std::vector<CopyPlacement> scatter_placements(const Value& v, const Tree& tree, NodeId target, Pcg32& rng) {
   const double spacing = number(v, "spacing");
   const std::size_t wanted = static_cast<std::size_t>(number(v, "count"));
   const std::vector<double> inset = numbers(v, "inset");
@@ -234,7 +234,7 @@ std::vector<Spot> scatter_placements(const Value& v, const Tree& tree, NodeId ta
   ss.step = glm::length(box.size()) / 200;
   ss.max_steps = 400;
   SurfaceScatter surface([&tree, target](vec3 p) { return evaluate(tree, target, p); }, ss, spacing);
-  std::vector<Spot> out;
+  std::vector<CopyPlacement> out;
   const std::size_t limit = wanted ? wanted : 10000;
   // One start: false when it found the surface but had no room there.
   auto try_start = [&](vec3 start, double depth) {
@@ -267,7 +267,7 @@ std::vector<Spot> scatter_placements(const Value& v, const Tree& tree, NodeId ta
 
 // The scatter's copies on its target, or an error naming why there are none or too few.
 // Errors before `errors_before` (the pattern's own, from its vary list) skip the placement.
-std::vector<Spot> scatter_on_target(LowerContext& cx, const Value& v, const std::string& ptr, std::optional<NodeId>& base,
+std::vector<CopyPlacement> scatter_on_target(LowerContext& cx, const Value& v, const std::string& ptr, std::optional<NodeId>& base,
                                     Pcg32& rng, std::size_t errors_before) {
   auto error = [&](const std::string& key, const std::string& message) {
     cx.diagnostics.error(DiagnosticCode::semantic, member(v, key).position, pointer_append(ptr, key), message);
@@ -290,7 +290,7 @@ std::vector<Spot> scatter_on_target(LowerContext& cx, const Value& v, const std:
                          std::to_string(kMostGridStarts) + " starts");
     return {};
   }
-  std::vector<Spot> placements = scatter_placements(v, cx.tree, *base, rng);
+  std::vector<CopyPlacement> placements = scatter_placements(v, cx.tree, *base, rng);
   const std::size_t wanted = static_cast<std::size_t>(number(v, "count"));
   if (placements.empty())
     error("on", "no copy could be placed on the target's surface: expected a target with a surface and a "
@@ -389,7 +389,7 @@ std::optional<RevolutionCurve> phyllotaxis_curve(LowerContext& cx, const Value& 
   return meridian;
 }
 
-std::vector<Spot> phyllotaxis_placements(LowerContext& cx, const Value& v, const std::string& ptr,
+std::vector<CopyPlacement> phyllotaxis_placements(LowerContext& cx, const Value& v, const std::string& ptr,
                                          std::optional<NodeId>& base, Pcg32& rng) {
   PhyllotaxisSettings ps = phyllotaxis_settings(cx, v, rng);
   const double size = number(v, "size");
@@ -428,7 +428,7 @@ std::vector<Spot> phyllotaxis_placements(LowerContext& cx, const Value& v, const
   SurfaceSearchSettings ss;
   ss.step = 0.25 * size;
   const bool orient = member(v, "orient").boolean;
-  std::vector<Spot> out;
+  std::vector<CopyPlacement> out;
   for (const Placement& c : placed.placements) {
     vec3 at = centre + vec3(c.x, c.y, c.z), normal = glm::normalize(c.normal);
     if (base)
@@ -453,7 +453,7 @@ NodeId lower_pattern(LowerContext& cx, const Value& v, const std::string& ptr, c
   Pcg32 rng(mix_seed(cx.seed, static_cast<std::uint64_t>(number(v, "seed", 0)) ^ pointer_salt(ptr)), 41);
   const std::vector<Variation> vary = read_variations(cx, v, ptr);
   std::optional<NodeId> base;
-  std::vector<Spot> placements;
+  std::vector<CopyPlacement> placements;
   if (kind == "ring") placements = ring_placements(v);
   else if (kind == "grid") placements = grid_placements(v, cx.limits.max_primitives);
   else if (kind == "phyllotaxis") {

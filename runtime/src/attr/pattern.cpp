@@ -29,17 +29,17 @@ Colour colour_of(const Mottle& m, vec3 p) {
   // A noise per seed, built here so Pattern stays a plain value. A creature's parts blend
   // patterns of a few seeds at every vertex: a table per seed, a few kept per thread, not
   // one rebuilt each time the seed changes.
-  struct Kept {
+  struct SeededNoise {
     std::uint64_t seed = ~0ULL;
     GradientNoise noise{0};
   };
-  thread_local std::array<Kept, 8> kept;
+  thread_local std::array<SeededNoise, 8> kept;
   thread_local std::size_t next = 0;
   const GradientNoise* noise = nullptr;
-  for (const Kept& k : kept)
+  for (const SeededNoise& k : kept)
     if (k.seed == m.seed) noise = &k.noise;
   if (!noise) {
-    Kept& k = kept[next++ % kept.size()];
+    SeededNoise& k = kept[next++ % kept.size()];
     k = {m.seed, GradientNoise(m.seed)};
     noise = &k.noise;
   }

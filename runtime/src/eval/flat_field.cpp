@@ -37,7 +37,7 @@ std::uint32_t FlatField::flatten(const Tree& tree, NodeId id) {
   nodes_.push_back({kind_of(n.data), 0, 0, 0, -1, n.bounds});
   const std::uint32_t param = std::visit([&](const auto& d) {
     using D = std::decay_t<decltype(d)>;
-    return push(std::get<std::vector<Kept<D>>>(params_), Kept<D>(kept(d)));
+    return push(std::get<std::vector<WalkForm<D>>>(params_), WalkForm<D>(walk_form(d)));
   }, n.data);
   // Children sit side by side so a node's slots are one range.
   const std::uint32_t first = static_cast<std::uint32_t>(children_.size());
@@ -167,7 +167,7 @@ S FlatField::gathered(const Op& op, const FlatNode& n, vec3 p) const {
 // The kind's own arithmetic, as the recursive walk (evaluate.cpp) uses it.
 template <FieldValue S, typename T>
 S FlatField::eval_as(const FlatNode& n, vec3 p) const {
-  const Kept<T>& x = param<T>(n);
+  const WalkForm<T>& x = param<T>(n);
   if constexpr (PrimitiveKind<T>) {
     if constexpr (kWithGradient<S>) return reef::sample(x, p);
     else return reef::value(x, p);

@@ -25,9 +25,15 @@ MeshQuality quality_for(QualityPreset preset) {
     // largest distance from the 72 anemone's mesh to its surface within 0.1% of its size.
     // Deferring manifold mode: 72 anemone final 1.27x faster (no second pass); draft and
     // preview 1.34x slower (a second pass), so they keep manifold mode from the start.
-    case QualityPreset::draft: return {0.003, 0.06, 25.0, 1.5, 1.0, 2.0, true, false};
-    case QualityPreset::preview: return {0.002, 0.05, 25.0, 1.5, 1.0, 2.0, true, false};
-    case QualityPreset::final: return {0.00045, 0.03, 30.0, 1.5, 0.08, 1.0, true, true};
+    case QualityPreset::draft:
+      return {.surface_error = 0.003, .facet_size = 0.06, .facet_angle = 25.0, .radius_factor = 1.5,
+              .crease_factor = 1.0, .thick_factor = 2.0, .sizing = true, .defer_manifold = false};
+    case QualityPreset::preview:
+      return {.surface_error = 0.002, .facet_size = 0.05, .facet_angle = 25.0, .radius_factor = 1.5,
+              .crease_factor = 1.0, .thick_factor = 2.0, .sizing = true, .defer_manifold = false};
+    case QualityPreset::final:
+      return {.surface_error = 0.00045, .facet_size = 0.03, .facet_angle = 30.0, .radius_factor = 1.5,
+              .crease_factor = 0.08, .thick_factor = 1.0, .sizing = true, .defer_manifold = true};
   }
   return {};
 }

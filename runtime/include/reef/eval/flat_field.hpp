@@ -11,10 +11,10 @@
 
 namespace reef {
 
-// What the flat walk keeps of a kind: the kind itself unless a prepared form is faster.
+// The form the flat walk evaluates a kind in: the kind itself unless a prepared form is faster.
 template <typename T>
-const T& kept(const T& x) { return x; }
-inline PreparedBend kept(const Bend& x) { return prepare(x); }
+const T& walk_form(const T& x) { return x; }
+inline PreparedBend walk_form(const Bend& x) { return prepare(x); }
 
 struct FlatFieldSettings {
   bool cull = true;           // skip subtrees whose bounds do not hold the point
@@ -51,17 +51,17 @@ class FlatField {
     std::vector<std::uint32_t> items;  // child slots (0 .. child_count - 1)
   };
 
-  // A kind's parameters as the walk keeps them (a bend with its ends worked out).
+  // A kind's parameters in their walk form (a bend with its ends worked out).
   template <typename T>
-  using Kept = std::decay_t<decltype(kept(std::declval<const T&>()))>;
+  using WalkForm = std::decay_t<decltype(walk_form(std::declval<const T&>()))>;
   template <typename V>
-  struct KeptArrays;
+  struct WalkFormArrays;
   template <typename... T>
-  struct KeptArrays<std::variant<T...>> {
-    using type = std::tuple<std::vector<Kept<T>>...>;
+  struct WalkFormArrays<std::variant<T...>> {
+    using type = std::tuple<std::vector<WalkForm<T>>...>;
   };
   template <typename T>
-  const Kept<T>& param(const FlatNode& n) const { return std::get<std::vector<Kept<T>>>(params_)[n.param]; }
+  const WalkForm<T>& param(const FlatNode& n) const { return std::get<std::vector<WalkForm<T>>>(params_)[n.param]; }
 
   // f.template operator()<T>() for the node kind's type T.
   template <typename F>
@@ -111,7 +111,7 @@ class FlatField {
   std::vector<FlatNode> nodes_;
   std::vector<std::uint32_t> children_;
   std::vector<Grid> grids_;
-  KeptArrays<NodeData>::type params_;
+  WalkFormArrays<NodeData>::type params_;
 };
 
 }  // namespace reef
