@@ -147,7 +147,8 @@ SpecParams<Spec> spec_params() {
 
 Spec read_spec(const Value& spec, const std::string& ptr) {
   Spec s;
-  read_spec_params(spec_params(), s, s.origins, spec, ptr);
+  static const SpecParams<Spec> params = spec_params();  // built once: their schema fragments are not free
+  read_spec_params(params, s, s.origins, spec, ptr);
   if (s.colours.palette.empty()) s.colours.palette.push_back(s.colours.blotch);
   return s;
 }

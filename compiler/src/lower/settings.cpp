@@ -90,7 +90,8 @@ void check_bounds(Settings& s, Diagnostics& diagnostics) {
 
 Settings read_settings(const Value& spec, Diagnostics& diagnostics) {
   Settings s;
-  read_spec_params(settings(), s, s.origins, spec, "");
+  static const SpecParams<Settings> params = settings();  // built once: their schema fragments are not free
+  read_spec_params(params, s, s.origins, spec, "");
   check_bounds(s, diagnostics);
   return s;
 }
@@ -98,7 +99,8 @@ Settings read_settings(const Value& spec, Diagnostics& diagnostics) {
 Material read_material(const Value& m) {
   Material out;
   Origins unused;
-  read_spec_params(material(), out, unused, m, "");
+  static const SpecParams<Material> params = material();
+  read_spec_params(params, out, unused, m, "");
   return out;
 }
 
