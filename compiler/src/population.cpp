@@ -353,6 +353,7 @@ std::optional<ExitCode> check_spec(Population& p) {
   const std::optional<std::string> read = read_file(r.spec);
   if (!read) return refuse(r.spec + ": cannot open the file");
   p.text = *read;
+  if (const std::string why = cannot_carry_text(*p.writer, p.text, r.spec); !why.empty()) return refuse(why);
   const LoadedSpec base = load_spec_text(p.text, r.spec, {}, r.threads);
   for (const Diagnostic& x : base.diagnostics.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";
   if (!base.spec) return ExitCode::invalid;

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "reef/compiler/api/console.hpp"
+#include "reef/compiler/source/reader.hpp"
 #include "reef/format.hpp"
 #include "reef/io/atomic_file.hpp"
 
@@ -122,11 +123,23 @@ std::string unwritable(const std::string& path) {
   return {};
 }
 
+namespace {
+std::string no_animation(const Writer& w) {
+  return "a " + std::string(w.extension) + " cannot carry a timeline's animation; a timeline writes:" +
+         supported_writers([](const Writer& x) { return x.animation; });
+}
+}  // namespace
+
+std::string cannot_carry_text(const Writer& w, const std::string& text, const std::string& name) {
+  if (w.animation) return {};
+  Diagnostics d;
+  const std::optional<Value> doc = read_document(text, name, d);
+  return doc && doc->type == Value::Type::mapping && doc->find("timeline") ? no_animation(w) : std::string();
+}
+
 std::string cannot_carry(const Writer& w, const LoadedSpec& loaded, bool parallel_mesher) {
   if (!loaded.timeline) return {};
-  if (!w.animation)
-    return "a " + std::string(w.extension) + " cannot carry a timeline's animation; a timeline writes:" +
-           supported_writers([](const Writer& x) { return x.animation; });
+  if (!w.animation) return no_animation(w);
   if (parallel_mesher) return "--unreproducible-parallel-mesh does not go with a timeline";
   return {};
 }

@@ -25,6 +25,9 @@ const Writer* choose_writer(const std::string& output, const std::string& format
 std::string unwritable(const std::string& path);
 // Why this writer cannot take this spec (a timeline to a writer without animation); empty when it can.
 std::string cannot_carry(const Writer& writer, const LoadedSpec& loaded, bool parallel_mesher);
+// The same from the spec's text alone, read but not checked: at once, before a timeline's
+// frames are lowered.
+std::string cannot_carry_text(const Writer& writer, const std::string& text, const std::string& name);
 
 // How every shape meshes.
 struct MeshStep {
