@@ -356,6 +356,7 @@ std::optional<ExitCode> check_spec(Population& p) {
     return refuse(r.spec + (read.too_large ? ": the file is over the size limit of " + std::to_string(ReaderLimits{}.max_bytes) + " bytes"
                                            : ": cannot read the file: " + read.error));
   p.text = *read.text;
+  if (const std::string why = cannot_carry_text(*p.writer, p.text, r.spec); !why.empty()) return refuse(why);
   const LoadedSpec base = load_spec_text(p.text, r.spec, {}, r.threads);
   for (const Diagnostic& x : base.diagnostics.list()) std::cerr << format_diagnostic(x, DiagnosticFormat::text) << "\n";
   if (!base.spec) return ExitCode::invalid;
