@@ -54,7 +54,7 @@ TEST(Pattern, RingPlacesItsCountAroundTheAxisFacingOut) {
 
 TEST(Pattern, GridCopiesAreSpacedAsAsked) {
   const CompiledSpec c = compile_text(kHead +
-      "  - kind: grid\n    counts: [4, 1, 3]\n    spacing: [2, 1, 1.5]\n    join: sum\n"
+      "  - kind: grid\n    counts: [4, 1, 3]\n    spacing: [2, 0, 1.5]\n    join: sum\n"
       "    child: {kind: point, radius: 0.4}\n");
   const auto placed = copies(c);
   ASSERT_EQ(placed.size(), 12u);
@@ -154,7 +154,7 @@ TEST(Pattern, RangesDrawPerCopyWithinTheirBounds) {
 TEST(Pattern, NoiseVariesSmoothlyOverTheCopies) {
   // Coherent noise: neighbouring copies differ less than copies far apart.
   const CompiledSpec c = compile_text(kHead +
-      "  - kind: grid\n    counts: [40, 1, 1]\n    spacing: [0.1, 1, 1]\n"
+      "  - kind: grid\n    counts: [40, 1, 1]\n    spacing: [0.1, 0, 0]\n"
       "    child: {kind: point, radius: 0.5}\n    vary:\n      - {field: /radius, noise: 0.3, frequency: 0.4}\n");
   std::vector<double> r;
   for (NodeId id : of_kind(c, NodeKind::k_point)) r.push_back(std::get<Point>(c.tree.node(id).data).shape.radius);

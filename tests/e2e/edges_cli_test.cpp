@@ -396,6 +396,11 @@ TEST(Edges, WarningsAreRealAndWarningsAsErrorsFailsOnThem) {
   const test::ReefcRun clean = reefc("validate --warnings-as-errors " + quiet);
   EXPECT_EQ(clean.code, 0) << clean.out;
   EXPECT_EQ(clean.out, "");
+  // One spacing written for every axis is not a value meant for the axes of one copy.
+  const std::string uniform = write_spec("grid_uniform.yaml",
+                                         "version: 1\nscene:\n  - kind: grid\n    counts: [3, 1, 1]\n    spacing: [2, 2, 2]\n"
+                                         "    child: {kind: point, radius: 0.5}\n");
+  EXPECT_EQ(reefc("validate --warnings-as-errors " + uniform).out, "");
   // An item whose box misses mesh.bounds: compiling it is certain to fail, and validate says so first.
   const std::string far = write_spec("far.yaml",
                                      "version: 1\nmesh:\n  bounds: {min: [-5, -5, -5], max: [5, 5, 5]}\nscene:\n"

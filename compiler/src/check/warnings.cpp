@@ -13,14 +13,24 @@ const Value* written(const Value& v, std::string_view key) {
   return m && !m->is_default ? m : nullptr;
 }
 
-// A grid's spacing along an axis that has one copy moves nothing.
+// A grid's spacing along an axis that has one copy moves nothing. Said when that value is
+// one of its own (not 0, and unlike the spacing of every axis that has copies): a uniform
+// [1, 1, 1] is one spacing written three times, not a value that was meant to act.
 void grid_spacing(const Value& v, const std::string& ptr, Diagnostics& d) {
   const Value* counts = v.find("counts");
   const Value* spacing = written(v, "spacing");
   if (!counts || !spacing || counts->items.size() != 3 || spacing->items.size() != 3) return;
+  const auto spread = [&](std::size_t k) { return counts->items[k].number > 1; };
   for (std::size_t k = 0; k < 3; ++k) {
     const Value& s = spacing->items[k];
-    if (counts->items[k].number != 1 || s.number == 0) continue;
+    if (spread(k) || s.number == 0) continue;
+    bool others = false, same = false;
+    for (std::size_t j = 0; j < 3; ++j)
+      if (spread(j)) {
+        others = true;
+        same = same || spacing->items[j].number == s.number;
+      }
+    if (!others || same) continue;
     d.warning(DiagnosticCode::has_no_effect, s.position, pointer_append(pointer_append(ptr, "spacing"), k),
               std::string("the spacing along ") + kAxes[k] + " (" + format_number(s.number) + ") has no effect: counts" +
                   " along " + kAxes[k] + " is 1",

@@ -104,7 +104,8 @@ constexpr CodeText kCodeTexts[] = {
      "The file is empty, or holds only comments. A spec starts with 'version: 1'."},
     {DiagnosticCode::has_no_effect, "A value that has no effect here.",
      "The spec is valid, but a value it sets changes nothing in the combination it is in: a grid's spacing along "
-     "an axis of one copy, a phyllotaxis's cycle_scale values past its listed cycles. This is a warning: the spec compiles; "
+     "an axis of one copy (a value of its own there, not one spacing written for every axis), a phyllotaxis's "
+     "cycle_scale values past its listed cycles. This is a warning: the spec compiles; "
      "'validate --warnings-as-errors' fails on it. Remove the value, or change what makes it void."},
     {DiagnosticCode::outside_bounds, "A scene item that lies wholly outside mesh.bounds.",
      "mesh.bounds declares the box every surface must lie in. This item's own box (which holds all of its surface) "
