@@ -49,7 +49,8 @@ TEST(Cli, ValidateExitCodes) {
   EXPECT_EQ(reefc("validate " + write_spec("ok.yaml", kValid)).code, 0);
   const CommandResult bad = reefc("validate " + write_spec("bad.yaml", kInvalid));
   EXPECT_EQ(bad.code, 1);
-  EXPECT_NE(bad.out.find("_bad.yaml:4:5: error: /scene/0/radus: unknown key 'radus' (did you mean 'radius'?)"),
+  EXPECT_NE(bad.out.find("_bad.yaml:4:5: error: /scene/0/radus: unknown key 'radus' (did you mean 'radius'? 'radius' is "
+                         "required, and missing here)"),
             std::string::npos)
       << bad.out;
   EXPECT_EQ(reefc("validate /nonexistent/spec.yaml").code, 2);
