@@ -16,10 +16,10 @@
 
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/compile.hpp"
+#include "reef/compiler/source/input.hpp"
 #include "reef/compiler/source/reader.hpp"
 #include "reef/export/gltf.hpp"
 #include "reef/io/atomic_file.hpp"
-#include "reef/compiler/source/input.hpp"
 #include "reef/io/read_file.hpp"
 
 namespace reef::compiler {
@@ -324,7 +324,10 @@ int run_population(const PopulationRequest& r) {
   }
 
   const SourceRead read = read_source(r.spec, ReaderLimits{}.max_bytes);
-  if (!read.text) return usage(r.spec + (read.too_large ? ": the file is over the size limit of " + std::to_string(ReaderLimits{}.max_bytes) + " bytes" : ": cannot read the file: " + read.error));
+  if (!read.text)
+    return usage(r.spec + (read.too_large ? ": the file is over the size limit of " +
+                                                std::to_string(ReaderLimits{}.max_bytes) + " bytes"
+                                          : ": cannot read the file: " + read.error));
   const std::string& text = *read.text;
   // The spec as written must be valid; a seed cannot repair it.
   const LoadedSpec base = load_spec_text(text, r.spec);
