@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "reef/compiler/source/reader.hpp"
 #include "support/helpers.hpp"
 #include "support/run_reefc.hpp"
 
@@ -569,6 +570,16 @@ TEST(SarifMultitool, ReefcsSarifPassesGithubsRules) {
   EXPECT_TRUE(std::any_of(found.begin(), found.end(), [](const std::string& f) { return f.rfind("error GH2012: ", 0) == 0; }))
       << found.size();
   for (const fs::path& p : {all, missing, bad}) fs::remove(p);
+}
+
+// The explanations name the reader's limits: they must be the limits.
+TEST(Edges, ExplanationsSayTheReadersOwnLimits) {
+  const compiler::ReaderLimits limits;
+  EXPECT_EQ(limits.max_bytes, 4u << 20);
+  EXPECT_NE(reefc("explain file-too-large").out.find("(4 MiB)"), std::string::npos);
+  EXPECT_NE(reefc("explain too-deep").out.find("at most " + std::to_string(limits.max_depth) + " levels"), std::string::npos);
+  EXPECT_EQ(limits.max_alias_nodes, 100'000u);
+  EXPECT_NE(reefc("explain alias-limit").out.find("100 000 in all"), std::string::npos);
 }
 
 TEST(Edges, SarifRulesCarryTheExplanationsAndTheDriverItsHome) {
