@@ -163,6 +163,17 @@ TEST(Edges, DashReadsTheSpecFromStdinInEveryCommand) {
   EXPECT_EQ(invalid.code, 1);
   EXPECT_NE(invalid.out.find("<stdin>:4:5: error: /scene/0/radus: unknown key 'radus'"), std::string::npos) << invalid.out;
   EXPECT_NE(invalid.out.find("  4 |     radus: 1\n"), std::string::npos) << invalid.out;  // the excerpt from stdin's text
+  // SARIF names stdin as the other formats do, with code point columns from its text.
+  const std::string wide = write_spec("wide.yaml", "version: 1\nscene:\n  - {kind: point, \xc3\xa9t\xc3\xa9: 1, radius: -1}\n");
+  const json log = json::parse(reefc("validate --format sarif - < " + wide).out);
+  bool found = false;
+  for (const json& r : log["runs"][0]["results"]) {
+    if (r["ruleId"] != "out-of-range") continue;
+    found = true;
+    EXPECT_EQ(r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"], "%3Cstdin%3E");
+    EXPECT_EQ(r["locations"][0]["physicalLocation"]["region"]["startColumn"], 35);
+  }
+  EXPECT_TRUE(found);
   const test::ReefcRun tree = reefc("tree - < " + spec);
   EXPECT_EQ(tree.code, 0);
   EXPECT_EQ(tree.out, reefc("tree " + spec).out);

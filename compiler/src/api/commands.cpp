@@ -13,6 +13,7 @@
 #include "reef/compiler/dump/golden.hpp"
 #include "reef/compiler/dump/reference.hpp"
 #include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/compiler/source/input.hpp"
 #include "reef/compiler/source/sarif.hpp"
 #include "reef/compiler/timeline/cli.hpp"
 #include "reef/export/html.hpp"
@@ -184,7 +185,7 @@ ExitCode run_validate(const ValidateRequest& r) {
     else if (invalid && code == ExitCode::ok) code = ExitCode::invalid;
     if (!sarif) continue;
     diagnostics.insert(diagnostics.end(), loaded.diagnostics.list().begin(), loaded.diagnostics.list().end());
-    sources.emplace(f, texts.emplace_back(std::move(loaded.source)));
+    sources.emplace(source_name(f), texts.emplace_back(std::move(loaded.source)));  // keyed as the diagnostics name it
   }
   if (sarif) std::cout << format_sarif(diagnostics, sources, kReefVersion) << "\n";
   return code;
