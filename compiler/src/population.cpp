@@ -19,9 +19,9 @@
 #include "reef/compiler/api/pipeline.hpp"
 #include "reef/compiler/api/console.hpp"
 #include "reef/compiler/compile.hpp"
+#include "reef/compiler/source/input.hpp"
 #include "reef/compiler/source/reader.hpp"
 #include "reef/io/atomic_file.hpp"
-#include "reef/compiler/source/input.hpp"
 #include "reef/io/read_file.hpp"
 
 namespace reef::compiler {

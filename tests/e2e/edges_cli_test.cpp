@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "reef/compiler/source/reader.hpp"
 #include "support/helpers.hpp"
 #include "support/run_reefc.hpp"
 
@@ -162,6 +163,17 @@ TEST(Edges, DashReadsTheSpecFromStdinInEveryCommand) {
   EXPECT_EQ(invalid.code, 1);
   EXPECT_NE(invalid.out.find("<stdin>:4:5: error: /scene/0/radus: unknown key 'radus'"), std::string::npos) << invalid.out;
   EXPECT_NE(invalid.out.find("  4 |     radus: 1\n"), std::string::npos) << invalid.out;  // the excerpt from stdin's text
+  // SARIF names stdin as the other formats do, with code point columns from its text.
+  const std::string wide = write_spec("wide.yaml", "version: 1\nscene:\n  - {kind: point, \xc3\xa9t\xc3\xa9: 1, radius: -1}\n");
+  const json log = json::parse(reefc("validate --format sarif - < " + wide).out);
+  bool found = false;
+  for (const json& r : log["runs"][0]["results"]) {
+    if (r["ruleId"] != "out-of-range") continue;
+    found = true;
+    EXPECT_EQ(r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"], "%3Cstdin%3E");
+    EXPECT_EQ(r["locations"][0]["physicalLocation"]["region"]["startColumn"], 35);
+  }
+  EXPECT_TRUE(found);
   const test::ReefcRun tree = reefc("tree - < " + spec);
   EXPECT_EQ(tree.code, 0);
   EXPECT_EQ(tree.out, reefc("tree " + spec).out);
@@ -396,6 +408,11 @@ TEST(Edges, WarningsAreRealAndWarningsAsErrorsFailsOnThem) {
   const test::ReefcRun clean = reefc("validate --warnings-as-errors " + quiet);
   EXPECT_EQ(clean.code, 0) << clean.out;
   EXPECT_EQ(clean.out, "");
+  // One spacing written for every axis is not a value meant for the axes of one copy.
+  const std::string uniform = write_spec("grid_uniform.yaml",
+                                         "version: 1\nscene:\n  - kind: grid\n    counts: [3, 1, 1]\n    spacing: [2, 2, 2]\n"
+                                         "    child: {kind: point, radius: 0.5}\n");
+  EXPECT_EQ(reefc("validate --warnings-as-errors " + uniform).out, "");
   // An item whose box misses mesh.bounds: compiling it is certain to fail, and validate says so first.
   const std::string far = write_spec("far.yaml",
                                      "version: 1\nmesh:\n  bounds: {min: [-5, -5, -5], max: [5, 5, 5]}\nscene:\n"
@@ -569,6 +586,16 @@ TEST(SarifMultitool, ReefcsSarifPassesGithubsRules) {
   EXPECT_TRUE(std::any_of(found.begin(), found.end(), [](const std::string& f) { return f.rfind("error GH2012: ", 0) == 0; }))
       << found.size();
   for (const fs::path& p : {all, missing, bad}) fs::remove(p);
+}
+
+// The explanations name the reader's limits: they must be the limits.
+TEST(Edges, ExplanationsSayTheReadersOwnLimits) {
+  const compiler::ReaderLimits limits;
+  EXPECT_EQ(limits.max_bytes, 4u << 20);
+  EXPECT_NE(reefc("explain file-too-large").out.find("(4 MiB)"), std::string::npos);
+  EXPECT_NE(reefc("explain too-deep").out.find("at most " + std::to_string(limits.max_depth) + " levels"), std::string::npos);
+  EXPECT_EQ(limits.max_alias_nodes, 100'000u);
+  EXPECT_NE(reefc("explain alias-limit").out.find("100 000 in all"), std::string::npos);
 }
 
 TEST(Edges, SarifRulesCarryTheExplanationsAndTheDriverItsHome) {
