@@ -32,6 +32,14 @@ reef_require_tool(${REEF_NPM_TOOLS_FOUND} "the npm test tools (tests/tools/node_
 # `all`); see the tsan.* entries below.
 set(REEF_TSAN_TESTS reef_runtime_tests reef_creature_mesh_tests reef_population_tests reef_timeline_tests)
 
+# The GoogleTest tests of the slow tier: final quality, or every example compiled over and
+# over (the determinism sweep was 495 s of a Release run on a loaded machine; the
+# sanitizer tree compiles every example once at draft and preview instead).
+set(REEF_SLOW_TESTS
+  Reliability.EveryExampleGivesTheSameBytesAtOneAndTwoThreads
+  CreatureMesh.EveryAnemoneTipSurvivesEveryPreset
+  CreatureMesh.EveryVisibleStarBumpIsInTheFinalMesh)
+
 # A GoogleTest binary, its tests discovered one ctest entry each. The label is `e2e` for the
 # binaries of e2e/ and `unit` for the others; every test gets node (REEF_NODE) so that the
 # ones that run the npm tools run here and nowhere else.
@@ -50,7 +58,17 @@ function(reef_test name)
       set(label e2e)
     endif()
   endforeach()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS ${label}
+  # A sanitizer owns malloc, so there is no glibc heap to prepare: that test runs in the
+  # plain trees only, rather than showing as skipped here.
+  set(left_out ${REEF_SLOW_TESTS})
+  if(REEF_SANITIZE)
+    list(APPEND left_out Heap.PreparedHeapAsksForHugePages)
+  endif()
+  list(JOIN left_out ":" left_out)
+  list(JOIN REEF_SLOW_TESTS ":" slow)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${left_out}" PROPERTIES TIMEOUT 600 LABELS ${label}
+    ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${slow}" PROPERTIES TIMEOUT 1200 LABELS slow
     ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
 endfunction()
 

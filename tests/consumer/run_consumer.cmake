@@ -51,7 +51,7 @@ foreach(want ".TH REEFC 1" ".SH \"REEFC COMPILE\"" ".SH \"REEFC VALIDATE\"" ".SH
   endif()
 endforeach()
 set(completion ${prefix}/share/bash-completion/completions/reefc)
-foreach(words "reefc co|compile" "reefc compile --qu|--quality" "reefc validate --warn|--warnings-as-errors" "reefc tree --che|--check")
+foreach(words "reefc co|compile" "reefc compile --qual|--quality" "reefc validate --warn|--warnings-as-errors" "reefc tree --che|--check")
   string(REPLACE "|" ";" parts "${words}")
   list(GET parts 0 line)
   list(GET parts 1 want)
