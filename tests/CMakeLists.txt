@@ -257,7 +257,7 @@ add_dependencies(reef_docs_tests reefc)
 # Reef as a library: install this build into a fresh prefix, then configure, build and run
 # tests/consumer against it with find_package(Reef).
 add_test(NAME consumer.find_package
-  COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DREEF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -DREEF_CXX=${CMAKE_CXX_COMPILER} "-DREEF_GENERATOR=${CMAKE_GENERATOR}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600 LABELS e2e)

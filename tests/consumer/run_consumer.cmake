@@ -3,9 +3,9 @@
 # project would use Reef. Fails unless the consumer prints a positive triangle count, or
 # when its compile read a CGAL (or tinygltf, yaml-cpp) header.
 #
-#   cmake -DREEF_BUILD_DIR=build -DREEF_CONSUMER_SOURCE=tests/consumer -DREEF_WORK_DIR=DIR
+#   cmake -DREEF_BUILD_DIR=build -DREEF_SOURCE_DIR=. -DREEF_CONSUMER_SOURCE=tests/consumer -DREEF_WORK_DIR=DIR
 #         [-DREEF_CXX=c++] [-DREEF_GENERATOR=...] -P tests/consumer/run_consumer.cmake
-foreach(var REEF_BUILD_DIR REEF_CONSUMER_SOURCE REEF_WORK_DIR)
+foreach(var REEF_BUILD_DIR REEF_SOURCE_DIR REEF_CONSUMER_SOURCE REEF_WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
   endif()
@@ -66,14 +66,29 @@ foreach(words "reefc co|compile" "reefc compile --qual|--quality" "reefc validat
 endforeach()
 message(STATUS "consumer: man page and bash completion installed and complete")
 
-# The public API is a short list: the build's private headers stay out of the install.
-foreach(f include/reef/mesh/heap.hpp include/reef/mesh/value_cache.hpp include/reef/mesh/sizing.hpp
-          include/reef/compiler/lower/access.hpp include/reef/compiler/lower/context.hpp
-          include/reef/compiler/lower/stomphia.hpp include/reef/compiler/source/excerpt.hpp)
-  if(EXISTS ${prefix}/${f})
+# The build's private headers stay out of the install: every header of the source tree's
+# internal/ folders (under the path it would have in include/) and of the creature folders.
+file(GLOB_RECURSE private RELATIVE ${REEF_SOURCE_DIR}/runtime/src/internal ${REEF_SOURCE_DIR}/runtime/src/internal/*.hpp)
+file(GLOB_RECURSE private_compiler RELATIVE ${REEF_SOURCE_DIR}/compiler/src/internal ${REEF_SOURCE_DIR}/compiler/src/internal/*.hpp)
+file(GLOB_RECURSE creatures RELATIVE ${REEF_SOURCE_DIR}/compiler ${REEF_SOURCE_DIR}/compiler/creatures/*.hpp)
+list(APPEND private ${private_compiler})
+list(LENGTH private private_count)
+if(private_count LESS 10)
+  message(FATAL_ERROR "consumer: found only ${private_count} private headers under ${REEF_SOURCE_DIR}/*/src/internal")
+endif()
+file(GLOB_RECURSE installed_any RELATIVE ${prefix}/include ${prefix}/include/*)
+foreach(f ${private})
+  if(EXISTS ${prefix}/include/${f})
     message(FATAL_ERROR "consumer: the install holds the private header ${f}")
   endif()
 endforeach()
+list(LENGTH creatures creature_count)
+foreach(i ${installed_any})
+  if(i MATCHES "(^|/)creatures/")
+    message(FATAL_ERROR "consumer: the install holds the creature header ${i}")
+  endif()
+endforeach()
+message(STATUS "consumer: none of ${private_count} private and ${creature_count} creature headers installed")
 # Every installed header compiles on its own, against the install alone: none includes a
 # header left out of it.
 file(GLOB_RECURSE installed RELATIVE ${prefix}/include ${prefix}/include/reef/*.hpp)
