@@ -190,7 +190,8 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/viewer)
 add_test(NAME e2e.viewer.compile
   COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${PROJECT_SOURCE_DIR}/examples/stomphia_coccinea_72.yaml
     -o ${REEF_VIEWER_HTML} --quiet --quality draft)
-set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_SETUP e2e_viewer TIMEOUT 600 LABELS browser)
+# The page is reefc's own writer, so its compile is e2e (the sanitizer tree runs it too).
+set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_SETUP e2e_viewer TIMEOUT 600 LABELS e2e)
 find_program(REEF_CHROMIUM NAMES chromium chromium-browser DOC "Headless Chromium for the viewer page's tests")
 reef_require_tool("${REEF_CHROMIUM}" "Chromium" "the viewer page's and model-viewer's tests")
 if(NOT REEF_CHROMIUM)
