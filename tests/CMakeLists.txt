@@ -184,7 +184,8 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 # The viewer page: the 72 anemone's page at draft, checked beside the .glb of the same
 # compile above (the very bytes inside, nothing that would fetch), then in headless Chromium
 # (it loads without a console error and draws the model). tools/setup.sh --test installs
-# Chromium; without it (and not under CI=true) the browser tests are not registered.
+# Chromium; without it (and not under CI=true) the Chromium tests skip and model-viewer's
+# is not registered.
 set(REEF_VIEWER_HTML ${PROJECT_BINARY_DIR}/e2e/viewer/stomphia_coccinea_72.draft.html)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/viewer)
 add_test(NAME e2e.viewer.compile
@@ -237,7 +238,8 @@ if(BLENDER_EXECUTABLE)
 endif()
 # A filtered entry whose filter selects nothing fails (the check above, shown failing).
 reef_filtered_test(ctest.empty_filter_fails reef_tree_diff_tests "NoSuchSuite.*")
-set_tests_properties(ctest.empty_filter_fails PROPERTIES WILL_FAIL TRUE LABELS unit)
+set_tests_properties(ctest.empty_filter_fails PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "pattern 'NoSuchSuite[.][*]' selects no test")
 # The tests that run node (the Khronos validator over the anemone's materials and every
 # timeline frame, ajv over the schema and over reefc's SARIF) are discovered with the
 # others, which all carry REEF_NODE.
@@ -261,4 +263,5 @@ add_test(NAME consumer.find_package
   COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DREEF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -DREEF_CXX=${CMAKE_CXX_COMPILER} "-DREEF_GENERATOR=${CMAKE_GENERATOR}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600 LABELS e2e)
+# It compiles every installed header on its own: 491 s on a loaded 2-core machine.
+set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 1500 LABELS e2e)
