@@ -344,6 +344,28 @@ TEST(Docs, TheReadmesFirstCommandBuildsReefcAloneAndCompilesTheAnemone) {
   EXPECT_TRUE(fs::exists(fs::path(test::source_dir()) / "examples" / "stomphia_coccinea_72.yaml"));
 }
 
+// The first command's configure step, run as the README writes it (into a scratch build
+// folder): it needs no test tool and gives no test or benchmark target, only reefc and its
+// libraries.
+TEST(Docs, TheReadmesFirstConfigureHasNoTestTargets) {
+  const std::vector<std::string> commands = readme_commands();
+  ASSERT_EQ(commands.size(), 2u);
+  const std::string& first = commands[0];
+  const std::size_t from = first.find("cmake -S . -B build ");
+  ASSERT_NE(from, std::string::npos) << first;
+  const std::size_t to = first.find(" && ", from);
+  std::string configure = first.substr(from, to - from);
+  const fs::path dir = fs::temp_directory_path() / ("reef_first_command_" + std::to_string(::getpid()));
+  configure.replace(configure.find("-B build "), 9, "-B " + dir.string() + " ");
+  const test::ReefcRun run = test::run_command("cd " + std::string(REEF_SOURCE_DIR) + " && " + configure + " >/dev/null && cmake --build " +
+                                               dir.string() + " --target help");
+  fs::remove_all(dir);
+  ASSERT_EQ(run.code, 0) << configure << "\n" << run.err;
+  EXPECT_NE(run.out.find("... reefc"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("_tests"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("... bench"), std::string::npos) << run.out;
+}
+
 TEST(Docs, CiRunsTheReadmesSecondCommand) {
   const std::vector<std::string> commands = readme_commands();
   ASSERT_EQ(commands.size(), 2u);
