@@ -32,6 +32,14 @@ reef_require_tool(${REEF_NPM_TOOLS_FOUND} "the npm test tools (tests/tools/node_
 # `all`); see the tsan.* entries below.
 set(REEF_TSAN_TESTS reef_runtime_tests reef_creature_mesh_tests reef_population_tests reef_timeline_tests)
 
+# The GoogleTest tests of the slow tier: final quality, or every example compiled over and
+# over (the determinism sweep was 495 s of a Release run on a loaded machine; the
+# sanitizer tree compiles every example once at draft and preview instead).
+set(REEF_SLOW_TESTS
+  Reliability.EveryExampleGivesTheSameBytesAtOneAndTwoThreads
+  CreatureMesh.EveryAnemoneTipSurvivesEveryPreset
+  CreatureMesh.EveryVisibleStarBumpIsInTheFinalMesh)
+
 # A GoogleTest binary, its tests discovered one ctest entry each. The label is `e2e` for the
 # binaries of e2e/ and `unit` for the others; every test gets node (REEF_NODE) so that the
 # ones that run the npm tools run here and nowhere else.
@@ -50,7 +58,17 @@ function(reef_test name)
       set(label e2e)
     endif()
   endforeach()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS ${label}
+  # A sanitizer owns malloc, so there is no glibc heap to prepare: that test runs in the
+  # plain trees only, rather than showing as skipped here.
+  set(left_out ${REEF_SLOW_TESTS})
+  if(REEF_SANITIZE)
+    list(APPEND left_out Heap.PreparedHeapAsksForHugePages)
+  endif()
+  list(JOIN left_out ":" left_out)
+  list(JOIN REEF_SLOW_TESTS ":" slow)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${left_out}" PROPERTIES TIMEOUT 600 LABELS ${label}
+    ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${slow}" PROPERTIES TIMEOUT 1200 LABELS slow
     ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
 endfunction()
 
@@ -169,13 +187,15 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 # The viewer page: the 72 anemone's page at draft, checked beside the .glb of the same
 # compile above (the very bytes inside, nothing that would fetch), then in headless Chromium
 # (it loads without a console error and draws the model). tools/setup.sh --test installs
-# Chromium; without it (and not under CI=true) the browser tests are not registered.
+# Chromium; without it (and not under CI=true) the Chromium tests skip and model-viewer's
+# is not registered.
 set(REEF_VIEWER_HTML ${PROJECT_BINARY_DIR}/e2e/viewer/stomphia_coccinea_72.draft.html)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/viewer)
 add_test(NAME e2e.viewer.compile
   COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${PROJECT_SOURCE_DIR}/examples/stomphia_coccinea_72.yaml
     -o ${REEF_VIEWER_HTML} --quiet --quality draft)
-set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_SETUP e2e_viewer TIMEOUT 600 LABELS browser)
+# The page is reefc's own writer, so its compile is e2e (the sanitizer tree runs it too).
+set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_SETUP e2e_viewer TIMEOUT 600 LABELS e2e)
 find_program(REEF_CHROMIUM NAMES chromium chromium-browser DOC "Headless Chromium for the viewer page's tests")
 reef_require_tool("${REEF_CHROMIUM}" "Chromium" "the viewer page's and model-viewer's tests")
 if(NOT REEF_CHROMIUM)
@@ -227,7 +247,8 @@ if(BLENDER_EXECUTABLE)
 endif()
 # A filtered entry whose filter selects nothing fails (the check above, shown failing).
 reef_filtered_test(ctest.empty_filter_fails reef_tree_diff_tests "NoSuchSuite.*")
-set_tests_properties(ctest.empty_filter_fails PROPERTIES WILL_FAIL TRUE LABELS unit)
+set_tests_properties(ctest.empty_filter_fails PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "pattern 'NoSuchSuite[.][*]' selects no test")
 # The tests that run node (the Khronos validator over the anemone's materials and every
 # timeline frame, ajv over the schema and over reefc's SARIF) are discovered with the
 # others, which all carry REEF_NODE.
@@ -248,8 +269,9 @@ add_dependencies(reef_docs_tests reefc)
 # Reef as a library: install this build into a fresh prefix, then configure, build and run
 # tests/consumer against it with find_package(Reef).
 add_test(NAME consumer.find_package
-  COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  COMMAND ${CMAKE_COMMAND} -DREEF_BUILD_DIR=${PROJECT_BINARY_DIR} -DREEF_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DREEF_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DREEF_WORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -DREEF_CXX=${CMAKE_CXX_COMPILER} "-DREEF_GENERATOR=${CMAKE_GENERATOR}"
-    -DREEF_SOURCE_DIR=${PROJECT_SOURCE_DIR} "-DREEF_FRONT_DOOR=${REEF_FRONT_DOOR}"
+    "-DREEF_FRONT_DOOR=${REEF_FRONT_DOOR}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600 LABELS e2e)
+# It installs, then builds the consumer and compiles each installed header on its own.
+set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 1500 LABELS e2e)
