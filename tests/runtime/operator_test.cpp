@@ -345,7 +345,16 @@ TEST(ControlledBlend, GradientMatchesFiniteDifferencesOnBothSidesOfEverySwitch) 
     ASSERT_LT(glm::length(analytic - numeric), 1e-5 * std::max(1.0, glm::length(numeric)))
         << "group " << group << " at " << p.x << " " << p.y << " " << p.z;
     ++checked[group];
-    if (f[0] > 0.01 && f[2] > 0.01) ++all_three;
+    if (f[0] > 0.01 && f[2] > 0.01) {
+      // Where all three reach, the plain sum's gradient would add the third child's.
+      ++all_three;
+      vec3 sum(0.0);
+      for (int k = 0; k < 3; ++k) sum += evaluate(t, t.node(t.root()).children[k], p).gradient;
+      const vec3 absent = evaluate(t, t.node(t.root()).children[group == 0 ? 2 : 0], p).gradient;
+      if (glm::length(absent) > 0.05) {
+        EXPECT_GT(glm::length(analytic - sum), 0.5 * glm::length(absent));
+      }
+    }
   }
   EXPECT_GT(checked[0], 500);
   EXPECT_GT(checked[1], 500);
