@@ -137,6 +137,38 @@ TEST(CreatureMesh, EveryBentAnemoneTipIsOnItsMesh) {
   EXPECT_EQ(tips.present, 72u);
 }
 
+// feature_coverage, the oracle of the tip and bump tests, shown meshes that lack what it
+// looks for: a tip cut off (every vertex within its reach removed) is reported missing,
+// and so is every tip of a mesh moved aside by 10 cm.
+TEST(CreatureMesh, FeatureCoverageReportsACutOffTipMissing) {
+  const CompiledSpec spec = load_example("stomphia_coccinea_72.yaml");
+  CompileOptions o;
+  o.quality = QualityPreset::draft;
+  const auto meshes = mesh_spec(spec, o);
+  ASSERT_TRUE(meshes[0].result.status.ok()) << meshes[0].result.status.message;
+  const Mesh& whole = meshes[0].result.mesh;
+  const std::string item = spec.items[0].name;
+  ASSERT_EQ(feature_coverage(whole, spec.features, item, "tentacle_tip").present, 72u);
+  std::vector<Feature> tips;
+  for (const Feature& f : spec.features)
+    if (f.kind == "tentacle_tip") tips.push_back(f);
+  for (std::size_t k : {std::size_t(0), std::size_t(40), std::size_t(71)}) {
+    const Feature& tip = tips.at(k);
+    Mesh cut = whole;
+    cut.positions.clear();
+    for (const vec3& p : whole.positions)
+      if (glm::length(p - tip.position) > 3.0 * tip.radius) cut.positions.push_back(p);
+    ASSERT_LT(cut.positions.size(), whole.positions.size()) << "tip " << k << " had no vertex to cut";
+    const Coverage c = feature_coverage(cut, spec.features, item, "tentacle_tip");
+    EXPECT_EQ(c.total, 72u);
+    EXPECT_LE(c.present, 71u) << "tip " << k << " cut off, still reported present";
+    EXPECT_GE(c.present, 70u) << "tip " << k << ": the cut took a neighbour's too";
+  }
+  Mesh moved = whole;
+  for (vec3& p : moved.positions) p += vec3(10, 0, 0);
+  EXPECT_EQ(feature_coverage(moved, spec.features, item, "tentacle_tip").present, 0u);
+}
+
 TEST(CreatureMesh, EveryAnemoneTipSurvivesEveryPreset) {
   const CompiledSpec spec = load_example("stomphia_coccinea_72.yaml");
   for (QualityPreset q : {QualityPreset::draft, QualityPreset::preview, QualityPreset::final}) {

@@ -177,6 +177,25 @@ TEST_F(AnemoneMaterials, TranslucentMaterialsUseTransmissionAndVolumeWithoutRequ
     EXPECT_GT(thickness, 0.0);
     EXPECT_LT(thickness, 0.01);
   }
+  // Every translucent material at the creature's own values: tentacles let 0.7 of the
+  // light through, the disk 0.4; a tentacle's volume is as thick as its base is wide.
+  std::set<double> base_widths;
+  for (const Feature& f : spec_->features)
+    if (f.kind == "tentacle_base") base_widths.insert(2 * f.radius * spec_->tree.metres_per_unit);
+  std::size_t tentacle_materials = 0;
+  for (const json& m : doc()["materials"]) {
+    if (m["name"] == "wet_skin") continue;
+    SCOPED_TRACE(m.dump());
+    const double transmission = m["extensions"]["KHR_materials_transmission"]["transmissionFactor"];
+    EXPECT_EQ(transmission, m["name"] == "tentacle" ? 0.7 : 0.4);
+    if (m["name"] != "tentacle") continue;
+    ++tentacle_materials;
+    const double thickness = m["extensions"]["KHR_materials_volume"]["thicknessFactor"];
+    bool a_base = false;
+    for (double w : base_widths) a_base = a_base || std::abs(w - thickness) < 1e-12;
+    EXPECT_TRUE(a_base) << thickness;
+  }
+  EXPECT_GE(tentacle_materials, 1u);
   // The base colour stays white, so a viewer without the extensions shows the vertex colours.
   for (const json& m : doc()["materials"])
     EXPECT_EQ(m["pbrMetallicRoughness"].value("baseColorFactor", json::array({1.0, 1.0, 1.0, 1.0})),
