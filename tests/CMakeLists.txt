@@ -38,7 +38,8 @@ set(REEF_TSAN_TESTS reef_runtime_tests reef_creature_mesh_tests reef_population_
 set(REEF_SLOW_TESTS
   Reliability.EveryExampleGivesTheSameBytesAtOneAndTwoThreads
   CreatureMesh.EveryAnemoneTipSurvivesEveryPreset
-  CreatureMesh.EveryVisibleStarBumpIsInTheFinalMesh)
+  CreatureMesh.EveryVisibleStarBumpIsInTheFinalMesh
+  Writers.EscapeResponseUnderSeedsIsEachSeedsAnimatedFile)
 
 # A GoogleTest binary, its tests discovered one ctest entry each. The label is `e2e` for the
 # binaries of e2e/ and `unit` for the others; every test gets node (REEF_NODE) so that the

@@ -19,7 +19,8 @@
 #include "reef/compiler/source/sarif.hpp"
 #include "reef/compiler/timeline/cli.hpp"
 #include "reef/io/atomic_file.hpp"
-#include "reef/io/read_file.hpp"
+#include "reef/compiler/source/input.hpp"
+#include "reef/compiler/source/reader.hpp"
 #include "reef/mesh/heap.hpp"
 #include "reef/render/render.hpp"
 
@@ -153,8 +154,9 @@ std::optional<ExitCode> check_compile(const CompileRequest& a, std::optional<Qua
   writer = choose_writer(a.output, a.format, error);
   if (!writer) return refuse(error);
   if (a.output == "-" && a.json) return refuse("--json prints to stdout, where -o - writes the file");
-  if (const std::optional<std::string> text = read_file(a.spec); text && !a.frame && !a.time)
-    if (const std::string why = cannot_carry_text(*writer, *text, a.spec); !why.empty()) return refuse(why);
+  // Bounded like every read of a spec; a read that fails is left to the load to report.
+  if (const SourceRead read = read_source(a.spec, ReaderLimits{}.max_bytes); read.text && !a.frame && !a.time)
+    if (const std::string why = cannot_carry_text(*writer, *read.text, a.spec); !why.empty()) return refuse(why);
   if (a.output == "-") return std::nullopt;
   // A .gltf's .bin goes into the same folder: one check covers both.
   if (const std::string why = unwritable(a.output); !why.empty()) return refuse(why);
