@@ -275,7 +275,11 @@ TEST(Writers, RefusedCombinationsExitTwoAndWriteNothing) {
     EXPECT_EQ(run.code, 2) << r.args << "\n" << run.err;
     EXPECT_NE(run.err.find(r.message), std::string::npos) << r.args << "\n" << run.err;
     EXPECT_EQ(run.out, "") << r.args;
+    // The list of writers reads one to a line: printable, yet its line breaks are real.
+    EXPECT_EQ(run.err.find("\\n"), std::string::npos) << r.args << "\n" << run.err;
   }
+  const test::ReefcRun obj = reefc("compile " + spec + " -o " + f / "x.obj");
+  EXPECT_NE(obj.err.find("supported:\n  .glb  binary glTF"), std::string::npos) << obj.err;
   // Nothing written: no file, no manifest, no folder.
   std::vector<std::string> left;
   for (const auto& e : fs::directory_iterator(f.path)) left.push_back(e.path().filename().string());

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -87,7 +88,15 @@ void mesh_frames(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
 }  // namespace
 
 ExitCode refuse(const std::string& message) {
-  std::cerr << "reefc: error: " << printable(message) << "\n";
+  // A message may quote what the user typed: printable, but its own line breaks kept.
+  std::string shown;
+  for (std::size_t from = 0; from <= message.size();) {
+    const std::size_t nl = std::min(message.find('\n', from), message.size());
+    shown += printable(std::string_view(message).substr(from, nl - from));
+    if (nl < message.size()) shown += '\n';
+    from = nl + 1;
+  }
+  std::cerr << "reefc: error: " << shown << "\n";
   return ExitCode::usage;
 }
 
