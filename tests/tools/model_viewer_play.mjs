@@ -1,7 +1,7 @@
 // Plays an animated Reef .glb in a second viewer, Google's <model-viewer> (its bundled
 // three.js), in headless Chromium through the DevTools protocol, page and file from file:// URLs:
 // the file loads, every animation is listed, and at every frame time before a clip's end
-// (model-viewer loops, so its end is its start) exactly one mesh of each item is shown,
+// (model-viewer loops, so its end is its start) exactly one glTF mesh of each item is shown,
 // creature-sized in metres.
 //   node --experimental-websocket model_viewer_play.mjs FILE.glb [CHROMIUM]
 import { spawn } from 'node:child_process';
@@ -43,19 +43,22 @@ mv.addEventListener('load', async () => {
         await frame();
         scene.updateMatrixWorld(true);
         roots.forEach((r, i) => {
-          let shown = 0, size = 0, which = '';
+          // A glTF mesh of several primitives (the parts' materials) is several three.js
+          // meshes over one position attribute: one glTF mesh shown is one attribute.
+          const shown = new Set();
+          let size = 0, which = '';
           r.traverse(o => {
             const e = o.matrixWorld.elements;
             if (!o.isMesh || !(Math.hypot(e[0], e[1], e[2]) > 0)) return;
-            ++shown;
+            shown.add(o.geometry.attributes.position);
             which = o.name.replace(/.*_mesh_?/, '') || '0';
             const box = new o.geometry.boundingBox.constructor().setFromObject(o);
-            size = box.getSize(o.position.clone()).length();
+            size = Math.max(size, box.getSize(o.position.clone()).length());
           });
           ++checked;
           if (i === 0) seq.push(which);
-          if (shown !== 1 || !(size > 0.005 && size < 2)) {
-            if (++bad < 5) lines.push(clip + ' at ' + k / fps + ' s: ' + r.name + ' shows ' + shown + ' meshes, ' + size + ' m across');
+          if (shown.size !== 1 || !(size > 0.005 && size < 2)) {
+            if (++bad < 5) lines.push(clip + ' at ' + k / fps + ' s: ' + r.name + ' shows ' + shown.size + ' meshes, ' + size + ' m across');
           }
         });
       }
