@@ -4,7 +4,9 @@
 
 #include <array>
 #include <cmath>
+#include <chrono>
 #include <iostream>
+#include <map>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -319,6 +321,66 @@ TEST(CreatureMesh, EveryVisibleStarBumpIsInTheFinalMesh) {
     const Coverage bumps = feature_coverage(meshes[0].result.mesh, spec.features, spec.items[0].name, "bump");
     EXPECT_GT(bumps.total, 10u) << example;
     EXPECT_EQ(bumps.present, bumps.total) << example;
+  }
+}
+
+// A leather star of seed `seed` with the bumps (and arms) given, at the preview preset.
+std::string star_text(int seed, const std::string& bumps, const std::string& arms = "{}") {
+  return "version: 1\nseed: " + std::to_string(seed) + "\nmesh: {quality: preview}\nscene:\n  - kind: dermasterias_imbricata\n"
+         "    name: star\n    arms: " + arms + "\n    bumps: " + bumps + "\n";
+}
+
+// The connected patches of a mesh's vertices that stand more than `height` out of another
+// surface (the bare star's field: its first-order distance outside it).
+std::size_t patches_out_of(const Mesh& mesh, const FlatField& bare, double height) {
+  std::vector<char> out(mesh.positions.size(), 0);
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const FieldSample s = bare.sample(mesh.positions[i]);
+    const double g = glm::length(s.gradient);
+    out[i] = s.value < kIso && (g == 0 || (kIso - s.value) / g > height);
+  }
+  std::vector<std::size_t> parent(mesh.positions.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto root = [&](std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (out[t[k]] && out[t[(k + 1) % 3]]) parent[root(t[k])] = root(t[(k + 1) % 3]);
+  std::set<std::size_t> roots;
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    if (out[i]) roots.insert(root(i));
+  return roots.size();
+}
+
+// Bump density measured on the mesh, not from the generator's own sum: the bumps are the
+// patches of the mesh standing out of the bare star (the same seed with no bumps: the same
+// body) by 0.4 of a bump's radius. Twice the density gives about twice the patches, and
+// about one per bump pushed in less than half its radius. At 0.75 and 1.5 bumps per cm2
+// they stay apart; at 3 neighbours merge at this preset (seed 12: 79 patches for 142 such bumps).
+TEST(CreatureMesh, BumpsCountedOnTheMeshFollowTheDensity) {
+  for (int seed : {12, 5}) {
+    const CompiledSpec bare = test::compile_text(star_text(seed, "{layout: none}"));
+    const FlatField bare_field(bare.tree, bare.items[0].root);
+    auto measure = [&](const std::string& bumps) {
+      const CompiledSpec spec = test::compile_text(star_text(seed, bumps));
+      const auto meshes = mesh_all(spec);
+      std::size_t shallow = 0;  // pushed in less than half their radius
+      for (const Feature& f : spec.features) shallow += f.kind == "bump" && f.depth < 0.5 * f.radius;
+      return std::pair{patches_out_of(meshes[0].result.mesh, bare_field, 0.4 * 0.3), shallow};
+    };
+    const auto [none, none_bumps] = measure("{layout: none}");
+    const auto [sparse, sparse_bumps] = measure("{density: 0.75}");
+    const auto [dense, dense_bumps] = measure("{density: 1.5}");
+    std::cout << "seed " << seed << ": " << none << " patches without bumps, " << sparse << " at 0.75 per cm2 (" << sparse_bumps
+              << " shallow bumps), " << dense << " at 1.5 (" << dense_bumps << "): ratio " << double(dense) / double(sparse) << "\n";
+    RecordProperty("seed_" + std::to_string(seed) + "_patches", std::to_string(sparse) + " " + std::to_string(dense));
+    EXPECT_EQ(none, 0u) << seed;
+    EXPECT_GE(sparse, 20u) << seed;
+    EXPECT_NEAR(double(dense) / double(sparse), 2.0, 0.4) << seed << ": " << sparse << " then " << dense;
+    EXPECT_NEAR(double(sparse), double(sparse_bumps), 0.15 * double(sparse_bumps)) << seed;
+    EXPECT_NEAR(double(dense), double(dense_bumps), 0.15 * double(dense_bumps)) << seed;
   }
 }
 
