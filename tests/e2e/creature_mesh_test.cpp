@@ -384,6 +384,69 @@ TEST(CreatureMesh, BumpsCountedOnTheMeshFollowTheDensity) {
   }
 }
 
+// The arms' tips as the mesh shows them, found without the star's features: the vertex
+// farthest from the star's axis, then the farthest more than 30 degrees of azimuth from
+// every tip found, `count` times; each tip's direction is the mean direction of the
+// vertices in its sector within 0.5 cm of its radius (the symmetric cap of the arm's end).
+struct MeshTip {
+  double azimuth_degrees = 0, radius = 0;
+};
+std::vector<MeshTip> tips_on_mesh(const Mesh& mesh, int count) {
+  auto azimuth = [](vec3 p) { return std::atan2(p.z, p.x) * 180 / kPi; };
+  auto radius = [](vec3 p) { return std::hypot(p.x, p.z); };
+  auto gap = [](double a, double b) { return std::abs(std::remainder(a - b, 360.0)); };
+  std::vector<MeshTip> tips;
+  for (int k = 0; k < count; ++k) {
+    const vec3* far = nullptr;
+    for (const vec3& p : mesh.positions) {
+      bool taken = false;
+      for (const MeshTip& t : tips) taken = taken || gap(azimuth(p), t.azimuth_degrees) < 30;
+      if (!taken && (!far || radius(p) > radius(*far))) far = &p;
+    }
+    if (!far) break;
+    const double r = radius(*far), a = azimuth(*far);
+    double x = 0, z = 0;
+    for (const vec3& p : mesh.positions)
+      if (gap(azimuth(p), a) < 30 && radius(p) > r - 0.5) x += p.x / radius(p), z += p.z / radius(p);
+    tips.push_back({std::atan2(z, x) * 180 / kPi, r});
+  }
+  // In the order of their azimuths from -30 degrees on.
+  auto from = [](const MeshTip& t) { return std::fmod(t.azimuth_degrees + 30 + 720, 360.0); };
+  std::sort(tips.begin(), tips.end(), [&](const MeshTip& a, const MeshTip& b) { return from(a) < from(b); });
+  return tips;
+}
+
+// Arm angles and lengths measured on the mesh, not read back from the features the star
+// copies from its spec: a regular star's tips lie 72 degrees apart, a star's own angles
+// are where its tips are, and each arm's length (from the centre) sets its tip's radius.
+// Flat arms (no lift, no bend), so that the tip's radius is its length plus its end's radius.
+TEST(CreatureMesh, ArmTipsOnTheMeshFollowTheAnglesAndLengths) {
+  const std::string flat = "count: 5, tip_lift: 0, bend: 0, tip_radius: 0.8";
+  auto mesh_of = [](const std::string& arms) {
+    const CompiledSpec spec = test::compile_text(star_text(12, "{layout: none}", "{" + arms + "}"));
+    return mesh_all(spec)[0].result.mesh;
+  };
+  const std::vector<MeshTip> regular = tips_on_mesh(mesh_of(flat + ", length: 10"), 5);
+  ASSERT_EQ(regular.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const double step = std::remainder(regular[(i + 1) % 5].azimuth_degrees - regular[i].azimuth_degrees, 360.0);
+    std::cout << "regular tip " << i << ": " << regular[i].azimuth_degrees << " degrees, radius " << regular[i].radius
+              << ", next " << step << " degrees on\n";
+    EXPECT_NEAR(step, 72.0, 1.5) << i;
+    EXPECT_NEAR(regular[i].radius, regular[0].radius, 0.1) << i;
+  }
+  const double angles[] = {0, 70, 150, 215, 290}, lengths[] = {9, 10, 11.5, 10, 8.5};
+  const std::vector<MeshTip> drawn = tips_on_mesh(
+      mesh_of(flat + ", angles: [0, 70, 150, 215, 290], lengths: [9, 10, 11.5, 10, 8.5]"), 5);
+  ASSERT_EQ(drawn.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    std::cout << "drawn tip " << i << ": " << drawn[i].azimuth_degrees << " degrees, radius " << drawn[i].radius << "\n";
+    EXPECT_NEAR(std::remainder(drawn[i].azimuth_degrees - angles[i], 360.0), 0.0, 1.5) << i;
+    // Each tip as far out as the regular star's 10 cm tips, plus its own length's difference.
+    EXPECT_NEAR(drawn[i].radius - regular[0].radius, lengths[i] - 10.0, 0.15) << i;
+  }
+}
+
 TEST(CreatureMesh, TidePoolMeshesBothCreaturesIdenticallyAtAnyThreadCount) {
   const CompiledSpec spec = load_example("tide_pool.yaml");
   CompileOptions one, two;
