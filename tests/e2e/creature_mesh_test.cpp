@@ -1,12 +1,11 @@
 // The creatures meshed whole: one closed manifold piece each, every tentacle tip and arm
-// present, colours from their palettes.
+// present, colours from their palettes; the star's bumps and arm tips measured on its mesh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <chrono>
 #include <iostream>
-#include <map>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -445,6 +444,53 @@ TEST(CreatureMesh, ArmTipsOnTheMeshFollowTheAnglesAndLengths) {
     // Each tip as far out as the regular star's 10 cm tips, plus its own length's difference.
     EXPECT_NEAR(drawn[i].radius - regular[0].radius, lengths[i] - 10.0, 0.15) << i;
   }
+}
+
+// feature_coverage shown star meshes that lack what it looks for: an arm's end cut off
+// (every vertex within the 2.5 tip radii the arm tests allow) is reported missing, and so
+// is a bump whose top is cut away; the bare star's mesh (the same seed and arms with no
+// bumps: the same body) given to the bumpy star's coverage shows none of its bumps.
+TEST(CreatureMesh, FeatureCoverageReportsACutOffArmAndMissingBumpsMissing) {
+  const std::string arms = "{count: 5, length: {min: 9.4, max: 10.6}, tip_lift: {min: 25, max: 45}, bend: {min: -6, max: 6}}";
+  const CompiledSpec spec = test::compile_text(star_text(12, "{density: 2.5}", arms));
+  const Mesh whole = mesh_all(spec)[0].result.mesh;
+  ASSERT_EQ(feature_coverage(whole, spec.features, "star", "arm", 2.5).present, 5u);
+  for (const Feature& arm : test::of_kind(spec, "arm")) {
+    Mesh cut = whole;
+    cut.positions.clear();
+    for (const vec3& p : whole.positions)
+      if (glm::length(p - arm.position) > 2.5 * arm.radius) cut.positions.push_back(p);
+    ASSERT_LT(cut.positions.size(), whole.positions.size()) << "arm " << arm.group << " had no vertex to cut";
+    const Coverage c = feature_coverage(cut, spec.features, "star", "arm", 2.5);
+    EXPECT_EQ(c.total, 5u);
+    EXPECT_EQ(c.present, 4u) << "arm " << arm.group << " cut off";
+  }
+
+  const Coverage bumps = feature_coverage(whole, spec.features, "star", "bump");
+  std::cout << bumps.present << " of " << bumps.total << " bumps on the whole mesh\n";
+  ASSERT_GT(bumps.total, 100u);
+  ASSERT_GE(bumps.present + 5, bumps.total);
+  // A shown bump's top cut away (the vertices more than half its radius above its centre,
+  // within its radius of its axis): that bump alone goes missing.
+  std::size_t cuts = 0;
+  for (const Feature& b : test::of_kind(spec, "bump")) {
+    if (cuts == 10 || feature_coverage(whole, {b}, "star", "bump").present != 1) continue;
+    Mesh cut = whole;
+    cut.positions.clear();
+    for (const vec3& p : whole.positions) {
+      const double along = glm::dot(p - b.position, b.direction);
+      if (along < 0.5 * b.radius || glm::length(p - b.position - along * b.direction) > b.radius) cut.positions.push_back(p);
+    }
+    const Coverage c = feature_coverage(cut, spec.features, "star", "bump");
+    EXPECT_EQ(c.present + 1, bumps.present) << "bump at " << b.position.x << ", " << b.position.y << ", " << b.position.z << " cut off";
+    ++cuts;
+  }
+  EXPECT_EQ(cuts, 10u);
+  const CompiledSpec bare = test::compile_text(star_text(12, "{layout: none}", arms));
+  const Coverage on_bare = feature_coverage(mesh_all(bare)[0].result.mesh, spec.features, "star", "bump");
+  std::cout << on_bare.present << " of " << on_bare.total << " bumps on the bare star's mesh\n";
+  EXPECT_EQ(on_bare.total, bumps.total);
+  EXPECT_EQ(on_bare.present, 0u);
 }
 
 TEST(CreatureMesh, TidePoolMeshesBothCreaturesIdenticallyAtAnyThreadCount) {
