@@ -357,7 +357,7 @@ std::size_t patches_out_of(const Mesh& mesh, const FlatField& bare, double heigh
 // patches of the mesh standing out of the bare star (the same seed with no bumps: the same
 // body) by 0.4 of a bump's radius. Twice the density gives about twice the patches, and
 // about one per bump pushed in less than half its radius. At 0.75 and 1.5 bumps per cm2
-// they stay apart; at 3 neighbours merge at this preset (seed 12: 79 patches for 142 such bumps).
+// they stay apart; at 3 neighbours merge into one patch at this preset, so the test stays below it.
 TEST(CreatureMesh, BumpsCountedOnTheMeshFollowTheDensity) {
   for (int seed : {12, 5}) {
     const CompiledSpec bare = test::compile_text(star_text(seed, "{layout: none}"));
