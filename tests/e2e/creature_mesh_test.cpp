@@ -1,7 +1,8 @@
 // The creatures meshed whole: one closed manifold piece each, every tentacle tip and arm
-// present, colours from their palettes.
+// present, colours from their palettes; the star's bumps and arm tips measured on its mesh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -320,6 +321,176 @@ TEST(CreatureMesh, EveryVisibleStarBumpIsInTheFinalMesh) {
     EXPECT_GT(bumps.total, 10u) << example;
     EXPECT_EQ(bumps.present, bumps.total) << example;
   }
+}
+
+// A leather star of seed `seed` with the bumps (and arms) given, at the preview preset.
+std::string star_text(int seed, const std::string& bumps, const std::string& arms = "{}") {
+  return "version: 1\nseed: " + std::to_string(seed) + "\nmesh: {quality: preview}\nscene:\n  - kind: dermasterias_imbricata\n"
+         "    name: star\n    arms: " + arms + "\n    bumps: " + bumps + "\n";
+}
+
+// The connected patches of a mesh's vertices that stand more than `height` out of another
+// surface (the bare star's field: its first-order distance outside it).
+std::size_t patches_out_of(const Mesh& mesh, const FlatField& bare, double height) {
+  std::vector<char> out(mesh.positions.size(), 0);
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const FieldSample s = bare.sample(mesh.positions[i]);
+    const double g = glm::length(s.gradient);
+    out[i] = s.value < kIso && (g == 0 || (kIso - s.value) / g > height);
+  }
+  std::vector<std::size_t> parent(mesh.positions.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto root = [&](std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (out[t[k]] && out[t[(k + 1) % 3]]) parent[root(t[k])] = root(t[(k + 1) % 3]);
+  std::set<std::size_t> roots;
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    if (out[i]) roots.insert(root(i));
+  return roots.size();
+}
+
+// Bump density measured on the mesh, not from the generator's own sum: the bumps are the
+// patches of the mesh standing out of the bare star (the same seed with no bumps: the same
+// body) by 0.4 of a bump's radius. Twice the density gives about twice the patches, and
+// about one per bump pushed in less than half its radius. At 0.75 and 1.5 bumps per cm2
+// they stay apart; at 3 neighbours merge into one patch at this preset, so the test stays below it.
+TEST(CreatureMesh, BumpsCountedOnTheMeshFollowTheDensity) {
+  for (int seed : {12, 5}) {
+    const CompiledSpec bare = test::compile_text(star_text(seed, "{layout: none}"));
+    const FlatField bare_field(bare.tree, bare.items[0].root);
+    auto measure = [&](const std::string& bumps) {
+      const CompiledSpec spec = test::compile_text(star_text(seed, bumps));
+      const auto meshes = mesh_all(spec);
+      std::size_t shallow = 0;  // pushed in less than half their radius
+      for (const Feature& f : spec.features) shallow += f.kind == "bump" && f.depth < 0.5 * f.radius;
+      return std::pair{patches_out_of(meshes[0].result.mesh, bare_field, 0.4 * 0.3), shallow};
+    };
+    const auto [none, none_bumps] = measure("{layout: none}");
+    const auto [sparse, sparse_bumps] = measure("{density: 0.75}");
+    const auto [dense, dense_bumps] = measure("{density: 1.5}");
+    std::cout << "seed " << seed << ": " << none << " patches without bumps, " << sparse << " at 0.75 per cm2 (" << sparse_bumps
+              << " shallow bumps), " << dense << " at 1.5 (" << dense_bumps << "): ratio " << double(dense) / double(sparse) << "\n";
+    RecordProperty("seed_" + std::to_string(seed) + "_patches", std::to_string(sparse) + " " + std::to_string(dense));
+    EXPECT_EQ(none, 0u) << seed;
+    EXPECT_GE(sparse, 20u) << seed;
+    EXPECT_NEAR(double(dense) / double(sparse), 2.0, 0.4) << seed << ": " << sparse << " then " << dense;
+    EXPECT_NEAR(double(sparse), double(sparse_bumps), 0.15 * double(sparse_bumps)) << seed;
+    EXPECT_NEAR(double(dense), double(dense_bumps), 0.15 * double(dense_bumps)) << seed;
+  }
+}
+
+// The arms' tips as the mesh shows them, found without the star's features: the vertex
+// farthest from the star's axis, then the farthest more than 30 degrees of azimuth from
+// every tip found, `count` times; each tip's direction is the mean direction of the
+// vertices in its sector within 0.5 cm of its radius (the symmetric cap of the arm's end).
+struct MeshTip {
+  double azimuth_degrees = 0, radius = 0;
+};
+std::vector<MeshTip> tips_on_mesh(const Mesh& mesh, int count) {
+  auto azimuth = [](vec3 p) { return std::atan2(p.z, p.x) * 180 / kPi; };
+  auto radius = [](vec3 p) { return std::hypot(p.x, p.z); };
+  auto gap = [](double a, double b) { return std::abs(std::remainder(a - b, 360.0)); };
+  std::vector<MeshTip> tips;
+  for (int k = 0; k < count; ++k) {
+    const vec3* far = nullptr;
+    for (const vec3& p : mesh.positions) {
+      bool taken = false;
+      for (const MeshTip& t : tips) taken = taken || gap(azimuth(p), t.azimuth_degrees) < 30;
+      if (!taken && (!far || radius(p) > radius(*far))) far = &p;
+    }
+    if (!far) break;
+    const double r = radius(*far), a = azimuth(*far);
+    double x = 0, z = 0;
+    for (const vec3& p : mesh.positions)
+      if (gap(azimuth(p), a) < 30 && radius(p) > r - 0.5) x += p.x / radius(p), z += p.z / radius(p);
+    tips.push_back({std::atan2(z, x) * 180 / kPi, r});
+  }
+  // In the order of their azimuths from -30 degrees on.
+  auto from = [](const MeshTip& t) { return std::fmod(t.azimuth_degrees + 30 + 720, 360.0); };
+  std::sort(tips.begin(), tips.end(), [&](const MeshTip& a, const MeshTip& b) { return from(a) < from(b); });
+  return tips;
+}
+
+// Arm angles and lengths measured on the mesh, not read back from the features the star
+// copies from its spec: a regular star's tips lie 72 degrees apart, a star's own angles
+// are where its tips are, and each arm's length (from the centre) sets its tip's radius.
+// Flat arms (no lift, no bend), so that the tip's radius is its length plus its end's radius.
+TEST(CreatureMesh, ArmTipsOnTheMeshFollowTheAnglesAndLengths) {
+  const std::string flat = "count: 5, tip_lift: 0, bend: 0, tip_radius: 0.8";
+  auto mesh_of = [](const std::string& arms) {
+    const CompiledSpec spec = test::compile_text(star_text(12, "{layout: none}", "{" + arms + "}"));
+    return mesh_all(spec)[0].result.mesh;
+  };
+  const std::vector<MeshTip> regular = tips_on_mesh(mesh_of(flat + ", length: 10"), 5);
+  ASSERT_EQ(regular.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const double step = std::remainder(regular[(i + 1) % 5].azimuth_degrees - regular[i].azimuth_degrees, 360.0);
+    std::cout << "regular tip " << i << ": " << regular[i].azimuth_degrees << " degrees, radius " << regular[i].radius
+              << ", next " << step << " degrees on\n";
+    EXPECT_NEAR(step, 72.0, 1.5) << i;
+    EXPECT_NEAR(regular[i].radius, regular[0].radius, 0.1) << i;
+  }
+  const double angles[] = {0, 70, 150, 215, 290}, lengths[] = {9, 10, 11.5, 10, 8.5};
+  const std::vector<MeshTip> drawn = tips_on_mesh(
+      mesh_of(flat + ", angles: [0, 70, 150, 215, 290], lengths: [9, 10, 11.5, 10, 8.5]"), 5);
+  ASSERT_EQ(drawn.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    std::cout << "drawn tip " << i << ": " << drawn[i].azimuth_degrees << " degrees, radius " << drawn[i].radius << "\n";
+    EXPECT_NEAR(std::remainder(drawn[i].azimuth_degrees - angles[i], 360.0), 0.0, 1.5) << i;
+    // Each tip as far out as the regular star's 10 cm tips, plus its own length's difference.
+    EXPECT_NEAR(drawn[i].radius - regular[0].radius, lengths[i] - 10.0, 0.15) << i;
+  }
+}
+
+// feature_coverage shown star meshes that lack what it looks for: an arm's end cut off
+// (every vertex within the 2.5 tip radii the arm tests allow) is reported missing, and so
+// is a bump whose top is cut away; the bare star's mesh (the same seed and arms with no
+// bumps: the same body) given to the bumpy star's coverage shows none of its bumps.
+TEST(CreatureMesh, FeatureCoverageReportsACutOffArmAndMissingBumpsMissing) {
+  const std::string arms = "{count: 5, length: {min: 9.4, max: 10.6}, tip_lift: {min: 25, max: 45}, bend: {min: -6, max: 6}}";
+  const CompiledSpec spec = test::compile_text(star_text(12, "{density: 2.5}", arms));
+  const Mesh whole = mesh_all(spec)[0].result.mesh;
+  ASSERT_EQ(feature_coverage(whole, spec.features, "star", "arm", 2.5).present, 5u);
+  for (const Feature& arm : test::of_kind(spec, "arm")) {
+    Mesh cut = whole;
+    cut.positions.clear();
+    for (const vec3& p : whole.positions)
+      if (glm::length(p - arm.position) > 2.5 * arm.radius) cut.positions.push_back(p);
+    ASSERT_LT(cut.positions.size(), whole.positions.size()) << "arm " << arm.group << " had no vertex to cut";
+    const Coverage c = feature_coverage(cut, spec.features, "star", "arm", 2.5);
+    EXPECT_EQ(c.total, 5u);
+    EXPECT_EQ(c.present, 4u) << "arm " << arm.group << " cut off";
+  }
+
+  const Coverage bumps = feature_coverage(whole, spec.features, "star", "bump");
+  std::cout << bumps.present << " of " << bumps.total << " bumps on the whole mesh\n";
+  ASSERT_GT(bumps.total, 100u);
+  ASSERT_GE(bumps.present + 5, bumps.total);
+  // A shown bump's top cut away (the vertices more than half its radius above its centre,
+  // within its radius of its axis): that bump alone goes missing.
+  std::size_t cuts = 0;
+  for (const Feature& b : test::of_kind(spec, "bump")) {
+    if (cuts == 10 || feature_coverage(whole, {b}, "star", "bump").present != 1) continue;
+    Mesh cut = whole;
+    cut.positions.clear();
+    for (const vec3& p : whole.positions) {
+      const double along = glm::dot(p - b.position, b.direction);
+      if (along < 0.5 * b.radius || glm::length(p - b.position - along * b.direction) > b.radius) cut.positions.push_back(p);
+    }
+    const Coverage c = feature_coverage(cut, spec.features, "star", "bump");
+    EXPECT_EQ(c.present + 1, bumps.present) << "bump at " << b.position.x << ", " << b.position.y << ", " << b.position.z << " cut off";
+    ++cuts;
+  }
+  EXPECT_EQ(cuts, 10u);
+  const CompiledSpec bare = test::compile_text(star_text(12, "{layout: none}", arms));
+  const Coverage on_bare = feature_coverage(mesh_all(bare)[0].result.mesh, spec.features, "star", "bump");
+  std::cout << on_bare.present << " of " << on_bare.total << " bumps on the bare star's mesh\n";
+  EXPECT_EQ(on_bare.total, bumps.total);
+  EXPECT_EQ(on_bare.present, 0u);
 }
 
 TEST(CreatureMesh, TidePoolMeshesBothCreaturesIdenticallyAtAnyThreadCount) {
