@@ -35,7 +35,6 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
   const auto meshes = mesh_all(spec);
   ASSERT_EQ(meshes.size(), 1u);
   EXPECT_EQ(meshes[0].result.report.final_check.components, 1u);
-  const Mesh& mesh = meshes[0].result.mesh;
   // The body alone, in world space: the item's transform, the curl, the turn, the body.
   const Tree& t = spec.tree;
   const NodeId place = spec.items[0].root;
@@ -64,7 +63,7 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
     }
     return best;
   };
-  std::size_t tips = 0, free_tips = 0, present = 0;
+  std::size_t tips = 0, free_tips = 0;
   for (const Feature& f : spec.features) {
     // The tentacles followed both bends: their bases still lie on the body's surface.
     if (f.kind == "tentacle_base") {
@@ -75,15 +74,10 @@ TEST(CreatureMesh, BentAnemoneIsOnePieceWithEveryTentacle) {
     // The turned crown looks past the column: hardly a tip touches the body (a plain
     // 270 degree curl of a 12 cm column pressed 21 of 72 into it).
     if (body_at(f.position) < kIso) ++free_tips;
-    for (const vec3& v : mesh.positions)
-      if (glm::length(v - f.position) <= 3 * f.radius) {
-        ++present;
-        break;
-      }
   }
+  // That every tip is on the mesh is EveryBentAnemoneTipIsOnItsMesh's (feature_coverage).
   EXPECT_EQ(tips, 72u);
   EXPECT_GE(free_tips, tips - 2);
-  EXPECT_EQ(present, tips);
 }
 
 // Why the bent example turns aside after a 180 degree curl instead of curling through 270
