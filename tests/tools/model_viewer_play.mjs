@@ -2,7 +2,7 @@
 // three.js), in headless Chromium through the DevTools protocol, page and file from file:// URLs:
 // the file loads, every animation is listed, and at every frame time before a clip's end
 // (model-viewer loops, so its end is its start) exactly one glTF mesh of each item is shown,
-// creature-sized in metres.
+// each item its own size in metres.
 //   node --experimental-websocket model_viewer_play.mjs FILE.glb [CHROMIUM]
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
@@ -25,6 +25,10 @@ fs.writeFileSync(page, `<!doctype html><html><body><pre id="out">pending</pre>
 <script>
 const out = document.getElementById('out'), mv = document.getElementById('mv');
 const items = ${JSON.stringify(items)}, fps = ${fps};
+// Each item across its box in metres, as three_play.cjs measures them at draft (the anemone
+// contracts and stretches), with a margin of 15%: a unit error of 10x falls outside.
+const sizes = {stomphia_coccinea: [0.85 * 0.0744, 1.15 * 0.1074], dermasterias_imbricata: [0.85 * 0.2769, 1.15 * 0.2769],
+               rock: [0.85 * 0.3956, 1.15 * 0.3956]};
 const frame = () => new Promise(r => requestAnimationFrame(r));
 mv.addEventListener('error', e => { out.textContent = 'error: ' + JSON.stringify(e.detail); });
 mv.addEventListener('load', async () => {
@@ -52,12 +56,16 @@ mv.addEventListener('load', async () => {
             if (!o.isMesh || !(Math.hypot(e[0], e[1], e[2]) > 0)) return;
             shown.add(o.geometry.attributes.position);
             which = o.name.replace(/.*_mesh_?/, '') || '0';
-            const box = new o.geometry.boundingBox.constructor().setFromObject(o);
+            // In the item's own space: its rigid motion would change a world box.
+            o.geometry.computeBoundingBox();
+            const local = r.matrixWorld.clone().invert().multiply(o.matrixWorld);
+            const box = o.geometry.boundingBox.clone().applyMatrix4(local);
             size = Math.max(size, box.getSize(o.position.clone()).length());
           });
           ++checked;
           if (i === 0) seq.push(which);
-          if (shown.size !== 1 || !(size > 0.005 && size < 2)) {
+          const [lo, hi] = sizes[r.name] || [0, 0];
+          if (shown.size !== 1 || !(size > lo && size < hi)) {
             if (++bad < 5) lines.push(clip + ' at ' + k / fps + ' s: ' + r.name + ' shows ' + shown.size + ' meshes, ' + size + ' m across');
           }
         });
