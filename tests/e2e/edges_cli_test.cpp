@@ -111,8 +111,14 @@ TEST(Edges, APipeOf200MBIsRefusedAtTheLimitWithoutReadingIt) {
   EXPECT_NE(p.out.find("<stdin>: error: the file has more than 4194304 bytes, over the limit of 4194304"), std::string::npos)
       << p.out;
   EXPECT_NE(p.out.find("[file-too-large]"), std::string::npos) << p.out;
-  // Read whole, 200 MB would need over 200 MB of memory; bounded, reefc stays far below.
+  // Read whole, 200 MB would need over 200 MB of memory; bounded, reefc stays far below:
+  // within 64 MiB of what a 1 KiB pipe costs (a sanitizer's shadow memory is in both), and
+  // under 100 MiB outright where no sanitizer adds its own.
+  const Piped small = pipe_zeros_into({"validate", "-"}, 1u << 10);
+  EXPECT_LT(p.peak_kib, small.peak_kib + 64 * 1024) << "peak RSS " << p.peak_kib << " KiB, " << small.peak_kib << " for 1 KiB";
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
   EXPECT_LT(p.peak_kib, 100 * 1024) << "peak RSS " << p.peak_kib << " KiB";
+#endif
   std::cout << "[ measured ] 200 MB pipe: refused in " << p.seconds << " s, peak RSS " << p.peak_kib << " KiB\n";
 }
 
