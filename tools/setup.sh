@@ -18,10 +18,10 @@ esac
 
 packages=(cmake make g++ pkg-config ccache
   nlohmann-json3-dev libglm-dev libcgal-dev libtinygltf-dev libyaml-cpp-dev
-  libtbb-dev libgmp-dev libmpfr-dev libboost-dev libstb-dev libcli11-dev libjs-three libgif-dev)
+  libtbb-dev libgmp-dev libmpfr-dev libboost-dev libstb-dev libcli11-dev libjs-three libgif-dev libcpp-httplib-dev)
 if [ "$with_tests" -eq 1 ]; then
   packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium
-    blender python3-numpy)  # Blender opens the animated .glb in a test
+    blender python3-numpy neovim)  # Blender opens the animated .glb in a test; Neovim drives reefc lsp
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
