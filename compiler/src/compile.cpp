@@ -34,14 +34,10 @@ void check_timeline(const Value& doc, LoadedSpec& out, Diagnostics& local, unsig
   out.frames_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.document = std::make_shared<const Value>(doc);
 }
-}  // namespace
 
-LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits, unsigned threads) {
-  LoadedSpec out;
-  out.hash = fnv1a(text);
-  out.source = text;
-  std::optional<Value> doc = read_document(text, name, out.diagnostics, limits);
-  if (!doc || out.diagnostics.has_errors()) return out;
+void load_into(LoadedSpec& out, const std::string& name, const ReaderLimits& limits, unsigned threads) {
+  std::optional<Value> doc = read_document(out.source, name, out.diagnostics, limits);
+  if (!doc || out.diagnostics.has_errors()) return;
   Diagnostics local;
   if (validate_against_schema(*doc, local)) {
     out.spec = lower_spec(*doc, local);
@@ -51,6 +47,16 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   local.set_file(name);
   for (const Diagnostic& d : local.list()) out.diagnostics.add(d);
   if (out.diagnostics.has_errors()) out.spec.reset();
+}
+}  // namespace
+
+LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits, unsigned threads) {
+  LoadedSpec out;
+  out.hash = fnv1a(text);
+  out.source = text;
+  load_into(out, name, limits, threads);
+  out.diagnostics.sort();
+  out.diagnostics.cap(limits.max_diagnostics);
   return out;
 }
 

@@ -444,6 +444,39 @@ TEST(Edges, AMisspeltRequiredKeyIsOneError) {
   EXPECT_NE(reefc("validate " + absent).out.find("missing the required key 'radius' [missing-key]"), std::string::npos);
 }
 
+// 250 unknown keys: the first 100 are shown, sorted by position, and one more counts the
+// rest; --max-diagnostics 0 shows every one.
+TEST(Edges, OneFileShowsAtMostAHundredDiagnosticsAndCountsTheRest) {
+  std::string text = "version: 1\nscene:\n  - kind: point\n    radius: 1\n";
+  for (int i = 0; i < 250; ++i) text += "    radus" + std::to_string(i) + ": 1\n";
+  const std::string spec = write_spec("flood.yaml", text);
+  const test::ReefcRun r = reefc("validate --format json " + spec);
+  EXPECT_EQ(r.code, 1);
+  std::vector<json> lines;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
+  ASSERT_EQ(lines.size(), 101u);
+  for (std::size_t k = 0; k < 100; ++k) {
+    EXPECT_EQ(lines[k]["code"], "unknown-key") << k;
+    EXPECT_EQ(lines[k]["line"], 5 + static_cast<int>(k)) << k;
+  }
+  const json& rest = lines[100];
+  EXPECT_EQ(rest["code"], "too-many-diagnostics");
+  EXPECT_EQ(rest["severity"], "error");
+  EXPECT_EQ(rest["line"], 5 + 100);  // where the first one not shown is
+  EXPECT_NE(rest["message"].get<std::string>().find("this and 149 more diagnostics after it are not shown"), std::string::npos)
+      << rest.dump();
+  const test::ReefcRun all = reefc("validate --format json --max-diagnostics 0 " + spec);
+  EXPECT_EQ(std::count(all.out.begin(), all.out.end(), '\n'), 250);
+  const test::ReefcRun three = reefc("validate --max-diagnostics 3 " + spec);
+  EXPECT_NE(three.out.find("[too-many-diagnostics]"), std::string::npos) << three.out;
+  // SARIF carries it as one more result, with its rule.
+  const json log = json::parse(reefc("validate --format sarif " + spec).out);
+  EXPECT_EQ(log["runs"][0]["results"].size(), 101u);
+  EXPECT_EQ(reefc("validate --max-diagnostics x " + spec).code, 2);
+  fs::remove(spec);
+}
+
 TEST(Edges, TheScattersOldKeyOnIsRefusedWithItsNewName) {
   const std::string spec = write_spec("on.yaml",
                                       "version: 1\nscene:\n  - kind: scatter\n    spacing: 0.5\n    on: {kind: point, radius: 2}\n"
@@ -583,6 +616,8 @@ TEST(Edges, ExplanationsSayTheReadersOwnLimits) {
   EXPECT_NE(reefc("explain too-deep").out.find("at most " + std::to_string(limits.max_depth) + " levels"), std::string::npos);
   EXPECT_EQ(limits.max_alias_nodes, 100'000u);
   EXPECT_NE(reefc("explain alias-limit").out.find("100 000 in all"), std::string::npos);
+  EXPECT_EQ(limits.max_diagnostics, 100u);
+  EXPECT_NE(reefc("explain too-many-diagnostics").out.find("At most 100 diagnostics"), std::string::npos);
 }
 
 TEST(Edges, SarifRulesCarryTheExplanationsAndTheDriverItsHome) {

@@ -188,9 +188,10 @@ ExitCode run_validate(const ValidateRequest& r) {
   std::vector<std::string> texts;  // the SARIF log's sources view these
   texts.reserve(r.files.size());
   SourceTexts sources;
+  ReaderLimits limits;
+  limits.max_diagnostics = r.max_diagnostics;
   for (const std::string& f : r.files) {
-    LoadedSpec loaded = load_spec(f);
-    loaded.diagnostics.sort();
+    LoadedSpec loaded = load_spec(f, limits);
     if (!sarif) print_diagnostics(loaded, *format, colour_of(r.colour), std::cout, STDOUT_FILENO);
     const bool invalid = !loaded.spec || (r.warnings_as_errors && !loaded.diagnostics.empty());
     if (loaded.io_failed) code = ExitCode::usage;

@@ -57,7 +57,6 @@ namespace {
 
 Compiled compiled(LoadedSpec loaded, const std::string& name) {
   Compiled c;
-  loaded.diagnostics.sort();
   for (const Diagnostic& d : loaded.diagnostics.list())
     c.messages.push_back({d.file, d.position.line, d.position.column, d.pointer, d.severity == Severity::error,
                           compiler::format_diagnostic(d, DiagnosticFormat::text)});

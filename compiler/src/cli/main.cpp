@@ -64,6 +64,9 @@ CLI::App* add_validate(CLI::App& app, ValidateRequest& v) {
                        "Diagnostics as text (file:line:col: error: ..., with the source line), json, github, or sarif "
                        "(one SARIF 2.1.0 log for all the files)");
   validate->add_flag("--warnings-as-errors", v.warnings_as_errors, "Fail on warnings too");
+  validate->add_option("--max-diagnostics", v.max_diagnostics,
+                       "Diagnostics shown per file; one more counts the rest (0: all)")
+      ->capture_default_str();
   validate->add_option("--color", v.colour, kColourHelp)->check(CLI::IsMember({"auto", "always", "never"}));
   validate->footer(footer(
       "  reefc validate specs/*.yaml\n"

@@ -111,6 +111,11 @@ constexpr CodeText kCodeTexts[] = {
      "mesh.bounds declares the box every surface must lie in. This item's own box (which holds all of its surface) "
      "does not meet it, so meshing the item is certain to fail. 'validate' reports it as a warning before any "
      "meshing ('--warnings-as-errors' fails on it). Move the item, or widen mesh.bounds."},
+    {DiagnosticCode::too_many, "More diagnostics in the file than are shown.",
+     "At most 100 diagnostics are shown for one file (sorted by position), so that one broken or hostile spec "
+     "cannot flood a terminal or a CI log. This last one stands for the rest and says how many there were; it "
+     "keeps the severity of the worst of them. Fix the first ones and validate again, or pass "
+     "'reefc validate --max-diagnostics 0' to see them all."},
 };
 
 }  // namespace
@@ -167,6 +172,21 @@ void Diagnostics::sort() {
     return std::tie(a.file, a.position.line, a.position.column, a.pointer) <
            std::tie(b.file, b.position.line, b.position.column, b.pointer);
   });
+}
+
+void Diagnostics::cap(std::size_t shown) {
+  if (shown == 0 || list_.size() <= shown) return;
+  const Diagnostic first = list_[shown];
+  const std::size_t rest = list_.size() - shown;
+  const bool errors = std::any_of(list_.begin() + static_cast<std::ptrdiff_t>(shown), list_.end(),
+                                  [](const Diagnostic& d) { return d.severity == Severity::error; });
+  list_.resize(shown);
+  Diagnostic& d = errors ? error(DiagnosticCode::too_many, first.position, first.pointer, "")
+                         : warning(DiagnosticCode::too_many, first.position, first.pointer, "");
+  d.file = first.file;
+  d.message = "this and " + count_of(rest - 1, "more diagnostic", "more diagnostics") + " after it are not shown: at most " +
+              std::to_string(shown) + " are shown per file";
+  d.hint = "fix the first ones and validate again, or pass --max-diagnostics 0 to see them all";
 }
 
 std::string printable(std::string_view text) {

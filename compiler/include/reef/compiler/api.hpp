@@ -58,6 +58,7 @@ struct ValidateRequest {
   std::string format = "text";  // text, json, github or sarif
   std::string colour = "auto";
   bool warnings_as_errors = false;
+  std::size_t max_diagnostics = 100;  // per file, the rest counted in one; 0: all
 };
 ExitCode run_validate(const ValidateRequest& request);
 

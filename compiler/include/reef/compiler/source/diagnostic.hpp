@@ -36,7 +36,8 @@ enum class Severity : std::uint8_t { error, warning };
   X(limit, "limit")                       /* a size limit of the compiled model */    \
   X(empty_document, "empty-document")     /* the file holds no document */         \
   X(has_no_effect, "has-no-effect")       /* a value that changes nothing (a warning) */ \
-  X(outside_bounds, "outside-bounds")     /* an item that misses mesh.bounds (a warning) */
+  X(outside_bounds, "outside-bounds")     /* an item that misses mesh.bounds (a warning) */ \
+  X(too_many, "too-many-diagnostics")     /* the rest of a file's diagnostics, not shown */
 
 enum class DiagnosticCode : std::uint8_t {
 #define REEF_X(name, text) name,
@@ -76,6 +77,9 @@ class Diagnostics {
   void set_file(const std::string& file);
   // Sorted by position, then code: a stable order for printing and golden tests.
   void sort();
+  // Keeps the first `shown` (0: all) and puts in place of the rest one too-many-diagnostics
+  // saying how many there were, so that one broken spec cannot flood a log.
+  void cap(std::size_t shown);
 
  private:
   std::vector<Diagnostic> list_;

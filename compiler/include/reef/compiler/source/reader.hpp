@@ -13,6 +13,7 @@ struct ReaderLimits {
   std::size_t max_bytes = 4u << 20;        // larger files are refused before parsing
   int max_depth = 64;                      // nesting of mappings and sequences
   std::size_t max_alias_nodes = 100'000;   // values that aliases may expand into, in all
+  std::size_t max_diagnostics = 100;       // shown per file, the rest counted in one (0: all)
 };
 
 // Parses YAML (and so JSON, which yaml-cpp also reads) into a Document. Errors go to
