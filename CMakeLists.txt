@@ -26,6 +26,18 @@ if(CCACHE_PROGRAM)
   add_compile_options($<$<CONFIG:Debug,RelWithDebInfo>:-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.>)
 endif()
 
+# Every test binary holds both static libraries (with their debug info in the sanitizer
+# trees, some 370 MB each): lld links one in a third of GNU ld's time. Used where installed
+# (tools/setup.sh --test installs it); the link options stay out of the installed package.
+option(REEF_USE_LLD "Link with lld when the compiler can" ON)
+if(REEF_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld REEF_HAVE_LLD)
+  if(REEF_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 # One place for warning and sanitizer flags, applied per target so that
 # third-party headers (CGAL, tinygltf) are included as SYSTEM and stay quiet.
 add_library(reef_flags INTERFACE)

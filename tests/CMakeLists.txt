@@ -32,15 +32,31 @@ reef_require_tool(${REEF_NPM_TOOLS_FOUND} "the npm test tools (tests/tools/node_
 # `all`); see the tsan.* entries below.
 set(REEF_TSAN_TESTS reef_runtime_tests reef_creature_mesh_tests reef_population_tests reef_timeline_tests)
 
-# The GoogleTest tests of the slow tier: final quality, or every example compiled over and
-# over (the determinism sweep was 495 s of a Release run on a loaded machine; the
-# sanitizer tree compiles every example once at draft and preview instead).
+# The GoogleTest tests of the slow tier, which the Release tree runs and the sanitizer tree
+# does not: final quality, every example compiled over and over (the determinism sweep), a
+# shape's property measured on meshes finer than draft (the sanitizer tree meshes the same
+# creatures through the same code at draft, in e2e.compile.*.draft and the tests at draft),
+# the heap's tuning (a sanitizer owns malloc) and the external checkers of reefc's output
+# (ajv, the SARIF multitool), whose reefc side other tests run under the sanitizers.
 set(REEF_SLOW_TESTS
   Reliability.EveryExampleGivesTheSameBytesAtOneAndTwoThreads
+  Reliability.HowTheHeapIsTunedLeavesTheBytesAlone
   CreatureMesh.EveryAnemoneTipSurvivesEveryPreset
   CreatureMesh.EveryVisibleStarBumpIsInTheFinalMesh
+  CreatureMesh.EveryAnemoneExampleIsGenusZeroAtEveryPreset
   Writers.EscapeResponseUnderSeedsIsEachSeedsAnimatedFile
-  Contact.TidePoolAtFinalIsPreciseAndTheStarIsHeldUp)
+  Contact.TidePoolAtFinalIsPreciseAndTheStarIsHeldUp
+  EscapeResponse.EachCreatureRestsOnTheRock
+  EscapeResponse.AFrameIsAnOrdinaryStaticFile
+  AnemoneBody.ClosingAndOpeningFramesAreOnePieceOfGenusZero
+  SeaUrchin.SpinesHideMostOfTheTest
+  SeaUrchin.OralSideRestsOnTheGround
+  Dermasterias.OralSideLiesFlatOnTheSubstrate
+  AjvAgreement.AcceptsExamplesRejectsSchemaErrors
+  SarifMultitool.ReefcsSarifPassesGithubsRules)
+# The GoogleTest tests that drive headless Chromium: the `browser` label, as the viewer's.
+set(REEF_BROWSER_TESTS
+  Writers.TimelinePagePlaysTheAnimation)
 
 # A GoogleTest binary, its tests discovered one ctest entry each. The label is `e2e` for the
 # binaries of e2e/ and `unit` for the others; every test gets node (REEF_NODE) so that the
@@ -62,15 +78,18 @@ function(reef_test name)
   endforeach()
   # A sanitizer owns malloc, so there is no glibc heap to prepare: that test runs in the
   # plain trees only, rather than showing as skipped here.
-  set(left_out ${REEF_SLOW_TESTS})
+  set(left_out ${REEF_SLOW_TESTS} ${REEF_BROWSER_TESTS})
   if(REEF_SANITIZE)
     list(APPEND left_out Heap.PreparedHeapAsksForHugePages)
   endif()
   list(JOIN left_out ":" left_out)
   list(JOIN REEF_SLOW_TESTS ":" slow)
+  list(JOIN REEF_BROWSER_TESTS ":" browser)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${left_out}" PROPERTIES TIMEOUT 600 LABELS ${label}
     ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${slow}" PROPERTIES TIMEOUT 1200 LABELS slow
+    ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${browser}" PROPERTIES TIMEOUT 600 LABELS browser
     ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
 endfunction()
 
@@ -164,9 +183,10 @@ foreach(spec ${REEF_EXAMPLES})
     set(glb ${PROJECT_BINARY_DIR}/e2e/${name}.${quality}.glb)
     add_test(NAME e2e.compile.${name}.${quality}
       COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${spec} -o ${glb} --quiet --quality ${quality})
-    # Final quality is the slow tier (the Release tree runs it; the sanitizer tree does not).
+    # Draft is the sanitizer tree's; preview and final are the slow tier, which the Release
+    # tree runs (the same code meshes finer).
     set(label e2e)
-    if(quality STREQUAL "final")
+    if(NOT quality STREQUAL "draft")
       set(label slow)
     endif()
     set_tests_properties(e2e.compile.${name}.${quality} PROPERTIES FIXTURES_SETUP e2e_${name}_${quality} TIMEOUT 600 LABELS ${label})

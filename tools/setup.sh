@@ -3,7 +3,7 @@
 #   tools/setup.sh          what building and running reefc needs (three.js included: the
 #                           HTML page inlines it at build time)
 #   tools/setup.sh --test   and the test tools: GoogleTest, Google Benchmark, Chromium,
-#                           Blender, Node and, under tests/tools/, the npm packages (the
+#                           Blender, Neovim, lld, Node and, under tests/tools/, the npm packages (the
 #                           Khronos glTF validator, ajv, model-viewer and the SARIF 2.1.0
 #                           schema that ships with Microsoft's SARIF multitool)
 set -euo pipefail
@@ -21,7 +21,7 @@ packages=(cmake make g++ pkg-config ccache
   libtbb-dev libgmp-dev libmpfr-dev libboost-dev libstb-dev libcli11-dev libjs-three libgif-dev libcpp-httplib-dev)
 if [ "$with_tests" -eq 1 ]; then
   packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium
-    blender python3-numpy neovim)  # Blender opens the animated .glb in a test; Neovim drives reefc lsp
+    blender python3-numpy neovim lld)  # Blender opens the animated .glb in a test; Neovim drives reefc lsp; lld links the tests
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
