@@ -52,6 +52,30 @@ const json& resolve_ref(const json& s) {
   return s;
 }
 
+std::vector<const json*> applicable_schemas(const json& raw, const Value& v) {
+  std::vector<const json*> out;
+  const json& s = resolve_ref(raw);
+  out.push_back(&s);
+  if (s.contains("allOf"))
+    for (const json& sub : s["allOf"]) {
+      if (!sub.contains("if") || !sub.contains("then")) continue;
+      const json& cond = sub["if"];
+      if (!cond.contains("properties") || !cond["properties"].contains("kind")) continue;
+      const Value* kind = v.find("kind");
+      if (kind && kind->type == Value::Type::string && kind->text == cond["properties"]["kind"]["const"].get<std::string>())
+        for (const json* x : applicable_schemas(sub["then"], v)) out.push_back(x);
+    }
+  if (s.contains("oneOf"))
+    for (const json& branch : s["oneOf"]) {
+      const json& b = resolve_ref(branch);
+      if (!b.contains("type") || type_matches(v, b["type"].get<std::string>())) {
+        for (const json* x : applicable_schemas(b, v)) out.push_back(x);
+        break;
+      }
+    }
+  return out;
+}
+
 bool type_matches(const Value& v, std::string_view t) {
   if (t == "object") return v.type == Value::Type::mapping;
   if (t == "array") return v.type == Value::Type::sequence;

@@ -79,32 +79,6 @@ std::vector<std::string> split_pointer(const std::string& p) {
   return out;
 }
 
-// The schemas that apply to `v`: `s` itself and the `then` of every `if` on its kind that
-// holds, with `oneOf` narrowed to the branch whose type fits.
-std::vector<const json*> applicable(const json& raw, const Value& v) {
-  std::vector<const json*> out;
-  const json& s = resolve_ref(raw);
-  out.push_back(&s);
-  if (s.contains("allOf"))
-    for (const json& sub : s["allOf"]) {
-      if (!sub.contains("if") || !sub.contains("then")) continue;
-      const json& cond = sub["if"];
-      if (!cond.contains("properties") || !cond["properties"].contains("kind")) continue;
-      const Value* kind = v.find("kind");
-      if (kind && kind->type == Value::Type::string && kind->text == cond["properties"]["kind"]["const"].get<std::string>())
-        for (const json* x : applicable(sub["then"], v)) out.push_back(x);
-    }
-  if (s.contains("oneOf"))
-    for (const json& branch : s["oneOf"]) {
-      const json& b = resolve_ref(branch);
-      if (!b.contains("type") || type_matches(v, b["type"].get<std::string>())) {
-        for (const json* x : applicable(b, v)) out.push_back(x);
-        break;
-      }
-    }
-  return out;
-}
-
 struct Target {
   Value* value = nullptr;       // the number at the pointer
   json range = json::object();  // minimum, maximum, exclusiveMinimum, exclusiveMaximum
@@ -135,7 +109,7 @@ Target resolve(Value& doc, const std::string& pointer) {
   const json* s = &schema_json();
   std::string at;  // the pointer so far
   for (const std::string& seg : segs) {
-    const std::vector<const json*> schemas = applicable(*s, *v);
+    const std::vector<const json*> schemas = applicable_schemas(*s, *v);
     const std::string here = at.empty() ? "the document" : at;
     if (v->type == Value::Type::mapping) {
       const json* child = nullptr;
@@ -186,7 +160,7 @@ Target resolve(Value& doc, const std::string& pointer) {
     }
     at = pointer_append(at, seg);
   }
-  const std::vector<const json*> schemas = applicable(*s, *v);
+  const std::vector<const json*> schemas = applicable_schemas(*s, *v);
   bool numeric = false;
   for (const json* x : schemas) {
     if (!x->contains("type")) continue;

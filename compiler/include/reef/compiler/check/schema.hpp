@@ -4,6 +4,7 @@
 // drift from it. schema/reef.schema.json is its printout for editors and ajv; a test
 // fails when the two differ.
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +29,10 @@ bool validate_against_schema(Value& doc, Diagnostics& diagnostics);
 const nlohmann::json& resolve_ref(const nlohmann::json& schema);
 bool type_matches(const Value& v, std::string_view type);
 Value default_value(const nlohmann::json& value, Position pos);
+// The schemas that apply to `v` under `schema`: it ($ref resolved) and the `then` of every
+// `if` on the node's kind that holds, with `oneOf` narrowed to the first branch whose type
+// fits (the timeline's pointers and the editor's hover and completion walk with it).
+std::vector<const nlohmann::json*> applicable_schemas(const nlohmann::json& schema, const Value& v);
 
 // Keywords the validator implements; a test checks the schema uses no others.
 bool is_supported_keyword(std::string_view keyword);
