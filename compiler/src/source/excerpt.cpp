@@ -1,6 +1,8 @@
 #include "reef/compiler/source/excerpt.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 
 namespace reef::compiler {
 
@@ -112,6 +114,46 @@ Diagnostic as_shown(const Diagnostic& d, const SourceLines& source) {
   return out;
 }
 
+namespace {
+// The bytes of the UTF-8 character at byte `at` (1 for a stray byte), cut short by a broken
+// sequence or the end of the line, and its UTF-16 units.
+std::pair<std::size_t, int> utf8_character(std::string_view line, std::size_t at) {
+  const auto c = static_cast<unsigned char>(line[at]);
+  std::size_t n = c < 0xc0 ? 1 : c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : 2;
+  n = std::min(n, line.size() - at);
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(line[at + k]) & 0xc0) != 0x80) n = k;
+  return {n, n == 4 ? 2 : 1};
+}
+}  // namespace
+
+int utf16_offset(std::string_view line, int column) {
+  const std::size_t stop = static_cast<std::size_t>(std::max(column - 1, 0));
+  int units = 0;
+  std::size_t i = 0;
+  while (i < stop && i < line.size()) {
+    const auto [n, w] = utf8_character(line, i);
+    if (i + n > stop) break;  // a column inside a character: that character's start
+    units += w;
+    i += n;
+  }
+  if (stop > line.size()) units += static_cast<int>(stop - line.size());
+  return units;
+}
+
+int byte_column_at_utf16(std::string_view line, int units) {
+  int u = 0;
+  std::size_t i = 0;
+  while (i < line.size() && u < units) {
+    const auto [n, w] = utf8_character(line, i);
+    if (u + w > units) break;
+    u += w;
+    i += n;
+  }
+  if (i >= line.size() && u < units) i = line.size() + static_cast<std::size_t>(units - u);
+  return static_cast<int>(std::min<std::size_t>(i, std::numeric_limits<int>::max() - 1)) + 1;
+}
+
 int token_end_column(std::string_view line, int column) {
   if (column < 1 || static_cast<std::size_t>(column - 1) >= line.size()) return column;
   const std::size_t at = static_cast<std::size_t>(column - 1);
@@ -142,16 +184,20 @@ int token_end_column(std::string_view line, int column) {
   return static_cast<int>(end) + 1;
 }
 
+std::string diagnostic_body(const Diagnostic& d) {
+  std::string body;
+  if (!d.pointer.empty()) body += d.pointer + ": ";
+  body += d.message;
+  if (!d.hint.empty()) body += " (" + d.hint + ")";
+  return body;
+}
+
 std::string diagnostic_line(const Diagnostic& d, bool colour) {
   std::string where = printable(d.file);
   if (d.position.line > 0) where += ":" + std::to_string(d.position.line) + ":" + std::to_string(d.position.column);
   where += ":";
   const bool error = d.severity == Severity::error;
-  std::string body;
-  if (!d.pointer.empty()) body += d.pointer + ": ";
-  body += d.message;
-  if (!d.hint.empty()) body += " (" + d.hint + ")";
-  body = printable(body);  // a key or file name may hold escape sequences
+  const std::string body = printable(diagnostic_body(d));  // a key or file name may hold escape sequences
   return paint(where, kBold, colour) + " " + paint(error ? "error:" : "warning:", error ? kRed : kMagenta, colour) + " " +
          paint(body, kBold, colour) + " [" + std::string(code_text(d.code)) + "]";
 }

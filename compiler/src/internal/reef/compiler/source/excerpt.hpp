@@ -40,10 +40,21 @@ class SourceLines {
 int code_point_column(std::string_view line, int column);
 Diagnostic as_shown(const Diagnostic& d, const SourceLines& source);
 
+// LSP positions count UTF-16 code units from 0 (a character beyond U+FFFF is two). Byte
+// column `column` (from 1) of `line` as the UTF-16 units before it, and back: the byte
+// column where `units` units end (a unit inside a character: that character's start).
+// Past the end of the line each byte counts one unit, both ways.
+int utf16_offset(std::string_view line, int column);
+int byte_column_at_utf16(std::string_view line, int units);
+
 // Where the key or scalar written at byte column `column` (1-based) of `line` ends: the
 // byte column just past it (quotes included), or `column` itself when no such token starts
 // there (a bracket, a blank, the end of the line).
 int token_end_column(std::string_view line, int column);
+
+// What a diagnostic says, without its place and code: "POINTER: MESSAGE (HINT)", as its
+// text line words it (not made printable).
+std::string diagnostic_body(const Diagnostic& d);
 
 // The diagnostic's one line: format_diagnostic's text form, in bold and red or magenta
 // when `colour`.
