@@ -66,7 +66,8 @@ SpecParams<Spec::Arms> arms() {
           0.4, 0.15, 1),
       varying(&Spec::Arms::tip_lift, "tip_lift",
               "How far the tips turn upward off the substrate, degrees, over the outer 45% of the arm.", 35, 0, 80),
-      varying(&Spec::Arms::bend, "bend", "Sideways bend of each leg, degrees (figure 13: slightly bent).", 0, -60, 60),
+      paper("5.2, the second leather star, its legs slightly bent (figure 13)",
+            varying(&Spec::Arms::bend, "bend", "Sideways bend of each leg, degrees (figure 13: slightly bent).", 0, -60, 60)),
       varying(&Spec::Arms::webbing, "webbing", "Webbing between the arms, 0 (none) to 1.", 0.35, 0, 1)};
 }
 
@@ -134,13 +135,17 @@ SpecParams<Spec> spec_params() {
                "Seed of this creature's randomness, mixed with the spec's seed: one spec and a list of seeds give a "
                "family of stars.",
                0),
-          group(&Spec::arms, "arms", "The arms: cone primitives in the X-Z plane on a circle.", arms()),
-          group(&Spec::disk, "disk", "The large, high central disk.", disk()),
-          group(&Spec::bumps, "bumps",
-                "Point primitives over the skin (figure 12), or a few at the centre (figure 13).", bumps()),
-          group(&Spec::colours, "colours",
-                "Mottled reddish-brown to orange skin with grey-rimmed blotches; bumps from a palette of browns.",
-                colours())};
+          paper("5.2, steps 1 and 2: five cones rotated into the X-Z plane on a circle (figure 11, left)",
+                group(&Spec::arms, "arms", "The arms: cone primitives in the X-Z plane on a circle.", arms())),
+          paper("3.2, a large, high disk at the centre of the body",
+                group(&Spec::disk, "disk", "The large, high central disk.", disk())),
+          paper("5.2, step 4: point primitives moved onto the cones by surface search, some pushed in (figures 12 and 13)",
+                group(&Spec::bumps, "bumps",
+                      "Point primitives over the skin (figure 12), or a few at the centre (figure 13).", bumps())),
+          paper("3.2, the mottled skin; 5.2, step 5: the bumps' six browns (figure 12)",
+                group(&Spec::colours, "colours",
+                      "Mottled reddish-brown to orange skin with grey-rimmed blotches; bumps from a palette of browns.",
+                      colours()))};
 }
 
 }  // namespace

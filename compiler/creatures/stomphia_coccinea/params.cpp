@@ -75,22 +75,24 @@ SpecParams<TentacleSpec> tentacle_layout() {
               "from the margin inward until no more tentacles fit on them (the counts then follow from the disk, the "
               "tentacle sizes and 'spacing'; 'cycles' is ignored, and the report lists the counts)."}},
             [](const Value& v, const std::string&) { return v.text == "emergent"; }),
-      bound(&TentacleSpec::cycles, "cycles",
-            schema::with(
-                schema::array({{"type", "integer"}, {"minimum", 1}, {"maximum", 200}}, 1, 8),
-                {{"default", {6, 12, 18, 36}},
-                 {"description", "Tentacles per cycle, innermost first (6, 12, 18, 36 = 72; 6, 10, 16, 32 = 64)."}}),
-            [](const Value& v, const std::string&) {
-              std::vector<int> out;
-              // .number, not .integer: the schema's integers include 6.0, whose .integer is 0.
-              for (const Value& c : v.items) out.push_back(static_cast<int>(c.number));
-              return out;
-            }),
-      bound(&TentacleSpec::divergence, "divergence_angle",
-            schema::divergence_angle("Angle between successive tentacles, degrees; 'golden' is the exact 137.50776..."),
-            [](const Value& v, const std::string&) {
-              return v.type == Value::Type::string ? kGoldenAngleDegrees : v.number;
-            }),
+      paper("5.1: four cycles, 6, 12, 18, 36 = 72 or 6, 10, 16, 32 = 64, the innermost first",
+            bound(&TentacleSpec::cycles, "cycles",
+                  schema::with(
+                      schema::array({{"type", "integer"}, {"minimum", 1}, {"maximum", 200}}, 1, 8),
+                      {{"default", {6, 12, 18, 36}},
+                       {"description", "Tentacles per cycle, innermost first (6, 12, 18, 36 = 72; 6, 10, 16, 32 = 64)."}}),
+                  [](const Value& v, const std::string&) {
+                    std::vector<int> out;
+                    // .number, not .integer: the schema's integers include 6.0, whose .integer is 0.
+                    for (const Value& c : v.items) out.push_back(static_cast<int>(c.number));
+                    return out;
+                  })),
+      paper("2.3 and 5.1, The Tentacles: successive tentacles 137.5 degrees apart",
+            bound(&TentacleSpec::divergence, "divergence_angle",
+                  schema::divergence_angle("Angle between successive tentacles, degrees; 'golden' is the exact 137.50776..."),
+                  [](const Value& v, const std::string&) {
+                    return v.type == Value::Type::string ? kGoldenAngleDegrees : v.number;
+                  })),
       positive(&TentacleSpec::length, "length", "Length of the outermost cycle's tentacles, cm.", 1.1, 10),
       positive(&TentacleSpec::inner_length, "inner_length",
                "Length of the innermost cycle's tentacles, cm (the paper: up to 1.5).", 1.4, 10),
@@ -159,7 +161,8 @@ SpecParams<TentacleSpec> tentacle_bends() {
 
 SpecParams<TentacleSpec> tentacles() {
   SpecParams<TentacleSpec> all = tentacle_layout();
-  for (SpecParam<TentacleSpec>& p : tentacle_bends()) all.push_back(std::move(p));
+  for (SpecParam<TentacleSpec>& p : tentacle_bends())
+    all.push_back(paper("5.1, Anemone Deformations: the bending angle, centre, range and orientation, set by noise", std::move(p)));
   return all;
 }
 
@@ -195,12 +198,17 @@ SpecParams<Palette> colours() {
 
 SpecParams<Spec> spec_params() {
   return {seed(&Spec::seed, "seed", "Seed of this creature's noise, mixed with the spec's seed.", 0),
-          group(&Spec::body, "body", "The column, base and upper disk.", body()),
-          group(&Spec::mouth, "mouth", "The slit mouth in the tentacle-free centre of the disk.", mouth()),
-          group(&Spec::tentacles, "tentacles",
-                "Tentacles placed by the modified collision-based phyllotaxis of section 5.1.", tentacles()),
-          group(&Spec::bend, "bend", "A global bend of the whole anemone (figure 8), above the tentacles.", bend()),
-          group(&Spec::colours, "colours", "The palette of section 3.1.", colours())};
+          paper("5.1, The Main Body (figure 5, left); components 1 to 3 of section 3.1",
+                group(&Spec::body, "body", "The column, base and upper disk.", body())),
+          paper("5.1, The Main Body: a line primitive subtracted from the body (figure 5, right)",
+                group(&Spec::mouth, "mouth", "The slit mouth in the tentacle-free centre of the disk.", mouth())),
+          paper("5.1, The Tentacles (figures 6 and 7), after the phyllotaxis of section 2.3; component 4 of section 3.1",
+                group(&Spec::tentacles, "tentacles",
+                      "Tentacles placed by the modified collision-based phyllotaxis of section 5.1.", tentacles())),
+          paper("5.1, Anemone Deformations: the global deformation of the body (figure 8)",
+                group(&Spec::bend, "bend", "A global bend of the whole anemone (figure 8), above the tentacles.", bend())),
+          paper("3.1, the colours of the column, disk and tentacles",
+                group(&Spec::colours, "colours", "The palette of section 3.1.", colours()))};
 }
 
 }  // namespace

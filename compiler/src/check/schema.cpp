@@ -31,7 +31,10 @@ bool is_supported_keyword(std::string_view k) {
       "$schema", "$id", "$ref", "title", "description", "default", "definitions", "type", "const", "enum",
       "minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "minLength", "maxLength", "pattern",
       "items", "minItems", "maxItems", "properties", "required", "additionalProperties", "allOf", "oneOf",
-      "if", "then"};
+      "if", "then",
+      // An annotation the validator does not read: the paper's section a creature parameter
+      // models, which editors show (reefc lsp's hover).
+      "x-paper"};
   return keywords.count(k) > 0;
 }
 

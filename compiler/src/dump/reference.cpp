@@ -200,6 +200,11 @@ std::string Reference::description_of(const Json& s) const {
   return "";
 }
 
+// The paper's section a creature's parameter or group models (its "x-paper" annotation).
+std::string paper_of(const Json& s) {
+  return s.contains("x-paper") ? " Paper: section " + s["x-paper"].get<std::string>() + "." : "";
+}
+
 std::string Reference::default_of(const Json& s, bool required) const {
   if (s.contains("default")) return code(flow(s["default"]));
   return required ? "*required*" : "—";
@@ -214,7 +219,7 @@ void Reference::fields_table(const Json& object, const std::string& path, const 
   for (const auto& [name, prop] : object["properties"].items()) {
     if (!keep(name)) continue;
     out_ << "| " << code(name) << " | " << cell(describe(prop, path + "." + name, pending)) << " | "
-         << cell(default_of(prop, required.count(name) > 0)) << " | " << cell(description_of(prop)) << " |\n";
+         << cell(default_of(prop, required.count(name) > 0)) << " | " << cell(description_of(prop) + paper_of(prop)) << " |\n";
   }
   out_ << "\n";
 }

@@ -89,6 +89,15 @@ SpecParam<S> required(SpecParam<S> p) {
   return p;
 }
 
+// A parameter (or a group) with the paper's section that it models, "5.1, The Tentacles
+// (figure 7)": an annotation of its schema fragment ("x-paper"), which editors show over
+// the key (reefc lsp's hover); a key inside a group takes the group's unless it has its own.
+template <class S>
+SpecParam<S> paper(std::string_view section, SpecParam<S> p) {
+  p.schema["x-paper"] = std::string(section);
+  return p;
+}
+
 template <class S>
 using SpecParams = std::vector<SpecParam<S>>;
 
