@@ -155,7 +155,8 @@ void press_contacts(const Value& spec, CompiledSpec& out, Diagnostics& diagnosti
       for (std::size_t n = 0; n < names.size(); ++n) listed += (n ? ", '" : "'") + names[n] + "'";
       diagnostics.error(DiagnosticCode::unknown_name, name.position, pointer_append(ptr, j),
                         "no scene item is named '" + name.text + "': expected one of " + listed,
-                        near.empty() ? std::string() : "did you mean '" + near + "'?");
+                        near.empty() ? std::string() : "did you mean '" + near + "'?")
+          .token = name.is_written_scalar();  // the caret (and an editor) underlines the whole name
     }
     if (!known) continue;
     if (side[0] == side[1]) {
@@ -184,7 +185,8 @@ void press_contacts(const Value& spec, CompiledSpec& out, Diagnostics& diagnosti
       if (firm->text != between.items[0].text && firm->text != between.items[1].text) {
         diagnostics.error(DiagnosticCode::semantic, firm->position, fptr,
                           "the firm item '" + firm->text + "' is not in this contact: expected '" + between.items[0].text +
-                              "' or '" + between.items[1].text + "'");
+                              "' or '" + between.items[1].text + "'")
+            .token = firm->is_written_scalar();
         continue;
       }
       const std::size_t hard = firm->text == between.items[0].text ? side[0] : side[1];
