@@ -21,6 +21,7 @@ add_library(reef_compiler
   src/compile.cpp src/population.cpp
   src/timeline/timeline.cpp src/timeline/schema.cpp src/timeline/frames.cpp src/timeline/cli.cpp
   src/api/commands.cpp src/api/console.cpp src/api/explain.cpp src/api/report.cpp src/api/pipeline.cpp src/api/writers.cpp src/api/front_door.cpp
+  src/api/lsp.cpp src/lsp/transport.cpp src/lsp/locate.cpp src/lsp/language.cpp src/lsp/server.cpp
 )
 target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(reef_compiler PUBLIC

@@ -168,6 +168,11 @@ int main(int argc, char** argv) {
   auto* explain = app.add_subcommand("explain", "Explain a diagnostic code (unknown-key, syntax-error, ...); all codes without one");
   explain->add_option("code", code, "The code, as diagnostics print it in [brackets]");
   explain->footer(footer("  reefc explain unknown-key\n  reefc explain\n"));
+  auto* lsp = app.add_subcommand("lsp", "Serve the Language Server Protocol on stdin and stdout (an editor starts it)");
+  lsp->footer("\nAn editor's LSP client runs it: diagnostics as `reefc validate` gives them, hover text and completion "
+              "from the schema, go-to-definition for the names in `contact` (docs/editors.md).\n\nExamples:\n"
+              "  reefc lsp\n\nExit codes: 0 after the client's shutdown and exit; 1 when the client exits (or the input "
+              "ends) without a shutdown; 3 an internal error, a bug in Reef.");
   if (const auto unknown = unknown_command(app, argc, argv)) {
     std::cerr << *unknown;
     return static_cast<int>(ExitCode::usage);
@@ -191,6 +196,7 @@ int main(int argc, char** argv) {
     if (*rend) return run_render(rr);
     if (*schema) return run_schema(markdown);
     if (*explain) return run_explain(code);
+    if (*lsp) return run_lsp();
     return ExitCode::usage;
   };
   return static_cast<int>(run_guarded(command, std::cerr));

@@ -87,6 +87,11 @@ ExitCode run_schema(bool markdown);
 // `reefc explain [CODE]`: a diagnostic code's explanation; every code's summary without one.
 ExitCode run_explain(const std::string& code);
 
+// `reefc lsp`: a Language Server Protocol server on stdin and stdout until the client's
+// exit: ExitCode::ok after a shutdown request, 1 when the exit (or the end of the input)
+// came without one, as the protocol asks.
+ExitCode run_lsp();
+
 // Runs a command; an exception escaping it is a bug in Reef, not in the spec: `err` gets
 // the error, says so with a hint to report it, and the result is ExitCode::internal.
 ExitCode run_guarded(const std::function<ExitCode()>& command, std::ostream& err);
