@@ -126,6 +126,12 @@ add_dependencies(reef_diagnostics_cli_tests reefc)
 # stdin, and the command-line conventions (issue 26).
 reef_test(reef_edges_cli_tests e2e/edges_cli_test.cpp)
 add_dependencies(reef_edges_cli_tests reefc)
+# reefc lsp: the protocol, diagnostics, hover, completion and definition spoken over pipes
+# to the server in this process; then `reefc lsp` as an editor starts it (and, below,
+# under Neovim's own LSP client).
+reef_test(reef_lsp_tests compiler/lsp_test.cpp)
+reef_test(reef_lsp_cli_tests e2e/lsp_cli_test.cpp)
+add_dependencies(reef_lsp_cli_tests reefc)
 
 # Under ThreadSanitizer only what runs threads: scene items meshed side by side at 1 and 2
 # threads, and each mesh's checks and error report beside its shading.
@@ -248,6 +254,16 @@ if(BLENDER_EXECUTABLE)
     COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
             --python ${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_play.py -- ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb)
   set_tests_properties(e2e.blender.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft LABELS browser)
+endif()
+# reefc lsp under a real editor: Neovim's built-in LSP client, headless, driven by a Lua
+# script (tools/setup.sh --test installs Neovim).
+find_program(REEF_NVIM nvim DOC "Neovim, whose built-in LSP client drives reefc lsp in e2e.lsp.neovim")
+reef_require_tool("${REEF_NVIM}" "Neovim" "e2e.lsp.neovim")
+if(REEF_NVIM)
+  add_test(NAME e2e.lsp.neovim
+    COMMAND ${CMAKE_COMMAND} -E env REEFC=$<TARGET_FILE:reefc> REEF_LSP_DIR=${PROJECT_BINARY_DIR}/e2e/lsp
+            ${REEF_NVIM} --headless -u NONE -i NONE -c "luafile ${CMAKE_CURRENT_SOURCE_DIR}/e2e/lsp_neovim.lua")
+  set_tests_properties(e2e.lsp.neovim PROPERTIES TIMEOUT 120 LABELS e2e)
 endif()
 # A filtered entry whose filter selects nothing fails (the check above, shown failing).
 reef_filtered_test(ctest.empty_filter_fails reef_tree_diff_tests "NoSuchSuite.*")
