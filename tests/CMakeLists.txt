@@ -276,7 +276,7 @@ set_tests_properties(ctest.empty_filter_fails PROPERTIES LABELS unit
 if(REEF_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(bench bench/reef_bench.cpp)
-  target_link_libraries(bench PRIVATE reef_compiler reef_runtime reef_runtime_internal reef_flags benchmark::benchmark)
+  target_link_libraries(bench PRIVATE reef_compiler reef_compiler_internal reef_runtime reef_runtime_internal reef_flags benchmark::benchmark)
   target_compile_definitions(bench PRIVATE REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -2,11 +2,21 @@
 // measured here, never asserted by a test. Run with tests/bench/run.sh.
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <thread>
 
 #include "reef/attr/random.hpp"
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/compile.hpp"
+#include "reef/compiler/lsp/server.hpp"
+#include "reef/compiler/lsp/transport.hpp"
 #include "reef/compiler/source/reader.hpp"
 #include "reef/compiler/timeline/frames.hpp"
 #include "reef/eval/evaluate.hpp"
@@ -228,6 +238,98 @@ void BM_Timeline(benchmark::State& state) {
   state.counters["two_thread_bound"] = std::max(a, b) > 0 ? work / std::max(a, b) : 0.0;
 }
 BENCHMARK(BM_Timeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// A spec of some 300 lines, as a writer's grows: the tide pool (the anemone, the star and
+// their contact) with, between its items and its contact, copies of the urchin and of
+// Urticina crassicornis (the species written from raw nodes), each copy's names its own.
+std::vector<std::string> lsp_spec_lines() {
+  const std::vector<std::string> tide = lines_of(example_text("tide_pool.yaml"));
+  const auto contact = std::find_if(tide.begin(), tide.end(), [](const std::string& l) { return l.rfind("# The star", 0) == 0; });
+  std::vector<std::string> out(tide.begin(), contact);
+  const std::regex name("name: ([A-Za-z0-9_]+)");
+  for (int k = 1; out.size() + std::size_t(tide.end() - contact) < 300; ++k) {
+    const std::vector<std::string> species = lines_of(example_text(k % 2 ? "sea_urchin.yaml" : "urticina_crassicornis.yaml"));
+    const auto scene = std::find(species.begin(), species.end(), "scene:");
+    for (auto it = scene + 1; it != species.end(); ++it) out.push_back(std::regex_replace(*it, name, "name: $1_" + std::to_string(k)));
+  }
+  out.insert(out.end(), contact, tide.end());
+  return out;
+}
+
+// reefc lsp's latency from a keystroke to its diagnostics: a didChange that rewrites one
+// digit of that spec (the star's tip_lift, 40 and 41 in turn), sent on a pipe to the server
+// (lsp::serve on a thread, as `reefc lsp` runs it), until its publishDiagnostics is read.
+void BM_LspKeystroke(benchmark::State& state) {
+  using nlohmann::json;
+  const std::vector<std::string> lines = lsp_spec_lines();
+  std::string text;
+  int line = -1, character = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    text += lines[i] + "\n";
+    if (const auto at = lines[i].find("tip_lift: 40"); at != std::string::npos) {
+      line = int(i);
+      character = int(at + 11);
+    }
+  }
+  int to[2], from[2];
+  if (line < 0 || ::pipe(to) != 0 || ::pipe(from) != 0) {
+    state.SkipWithError("no spec or no pipe");
+    return;
+  }
+  std::thread server([&] {
+    compiler::lsp::serve(to[0], from[1]);
+    ::close(from[1]);
+  });
+  compiler::lsp::MessageReader reader(from[0]);
+  const auto send = [&](const std::string& method, const json& params, bool request = false) {
+    json m = {{"jsonrpc", "2.0"}, {"method", method}, {"params", params}};
+    if (request) m["id"] = method;
+    compiler::lsp::write_message(to[1], m.dump());
+  };
+  const auto diagnostics = [&] {
+    for (auto f = reader.next(); f.body; f = reader.next())
+      if (json m = json::parse(*f.body); m.value("method", "") == "textDocument/publishDiagnostics") return m["params"];
+    return json();
+  };
+  const std::string uri = "file:///bench/spec.yaml";
+  send("initialize", {{"capabilities", json::object()}}, true);
+  send("textDocument/didOpen", {{"textDocument", {{"uri", uri}, {"languageId", "yaml"}, {"version", 1}, {"text", text}}}});
+  json published = diagnostics();
+  int version = 1;
+  // The process's CPU time (the server's thread all but alone uses it): on a loaded machine
+  // the wall time waits for a core, the CPU time does not.
+  const auto cpu_seconds = [] {
+    rusage u{};
+    ::getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  };
+  const double cpu_before = cpu_seconds();
+  for (auto _ : state) {
+    ++version;
+    const json range = {{"start", {{"line", line}, {"character", character}}}, {"end", {{"line", line}, {"character", character + 1}}}};
+    send("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", version}}},
+                                    {"contentChanges", {{{"range", range}, {"text", version % 2 ? "0" : "1"}}}}});
+    published = diagnostics();
+    if (published.is_null() || published["version"] != version) state.SkipWithError("diagnostics of another version");
+  }
+  const double cpu = cpu_seconds() - cpu_before;
+  send("shutdown", nullptr, true);
+  send("exit", nullptr);
+  server.join();
+  for (int fd : {to[0], to[1], from[0]}) ::close(fd);
+  state.SetLabel(std::to_string(lines.size()) + " lines");
+  state.counters["lines"] = double(lines.size());
+  state.counters["cpu_ms"] = state.iterations() ? 1000 * cpu / double(state.iterations()) : 0.0;
+  state.counters["diagnostics"] = published.is_null() ? -1.0 : double(published["diagnostics"].size());
+}
+BENCHMARK(BM_LspKeystroke)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
