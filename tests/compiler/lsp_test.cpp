@@ -258,6 +258,20 @@ TEST(LspDiagnostics, ABurstOfEditsPublishesTheLastTextOnly) {
   EXPECT_EQ(p["diagnostics"], json::array());
 }
 
+TEST(LspDiagnostics, AWarningIsAWarning) {
+  LspSession s;
+  s.initialize();
+  s.open(kUri,
+         "version: 1\n"
+         "scene:\n"
+         "  - {kind: grid, counts: [2, 1, 1], spacing: [1, 2, 1], child: {kind: point, radius: 0.4}}\n");
+  const json p = s.diagnostics(kUri);
+  ASSERT_EQ(p["diagnostics"].size(), 1u) << p.dump(2);
+  EXPECT_EQ(p["diagnostics"][0]["code"], "has-no-effect");
+  EXPECT_EQ(p["diagnostics"][0]["severity"], 2);
+  EXPECT_EQ(p["diagnostics"][0]["range"], range(2, 49, 2, 50));
+}
+
 TEST(LspDiagnostics, AJsonFileIsReadAsStrictJson) {
   LspSession s;
   s.initialize();
