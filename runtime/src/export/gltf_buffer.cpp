@@ -116,7 +116,8 @@ int add_indices(Buffer& b, const Mesh& mesh, const std::vector<std::uint32_t>* t
   return add_indices_as<std::uint32_t>(b, mesh, triangles, kUInt);
 }
 
-MaterialTable::MaterialTable(const GltfOptions& options) : options_(options) {
+MaterialTable::MaterialTable(const GltfOptions& options)
+    : metres_per_unit_(options.metres_per_unit), roughness_(options.roughness) {
   MaterialRecord skin;
   skin.name = "wet_skin";
   skin.roughness = options.roughness;
@@ -124,6 +125,11 @@ MaterialTable::MaterialTable(const GltfOptions& options) : options_(options) {
     skin.transmission = options.transmission_factor;
     use("KHR_materials_transmission");
   }
+  records_.push_back(skin);
+}
+
+MaterialTable::MaterialTable(const MaterialRecord& skin) {
+  if (skin.transmission) use("KHR_materials_transmission");
   records_.push_back(skin);
 }
 
@@ -136,17 +142,13 @@ void MaterialTable::use(const std::string& extension) {
 // without them draws the base colour, opaque.
 int MaterialTable::index_of(const std::optional<Material>& part) {
   if (!part) return 0;
-  for (std::size_t i = 0; i < tagged_.size(); ++i)
-    if (tagged_[i] == *part) return static_cast<int>(i + 1);
-  tagged_.push_back(*part);
   const Material& m = *part;
-  const double mpu = options_.metres_per_unit;
+  const double mpu = metres_per_unit_;
   MaterialRecord r;
   r.name = m.name;
-  r.roughness = m.roughness.value_or(options_.roughness);
+  r.roughness = m.roughness.value_or(roughness_);
   if (m.translucent()) {
     r.transmission = m.transmission;
-    use("KHR_materials_transmission");
     if (m.thickness > 0) {
       r.thickness = m.thickness * mpu;
       if (m.attenuation_distance) r.attenuation_distance = *m.attenuation_distance * mpu;
@@ -154,13 +156,20 @@ int MaterialTable::index_of(const std::optional<Material>& part) {
         const Colour& c = *m.attenuation_colour;
         r.attenuation_colour = std::array<double, 3>{srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b)};
       }
-      use("KHR_materials_volume");
     }
   }
-  if (m.ior != 1.5) {
-    r.ior = m.ior;
-    use("KHR_materials_ior");
-  }
+  if (m.ior != 1.5) r.ior = m.ior;
+  return index_of(r);
+}
+
+// Equal records are one material (the skin, 0, is never a tagged part's), so that parts
+// assembled from other files find the same table.
+int MaterialTable::index_of(const MaterialRecord& r) {
+  for (std::size_t i = 1; i < records_.size(); ++i)
+    if (records_[i] == r) return static_cast<int>(i);
+  if (r.transmission) use("KHR_materials_transmission");
+  if (r.thickness) use("KHR_materials_volume");
+  if (r.ior) use("KHR_materials_ior");
   records_.push_back(r);
   return static_cast<int>(records_.size() - 1);
 }

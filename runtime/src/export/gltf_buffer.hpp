@@ -84,22 +84,26 @@ struct MaterialRecord {
   std::optional<double> attenuation_distance;
   std::optional<std::array<double, 3>> attenuation_colour;
   std::optional<double> ior;                   // KHR_materials_ior, only when not 1.5
+  bool operator==(const MaterialRecord&) const = default;
 };
 
 // The materials of a whole file, static or animated: 0 is the wet skin, every untagged
-// part's; tagged parts add one each, shared between meshes where the tags are equal.
+// part's; tagged parts add one each, shared between meshes where they are written alike.
 class MaterialTable {
  public:
   explicit MaterialTable(const GltfOptions& options);
+  // With the wet skin as another file wrote it (for parts assembled into one).
+  explicit MaterialTable(const MaterialRecord& skin);
   int index_of(const std::optional<Material>& part);
+  // A tagged material as written: the index of an equal one, or a new one.
+  int index_of(const MaterialRecord& record);
   const std::vector<MaterialRecord>& records() const { return records_; }
   // The extensions the materials use, in the order first met.
   const std::vector<std::string>& extensions() const { return extensions_; }
 
  private:
   void use(const std::string& extension);
-  const GltfOptions& options_;
-  std::vector<Material> tagged_;
+  double metres_per_unit_ = 0.01, roughness_ = 0.45;
   std::vector<MaterialRecord> records_;
   std::vector<std::string> extensions_;
 };

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "gltf_buffer.hpp"
@@ -55,9 +56,31 @@ tinygltf::Material to_tinygltf(const gltf::MaterialRecord& r) {
   return mat;
 }
 
-// One glTF mesh and node per creature: one primitive per material part, all over the same
-// vertex attributes, so the parts together are the one closed surface.
-void add_mesh(tinygltf::Model& model, gltf::Buffer& buf, const NamedMesh& nm, const GltfOptions& opt, gltf::MaterialTable& materials) {
+// A placement in metres, as glTF moves a node: the same map, its translation scaled.
+std::vector<double> node_matrix_in_metres(const mat4& placement, double mpu, const gltf::VertexAttributes& va) {
+  mat4 m = placement;
+  m[3] = glm::dvec4(vec3(m[3]) * mpu, 1.0);
+  if (va.quantised) {
+    const gltf::Dequantisation& dq = va.dequantisation;
+    m = m * glm::scale(glm::translate(mat4(1.0), vec3(dq.translation[0], dq.translation[1], dq.translation[2])), vec3(dq.scale));
+  }
+  std::vector<double> out;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) out.push_back(m[c][r]);
+  return out;
+}
+
+tinygltf::Value string_object(const std::map<std::string, std::string>& values) {
+  tinygltf::Value::Object o;
+  for (const auto& [k, v] : values) o[k] = tinygltf::Value(v);
+  return tinygltf::Value(o);
+}
+
+// One glTF mesh per creature (unless its node reuses an earlier one's): one primitive per
+// material part, all over the same vertex attributes, so the parts together are the one
+// closed surface. Returns the mesh's attributes, for its node.
+gltf::VertexAttributes add_mesh(tinygltf::Model& model, gltf::Buffer& buf, const NamedMesh& nm, const GltfOptions& opt,
+                                gltf::MaterialTable& materials) {
   const Mesh& mesh = nm.mesh;
   const gltf::VertexAttributes va = gltf::add_vertex_attributes(buf, mesh, opt.metres_per_unit, opt.quantise);
   std::map<std::string, int> attributes{{"POSITION", va.position}, {"NORMAL", va.normal}};
@@ -75,22 +98,29 @@ void add_mesh(tinygltf::Model& model, gltf::Buffer& buf, const NamedMesh& nm, co
     gm.primitives.push_back(prim);
   }
   model.meshes.push_back(gm);
+  return va;
+}
+
+tinygltf::Node node_for(const NamedMesh& nm, int mesh, const gltf::VertexAttributes& va, const GltfOptions& opt) {
   tinygltf::Node node;
   node.name = nm.name;
-  node.mesh = static_cast<int>(model.meshes.size() - 1);
-  if (va.quantised) {
+  node.mesh = mesh;
+  if (nm.placement) {
+    node.matrix = node_matrix_in_metres(*nm.placement, opt.metres_per_unit, va);
+  } else if (va.quantised) {
     const gltf::Dequantisation& dq = va.dequantisation;
     node.translation = {dq.translation[0], dq.translation[1], dq.translation[2]};
     node.scale = {dq.scale, dq.scale, dq.scale};
   }
-  model.nodes.push_back(node);
+  if (!nm.extras.empty()) node.extras = string_object(nm.extras);
+  return node;
 }
 
 // The shared buffer's views and accessors as tinygltf's, in the same order.
 void put_buffer(tinygltf::Model& model, gltf::Buffer& buf) {
   buf.pad();
   tinygltf::Buffer buffer;
-  buffer.data = buf.bin;
+  buffer.data = std::move(buf.bin);  // the buffer is done: one copy of the bytes fewer
   model.buffers.push_back(buffer);
   for (const gltf::View& v : buf.views) {
     tinygltf::BufferView view;
@@ -115,43 +145,53 @@ void put_buffer(tinygltf::Model& model, gltf::Buffer& buf) {
   }
 }
 
-tinygltf::Model build_model(const std::vector<NamedMesh>& nodes, const GltfOptions& opt) {
+tinygltf::Model start_model(const std::string& generator, const std::map<std::string, std::string>& extras) {
   tinygltf::Model model;
   model.asset.version = "2.0";
-  model.asset.generator = opt.generator;
-  if (!opt.extras.empty()) {
-    tinygltf::Value::Object extras;
-    for (const auto& [k, v] : opt.extras) extras[k] = tinygltf::Value(v);
-    model.asset.extras = tinygltf::Value(extras);
-  }
+  model.asset.generator = generator;
+  if (!extras.empty()) model.asset.extras = string_object(extras);
+  return model;
+}
 
-  gltf::Buffer buffer;
-  tinygltf::Scene scene;
-  scene.name = "reef";
-  gltf::MaterialTable materials(opt);
-  for (const NamedMesh& nm : nodes) {
-    add_mesh(model, buffer, nm, opt, materials);
-    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
-  }
+// Materials, buffer, extensions and the one scene over every node, in that order.
+void finish_model(tinygltf::Model& model, gltf::Buffer& buffer, const gltf::MaterialTable& materials, bool quantised) {
   for (const gltf::MaterialRecord& r : materials.records()) model.materials.push_back(to_tinygltf(r));
   for (const std::string& e : materials.extensions()) use_extension(model, e);
   put_buffer(model, buffer);
-  if (opt.quantise) {
+  if (quantised) {
     use_extension(model, "KHR_mesh_quantization");
     model.extensionsRequired.push_back("KHR_mesh_quantization");
   }
+  tinygltf::Scene scene;
+  scene.name = "reef";
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) scene.nodes.push_back(static_cast<int>(i));
   model.scenes.push_back(scene);
   model.defaultScene = 0;
+}
+
+tinygltf::Model build_model(const std::vector<NamedMesh>& nodes, const GltfOptions& opt) {
+  tinygltf::Model model = start_model(opt.generator, opt.extras);
+  gltf::Buffer buffer;
+  gltf::MaterialTable materials(opt);
+  std::vector<std::pair<int, gltf::VertexAttributes>> meshes;  // each node's mesh
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const NamedMesh& nm = nodes[i];
+    if (nm.mesh_of && *nm.mesh_of < i) {
+      const std::pair<int, gltf::VertexAttributes> shown = meshes[*nm.mesh_of];
+      meshes.push_back(shown);
+    } else {
+      const gltf::VertexAttributes va = add_mesh(model, buffer, nm, opt, materials);
+      meshes.emplace_back(static_cast<int>(model.meshes.size() - 1), va);
+    }
+    model.nodes.push_back(node_for(nm, meshes.back().first, meshes.back().second, opt));
+  }
+  finish_model(model, buffer, materials, opt.quantise);
   return model;
 }
 
 std::vector<unsigned char> to_bytes(const std::string& s) { return {s.begin(), s.end()}; }
 
-}  // namespace
-
-GltfBytes encode_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& options, bool binary,
-                      const std::string& bin_uri) {
-  tinygltf::Model model = build_model(nodes, options);
+GltfBytes model_bytes(tinygltf::Model& model, bool binary, const std::string& bin_uri) {
   tinygltf::TinyGLTF writer;
   std::ostringstream os;
   writer.WriteGltfSceneToStream(&model, os, false, true);
@@ -169,6 +209,149 @@ GltfBytes encode_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& op
   out.main = to_bytes(j.dump(1));
   out.main.push_back('\n');
   return out;
+}
+
+std::map<std::string, std::string> strings_of(const tinygltf::Value& v) {
+  std::map<std::string, std::string> out;
+  if (!v.IsObject()) return out;
+  for (const std::string& k : v.Keys())
+    if (v.Get(k).IsString()) out[k] = v.Get(k).Get<std::string>();
+  return out;
+}
+
+std::optional<double> optional_number(const tinygltf::Value& object, const char* key) {
+  if (!object.IsObject() || !object.Has(key) || !object.Get(key).IsNumber()) return std::nullopt;
+  return object.Get(key).GetNumberAsDouble();
+}
+
+const tinygltf::Value& extension_of(const tinygltf::Material& m, const char* name) {
+  static const tinygltf::Value none;
+  const auto it = m.extensions.find(name);
+  return it == m.extensions.end() ? none : it->second;
+}
+
+// A material as to_tinygltf wrote it, back as its record.
+gltf::MaterialRecord record_of(const tinygltf::Material& m) {
+  gltf::MaterialRecord r;
+  r.name = m.name;
+  r.roughness = m.pbrMetallicRoughness.roughnessFactor;
+  r.transmission = optional_number(extension_of(m, "KHR_materials_transmission"), "transmissionFactor");
+  const tinygltf::Value& volume = extension_of(m, "KHR_materials_volume");
+  r.thickness = optional_number(volume, "thicknessFactor");
+  r.attenuation_distance = optional_number(volume, "attenuationDistance");
+  if (volume.IsObject() && volume.Has("attenuationColor")) {
+    const tinygltf::Value& c = volume.Get("attenuationColor");
+    if (c.IsArray() && c.ArrayLen() == 3)
+      r.attenuation_colour = std::array<double, 3>{c.Get(0).GetNumberAsDouble(), c.Get(1).GetNumberAsDouble(), c.Get(2).GetNumberAsDouble()};
+  }
+  r.ior = optional_number(extension_of(m, "KHR_materials_ior"), "ior");
+  return r;
+}
+
+// One accessor of a part and its view's bytes, appended as add_vertex_attributes and
+// add_indices append theirs.
+int copy_accessor(const tinygltf::Model& from, int index, gltf::Buffer& buf) {
+  const tinygltf::Accessor& a = from.accessors.at(std::size_t(index));
+  const tinygltf::BufferView& v = from.bufferViews.at(std::size_t(a.bufferView));
+  const std::vector<unsigned char>& data = from.buffers.at(std::size_t(v.buffer)).data;
+  if (v.byteOffset + v.byteLength > data.size()) throw std::out_of_range("buffer view");
+  const std::vector<unsigned char> bytes(data.begin() + std::ptrdiff_t(v.byteOffset),
+                                         data.begin() + std::ptrdiff_t(v.byteOffset + v.byteLength));
+  const int view = buf.view(bytes, v.target, v.byteStride);
+  const int width = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
+  const int out = buf.accessor(view, a.componentType, width, a.count, a.normalized);
+  buf.accessors[std::size_t(out)].min = a.minValues;
+  buf.accessors[std::size_t(out)].max = a.maxValues;
+  return out;
+}
+
+// A part's mesh appended as add_mesh appends one: its accessors in their order, its
+// materials through the table.
+int copy_mesh(const tinygltf::Model& from, int index, tinygltf::Model& model, gltf::Buffer& buf, gltf::MaterialTable& materials) {
+  const tinygltf::Mesh& m = from.meshes.at(std::size_t(index));
+  std::set<int> used;
+  for (const tinygltf::Primitive& p : m.primitives) {
+    for (const auto& [name, a] : p.attributes) used.insert(a);
+    if (p.indices >= 0) used.insert(p.indices);
+  }
+  std::map<int, int> moved;
+  for (int a : used) moved[a] = copy_accessor(from, a, buf);
+  tinygltf::Mesh gm;
+  gm.name = m.name;
+  for (const tinygltf::Primitive& p : m.primitives) {
+    tinygltf::Primitive prim;
+    prim.mode = p.mode;
+    prim.material = p.material <= 0 ? p.material : materials.index_of(record_of(from.materials.at(std::size_t(p.material))));
+    for (const auto& [name, a] : p.attributes) prim.attributes[name] = moved.at(a);
+    prim.indices = p.indices >= 0 ? moved.at(p.indices) : -1;
+    gm.primitives.push_back(prim);
+  }
+  model.meshes.push_back(gm);
+  return static_cast<int>(model.meshes.size() - 1);
+}
+
+const tinygltf::Model& model_of(const GltfPart& part) { return *static_cast<const tinygltf::Model*>(part.model.get()); }
+
+}  // namespace
+
+Mesh moved_mesh(Mesh m, const mat4& p) {
+  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(p)));
+  for (vec3& v : m.positions) v = vec3(p * glm::dvec4(v, 1.0));
+  for (vec3& n : m.normals) n = glm::normalize(normal_matrix * n);
+  return m;
+}
+
+Mesh placed_mesh(const std::vector<NamedMesh>& nodes, std::size_t i) {
+  const NamedMesh& nm = nodes.at(i);
+  const Mesh& m = nm.mesh_of ? nodes.at(*nm.mesh_of).mesh : nm.mesh;
+  return nm.placement ? moved_mesh(m, *nm.placement) : m;
+}
+
+GltfBytes encode_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& options, bool binary,
+                      const std::string& bin_uri) {
+  tinygltf::Model model = build_model(nodes, options);
+  return model_bytes(model, binary, bin_uri);
+}
+
+Status read_gltf_part(const std::vector<unsigned char>& glb, GltfPart& out) {
+  auto model = std::make_shared<tinygltf::Model>();
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  if (!loader.LoadBinaryFromMemory(model.get(), &err, &warn, glb.data(), static_cast<unsigned int>(glb.size())))
+    return Status::error(StatusCode::invalid_argument, "not a glTF binary: " + err);
+  out.generator = model->asset.generator;
+  out.extras = strings_of(model->asset.extras);
+  out.node_extras.clear();
+  for (const tinygltf::Node& n : model->nodes) out.node_extras.push_back(strings_of(n.extras));
+  out.model = std::move(model);
+  return Status::success();
+}
+
+GltfBytes assemble_gltf(const std::vector<GltfPart>& parts, const std::vector<GltfPick>& picks, const std::string& generator,
+                        const std::map<std::string, std::string>& extras, bool binary, const std::string& bin_uri) {
+  tinygltf::Model model = start_model(generator, extras);
+  gltf::Buffer buffer;
+  const tinygltf::Model& first = model_of(parts.at(0));
+  gltf::MaterialTable materials(record_of(first.materials.at(0)));
+  const bool quantised = std::find(first.extensionsRequired.begin(), first.extensionsRequired.end(), "KHR_mesh_quantization") !=
+                         first.extensionsRequired.end();
+  std::map<std::pair<std::size_t, int>, int> meshes;  // (part, its mesh) -> this file's
+  for (const GltfPick& pick : picks) {
+    const tinygltf::Model& from = model_of(parts.at(pick.part));
+    const tinygltf::Node& n = from.nodes.at(pick.node);
+    auto [it, fresh] = meshes.try_emplace({pick.part, n.mesh}, 0);
+    if (fresh) it->second = copy_mesh(from, n.mesh, model, buffer, materials);
+    tinygltf::Node node;
+    node.name = n.name;
+    node.mesh = it->second;
+    node.matrix = n.matrix;
+    node.translation = n.translation;
+    node.rotation = n.rotation;
+    node.scale = n.scale;
+    model.nodes.push_back(node);
+  }
+  finish_model(model, buffer, materials, quantised);
+  return model_bytes(model, binary, bin_uri);
 }
 
 Status write_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& options, const std::string& path) {
