@@ -20,7 +20,7 @@ add_library(reef_compiler
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/tree_lines.cpp src/dump/golden.cpp src/dump/reference.cpp
   src/compile.cpp src/population.cpp
   src/timeline/timeline.cpp src/timeline/schema.cpp src/timeline/frames.cpp src/timeline/cli.cpp
-  src/api/commands.cpp src/api/console.cpp src/api/explain.cpp src/api/report.cpp src/api/pipeline.cpp src/api/writers.cpp src/api/front_door.cpp
+  src/api/commands.cpp src/api/console.cpp src/api/explain.cpp src/api/report.cpp src/api/pipeline.cpp src/api/writers.cpp src/api/front_door.cpp src/api/merge.cpp
 )
 target_include_directories(reef_compiler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(reef_compiler PUBLIC

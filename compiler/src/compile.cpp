@@ -1,10 +1,16 @@
 #include "reef/compiler/compile.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <cstdio>
+#include <map>
+#include <span>
 #include <thread>
+
+#include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/compiler/population.hpp"
 
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/check/warnings.hpp"
@@ -80,8 +86,107 @@ Status check_item_pieces(const SceneItem& item, std::size_t found) {
   return s;
 }
 
+namespace {
+
+// An item's shape (below its own transform) and where that transform puts it.
+struct ItemShape {
+  NodeId node = 0;
+  std::optional<mat4> placement;
+};
+
+ItemShape shape_of(const CompiledSpec& spec, const SceneItem& item) {
+  const Node& root = spec.tree.node(item.root);
+  const auto* a = std::get_if<Affine>(&root.data);
+  if (a && root.children.size() == 1 && root.origin == item.pointer + "/transform") return {root.children[0], a->forward};
+  return {item.root, std::nullopt};
+}
+
+// The jobs of one meshing: each a slot of `out` whose mesh is made (the first of its
+// alike items among those meshed), each other slot naming its job's.
+std::vector<std::size_t> plan_jobs(const CompiledSpec& spec, const std::vector<std::size_t>& first,
+                                   const std::vector<std::size_t>& chosen, std::vector<ItemMesh>& out) {
+  std::map<std::size_t, std::size_t> slot_of_group;
+  std::vector<std::size_t> jobs;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    out[k].item = chosen[k];
+    out[k].name = spec.items[chosen[k]].name;
+    const auto [it, fresh] = slot_of_group.try_emplace(first[chosen[k]], k);
+    if (fresh) jobs.push_back(k);
+    else out[k].mesh_of = it->second;
+  }
+  return jobs;
+}
+
+}  // namespace
+
+std::vector<std::size_t> alike_items(const CompiledSpec& spec) {
+  std::vector<std::size_t> first(spec.items.size());
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < spec.items.size(); ++i) {
+    first[i] = i;
+    if (spec.bounds) continue;
+    // Hashed: a bed's hundreds of creatures would otherwise keep every form in memory at once.
+    const std::string form = shape_form(spec.tree, shape_of(spec, spec.items[i]).node) + "\npieces " + std::to_string(spec.items[i].pieces);
+    const std::string key = sha256_hex(std::span(reinterpret_cast<const unsigned char*>(form.data()), form.size()));
+    first[i] = seen.try_emplace(key, i).first->second;
+  }
+  return first;
+}
+
+Mesh item_world_mesh(const std::vector<ItemMesh>& results, std::size_t k) {
+  const ItemMesh& m = results.at(k);
+  const Mesh& mesh = m.mesh_of ? results.at(*m.mesh_of).result.mesh : m.result.mesh;
+  return m.placement ? moved_mesh(mesh, *m.placement) : mesh;
+}
+
+double item_cost(const CompiledSpec& spec, std::size_t item) {
+  double nodes = 0, primitives = 0;
+  std::vector<NodeId> stack{spec.items.at(item).root};
+  while (!stack.empty()) {
+    const Node& n = spec.tree.node(stack.back());
+    stack.pop_back();
+    ++nodes;
+    if (is_primitive(kind_of(n.data))) ++primitives;
+    stack.insert(stack.end(), n.children.begin(), n.children.end());
+  }
+  return nodes * std::max(1.0, primitives);
+}
+
+std::vector<std::size_t> shard_items(const CompiledSpec& spec, std::uint32_t k, std::uint32_t n) {
+  const std::vector<std::size_t> first = alike_items(spec);
+  std::vector<std::pair<double, std::size_t>> groups;  // cost, first item
+  for (std::size_t i = 0; i < first.size(); ++i)
+    if (first[i] == i) groups.emplace_back(item_cost(spec, i), i);
+  std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<double> load(n, 0.0);
+  std::vector<std::uint32_t> owner(first.size(), 0);
+  for (const auto& [cost, leader] : groups) {
+    const auto least = static_cast<std::uint32_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    owner[leader] = least;
+    load[least] += cost;
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < first.size(); ++i)
+    if (owner[first[i]] + 1 == k) out.push_back(i);
+  return out;
+}
+
+std::size_t distinct_meshes(const CompiledSpec& spec) {
+  const std::vector<std::size_t> first = alike_items(spec);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) n += first[i] == i;
+  return n;
+}
+
 std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& options) {
-  std::vector<ItemMesh> out(spec.items.size());
+  const std::vector<std::size_t> first = alike_items(spec);
+  std::vector<std::size_t> group_size(spec.items.size(), 0);
+  for (std::size_t f : first) ++group_size[f];
+  std::vector<std::size_t> chosen = options.only;
+  if (chosen.empty())
+    for (std::size_t i = 0; i < spec.items.size(); ++i) chosen.push_back(i);
+  std::vector<ItemMesh> out(chosen.size());
+  const std::vector<std::size_t> jobs = plan_jobs(spec, first, chosen, out);
   MeshOptions base;
   base.quality = options.quality ? quality_for(*options.quality) : spec.quality;
   base.max_triangles = spec.max_triangles;
@@ -92,25 +197,37 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
   const bool concurrent_checks = threads > 1;  // the same answer either way
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < spec.items.size(); i = next++) {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      ItemMesh& m = out[jobs[j]];
+      const SceneItem& item = spec.items[m.item];
       MeshOptions mo = base;
       mo.concurrent_checks = concurrent_checks;
-      mo.pieces = spec.items[i].pieces;
+      mo.pieces = item.pieces;
       if (std::getenv("REEF_DEV_PIECES")) mo.pieces = 0;
-      const std::string name = spec.items[i].name;
+      const std::string name = item.name;
       if (options.progress)
         mo.progress = [&options, name](std::size_t e, std::size_t expected) { options.progress(name, e, expected); };
-      out[i].name = name;
-      out[i].result = mesh_tree(spec.tree, spec.items[i].root, mo);
-      if (out[i].result.status.code == StatusCode::mesh_components)
-        out[i].result.status = check_item_pieces(spec.items[i], out[i].result.report.final_check.components);
+      // Alike items share one mesh, made in their own frame; an item of its own is meshed in place.
+      const ItemShape shape = shape_of(spec, item);
+      const bool shared = group_size[first[m.item]] > 1;
+      m.result = mesh_tree(spec.tree, shared ? shape.node : item.root, mo);
+      if (shared) m.placement = shape.placement;
+      if (m.result.status.code == StatusCode::mesh_components)
+        m.result.status = check_item_pieces(item, m.result.report.final_check.components);
     }
   };
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, spec.items.size())));
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, jobs.size())));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+  for (ItemMesh& m : out) {
+    if (!m.mesh_of) continue;
+    const ItemMesh& shown = out[*m.mesh_of];
+    m.result.status = shown.result.status;
+    m.result.report = shown.result.report;
+    m.placement = shape_of(spec, spec.items[m.item]).placement;
+  }
   return out;
 }
 

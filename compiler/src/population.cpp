@@ -463,7 +463,7 @@ void compile_seed(const Population& p, Outcome& o, unsigned threads, std::mutex&
     o.entry["bin_sha256"] = sha256_hex(files.front().bytes);
   }
   std::size_t triangles = 0;
-  for (const NamedMesh& m : built.items) triangles += m.mesh.triangles.size();
+  for (const NamedMesh& m : built.items) triangles += (m.mesh_of ? built.items.at(*m.mesh_of).mesh : m.mesh).triangles.size();
   if (built.timeline)
     for (const FlipbookItem& item : built.timeline->book.items)
       for (const Mesh& m : item.meshes) triangles += m.triangles.size();

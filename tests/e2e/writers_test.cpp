@@ -239,7 +239,8 @@ std::vector<Refusal> refusals(const Folder& f) {
       {"--seeds ' ' -o '" + f / "{seed}.glb" + "'", "--seeds is empty"},
       {"--seeds 1-2 -o '" + f / "{seed}.obj" + "'", supported},
       {"--seeds 1-2 -o '" + f / "{seed}.glb" + "' --quality best", "unknown quality 'best'"},
-      {"--shard 1/2 -o " + f / "x.glb", "need --seeds"},
+      {"--shard 1/2 -o " + f / "x.html", "--shard writes a .glb part"},
+      {"--manifest " + f / "m.jsonl" + " -o " + f / "x.glb", "--manifest needs --seeds"},
   };
 }
 

@@ -88,6 +88,31 @@ std::optional<ExitCode> keep_one_frame(const CompileRequest& a, LoadedSpec& load
   return std::nullopt;
 }
 
+// --shard K/N without --seeds: a static scene's share of items, to a .glb part for merge.
+std::optional<ExitCode> check_shard(const CompileRequest& a, const Writer& writer) {
+  if (a.shard.empty()) return std::nullopt;
+  std::string error;
+  if (!parse_shard(a.shard, error)) return refuse(error);
+  if (writer.extension != ".glb") return refuse("--shard writes a .glb part (reefc merge then writes the whole), found '" + a.output + "'");
+  if (a.frame || a.time) return refuse("--shard shares out a static scene's items: not with --frame or --time");
+  if (a.parallel_mesher) return refuse("--shard does not go with --unreproducible-parallel-mesh: merged parts must give the very bytes of one run");
+  if (const SourceRead read = read_source(a.spec, ReaderLimits{}.max_bytes); read.text && has_timeline_text(*read.text, a.spec))
+    return refuse("--shard shares out a static scene's items; " + a.spec + " has a timeline");
+  return std::nullopt;
+}
+
+// After loading, before meshing: a shard that would get no mesh.
+std::optional<ExitCode> check_shard_count(const CompileRequest& a, const LoadedSpec& loaded) {
+  if (a.shard.empty() || a.seeds || !loaded.spec) return std::nullopt;
+  std::string error;
+  const std::optional<Shard> shard = parse_shard(a.shard, error);
+  const std::size_t meshes = distinct_meshes(*loaded.spec);
+  if (shard && shard->count > meshes)
+    return refuse("--shard " + a.shard + ": " + a.spec + " makes " + std::to_string(meshes) + " distinct mesh" + (meshes == 1 ? "" : "es") +
+                  ", too few for " + std::to_string(shard->count) + " shards (at most " + std::to_string(meshes) + ")");
+  return std::nullopt;
+}
+
 // Loads and meshes one spec (static or a timeline); the exit code when that failed.
 std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& step, const Writer* writer,
                                       LoadedSpec& loaded, Built& built, nlohmann::ordered_json& summary) {
@@ -99,6 +124,7 @@ std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& s
   if (!loaded.spec) return loaded.io_failed ? ExitCode::usage : ExitCode::invalid;
   if (a.frame || a.time)
     if (auto code = keep_one_frame(a, loaded)) return code;
+  if (auto code = check_shard_count(a, loaded)) return code;
   if (writer)
     if (const std::string why = cannot_carry(*writer, loaded, a.parallel_mesher); !why.empty()) return refuse(why);
   summary["stages"].push_back({{"stage", "load"}, {"seconds", clock.seconds()}});
@@ -114,8 +140,13 @@ std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& s
     std::cerr << printable(a.spec) << ": error: " << printable(built.status.message) << "\n";
     return ExitCode::invalid;
   }
-  for (const ItemMesh& m : built.results)
-    if (m.result.status.ok()) summary["items"].push_back(item_report(m, *loaded.spec));
+  for (std::size_t k = 0; k < built.results.size(); ++k) {
+    const ItemMesh& m = built.results[k];
+    if (!m.result.status.ok()) continue;
+    nlohmann::ordered_json j = item_report(m, placed_mesh(built.items, built.node_of[k]), *loaded.spec);
+    if (m.mesh_of) j["mesh_of"] = built.results[*m.mesh_of].name;  // shares that item's mesh
+    summary["items"].push_back(std::move(j));
+  }
   report_failures(a.spec, loaded, built, colour);
   if (!built.status.ok()) return ExitCode::invalid;
   return std::nullopt;
@@ -136,10 +167,11 @@ void add_timeline_summary(nlohmann::ordered_json& j, const TimelineResult& resul
 // Everything refused before loading: the quality, the writer, the destination.
 std::optional<ExitCode> check_compile(const CompileRequest& a, std::optional<QualityPreset>& quality, const Writer*& writer) {
   if (auto code = quality_of(a.quality, quality)) return code;
-  if (!a.shard.empty() || !a.manifest.empty()) return refuse("--shard and --manifest need --seeds");
+  if (!a.manifest.empty()) return refuse("--manifest needs --seeds");
   std::string error;
   writer = choose_writer(a.output, a.format, error);
   if (!writer) return refuse(error);
+  if (auto code = check_shard(a, *writer)) return code;
   if (a.output == "-" && a.json) return refuse("--json prints to stdout, where -o - writes the file");
   // Bounded like every read of a spec; a read that fails is left to the load to report.
   if (const SourceRead read = read_source(a.spec, ReaderLimits{}.max_bytes); read.text && !a.frame && !a.time)
@@ -310,7 +342,7 @@ ExitCode run_render(const RenderRequest& r) {
     nlohmann::ordered_json summary;
     if (auto code = load_and_mesh(a, mesh_step(a, quality), nullptr, loaded, built, summary)) return *code;
     if (built.timeline) return static_cast<ExitCode>(timeline_render(loaded, *built.timeline, rs, a.output, r.gif, a.quiet));
-    for (auto& nm : built.items) meshes.push_back(std::move(nm.mesh));
+    for (std::size_t i = 0; i < built.items.size(); ++i) meshes.push_back(placed_mesh(built.items, i));
   }
   if (Status s = write_png(render(meshes, rs), a.output); !s.ok()) return io_error(s);
   return ExitCode::ok;

@@ -44,7 +44,8 @@ Meshes& Meshes::operator=(Meshes&&) noexcept = default;
 Meshes::~Meshes() = default;
 std::size_t Meshes::triangles() const {
   std::size_t n = 0;
-  for (const NamedMesh& m : impl_->built.items) n += m.mesh.triangles.size();
+  const std::vector<NamedMesh>& items = impl_->built.items;
+  for (const NamedMesh& m : items) n += (m.mesh_of ? items.at(*m.mesh_of).mesh : m.mesh).triangles.size();
   if (impl_->built.timeline)
     for (const FlipbookItem& item : impl_->built.timeline->book.items)
       for (const Mesh& m : item.meshes) n += m.triangles.size();

@@ -56,12 +56,28 @@ void mesh_static(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
     opt.progress = [&](const std::string& item, std::size_t e, std::size_t expected) {
       progress.meshing(item, e, expected, clock.seconds());
     };
+  if (step.shard) opt.only = shard_items(*loaded.spec, step.shard->index, step.shard->count);
   b.results = mesh_spec(*loaded.spec, opt);
-  for (const ItemMesh& m : b.results) {
-    if (m.result.status.ok()) b.items.push_back({m.name, m.result.mesh});
-    else if (b.status.ok()) b.status = Status::error(m.result.status.code, "scene item '" + m.name + "': " + m.result.status.message);
+  b.node_of.assign(b.results.size(), 0);
+  for (std::size_t k = 0; k < b.results.size(); ++k) {
+    ItemMesh& m = b.results[k];
+    if (!m.result.status.ok()) {
+      if (b.status.ok()) b.status = Status::error(m.result.status.code, "scene item '" + m.name + "': " + m.result.status.message);
+      continue;
+    }
+    // Moved, not copied: a scene of many items holds each mesh once.
+    NamedMesh nm{m.name, std::move(m.result.mesh)};
+    if (m.mesh_of) nm.mesh_of = b.node_of[*m.mesh_of];
+    nm.placement = m.placement;
+    if (step.shard) nm.extras["item"] = std::to_string(m.item);
+    b.node_of[k] = b.items.size();
+    b.items.push_back(std::move(nm));
   }
   b.gltf = gltf_options_for(*loaded.spec, loaded.hash, b.preset, !step.parallel_mesher);
+  if (step.shard) {
+    b.gltf.extras["shard"] = std::to_string(step.shard->index) + "/" + std::to_string(step.shard->count);
+    b.gltf.extras["shard_items"] = std::to_string(loaded.spec->items.size());
+  }
 }
 
 void mesh_frames(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
@@ -147,6 +163,12 @@ std::string cannot_carry_text(const Writer& w, const std::string& text, const st
   return doc && doc->type == Value::Type::mapping && doc->find("timeline") ? no_animation(w) : std::string();
 }
 
+bool has_timeline_text(const std::string& text, const std::string& name) {
+  Diagnostics d;
+  const std::optional<Value> doc = read_document(text, name, d);
+  return doc && doc->type == Value::Type::mapping && doc->find("timeline");
+}
+
 std::string cannot_carry(const Writer& w, const LoadedSpec& loaded, bool parallel_mesher) {
   if (!loaded.timeline) return {};
   if (!w.animation) return no_animation(w);
@@ -162,6 +184,8 @@ MeshStep mesh_step(const CompileRequest& r, std::optional<QualityPreset> quality
   s.parallel_mesher = r.parallel_mesher;
   s.quiet = r.quiet || r.json;
   s.on_mesh = r.on_mesh;
+  std::string error;
+  if (!r.seeds && !r.shard.empty()) s.shard = parse_shard(r.shard, error);  // --seeds shards its seeds instead
   return s;
 }
 
@@ -183,7 +207,7 @@ LoadedSpec item_failures(const std::string& spec_path, const LoadedSpec& loaded,
     if (m.result.status.ok()) continue;
     const StatusCode s = m.result.status.code;
     const bool limit = s == StatusCode::triangle_budget || s == StatusCode::time_limit || s == StatusCode::mesh_components;
-    const SceneItem& item = loaded.spec->items[i];
+    const SceneItem& item = loaded.spec->items[m.item];
     failures.diagnostics.error(limit ? DiagnosticCode::limit : DiagnosticCode::semantic, item.position, item.pointer,
                                "scene item '" + m.name + "': " + m.result.status.message);
   }

@@ -29,14 +29,14 @@ const CreatureEntry* creature_of(const std::string& item, const CompiledSpec& sp
 }
 
 // What the item's creature declares the report counts.
-void add_features(nlohmann::ordered_json& j, const ItemMesh& m, const CompiledSpec& spec) {
+void add_features(nlohmann::ordered_json& j, const ItemMesh& m, const Mesh& mesh, const CompiledSpec& spec) {
   const CreatureEntry* creature = creature_of(m.name, spec);
   if (!creature) return;
   if (const GroupCount& g = creature->per_group; !g.feature.empty())
     if (const std::vector<int> counts = per_group(m.name, g.feature, spec); !counts.empty())
       j[std::string(g.report_key)] = counts;
   for (const ReportedFeature& f : creature->features()) {
-    const Coverage c = feature_coverage(m.result.mesh, spec.features, m.name, std::string(f.kind));
+    const Coverage c = feature_coverage(mesh, spec.features, m.name, std::string(f.kind));
     if (c.total > 0) j[std::string(f.kind) + "s_present"] = {{"present", c.present}, {"total", c.total}, {"fraction", c.fraction()}};
   }
 }
@@ -47,12 +47,12 @@ bool ends_with(const std::string& s, std::string_view end) {
 
 }  // namespace
 
-nlohmann::ordered_json item_report(const ItemMesh& m, const CompiledSpec& spec) {
+nlohmann::ordered_json item_report(const ItemMesh& m, const Mesh& mesh, const CompiledSpec& spec) {
   const MeshReport& r = m.result.report;
   const Fidelity& f = r.fidelity;
   nlohmann::ordered_json j{{"name", m.name},
-                           {"triangles", m.result.mesh.triangles.size()},
-                           {"vertices", m.result.mesh.positions.size()},
+                           {"triangles", mesh.triangles.size()},
+                           {"vertices", mesh.positions.size()},
                            {"components", f.components},
                            {"genus", f.genus},
                            {"max_vertex_error", f.max_vertex_error},
@@ -70,7 +70,7 @@ nlohmann::ordered_json item_report(const ItemMesh& m, const CompiledSpec& spec) 
                            {"mesher_seconds", r.mesher_seconds},
                            {"manifold_pass", r.manifold_pass},
                            {"check_seconds", r.check_seconds}};
-  add_features(j, m, spec);
+  add_features(j, m, mesh, spec);
   return j;
 }
 

@@ -47,7 +47,9 @@ CLI::App* add_compile(CLI::App& app, CompileRequest& ca, std::string& seeds) {
   compile->add_option("--frame", ca.frame, "A timeline's frame N (from 0) alone, as a static file");
   compile->add_option("--time", ca.time, "A timeline's frame at T seconds alone, as a static file");
   compile->add_option("--seeds", seeds, "Compile once per seed (1-100, 1,5,9, 3-7,20); -o is then a template with {name} and {seed}");
-  compile->add_option("--shard", ca.shard, "With --seeds: only the K-th of N shards, K/N (round-robin over the sorted seeds)");
+  compile->add_option("--shard", ca.shard,
+                      "Only the K-th of N shards, K/N: of the spec's items (balanced by their estimated cost) to a .glb "
+                      "part for reefc merge; with --seeds, of the seeds (round-robin over the sorted seeds)");
   compile->add_option("--manifest", ca.manifest, "With --seeds: the JSON Lines manifest (default: manifest.jsonl beside the outputs)");
   compile->add_option("--color", ca.colour, kColourHelp)->check(CLI::IsMember({"auto", "always", "never"}));
   compile->footer(footer(
@@ -116,6 +118,16 @@ CLI::App* add_render(CLI::App& app, RenderRequest& r) {
   return rend;
 }
 
+CLI::App* add_merge(CLI::App& app, MergeRequest& m) {
+  auto* merge = app.add_subcommand("merge", "Assemble the parts of compile --shard K/N into the one file of a whole compile");
+  merge->add_option("parts", m.parts, "Every part, once: the .glb files compile --shard 1/N ... N/N wrote")->required();
+  merge->add_option("-o,--output", m.output, "The whole: a .glb, or a .gltf with its .bin beside it; - for a .glb on stdout")->required();
+  merge->footer(footer(
+      "  reefc compile bed.yaml --shard 1/2 -o part-1.glb && reefc compile bed.yaml --shard 2/2 -o part-2.glb\n"
+      "  reefc merge part-*.glb -o bed.glb\n"));
+  return merge;
+}
+
 // A first argument that is no option and names no subcommand: said with the closest name
 // (CLI11 would only say that a subcommand is required).
 std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv) {
@@ -168,6 +180,8 @@ int main(int argc, char** argv) {
   auto* explain = app.add_subcommand("explain", "Explain a diagnostic code (unknown-key, syntax-error, ...); all codes without one");
   explain->add_option("code", code, "The code, as diagnostics print it in [brackets]");
   explain->footer(footer("  reefc explain unknown-key\n  reefc explain\n"));
+  MergeRequest mr;
+  CLI::App* merge = add_merge(app, mr);
   if (const auto unknown = unknown_command(app, argc, argv)) {
     std::cerr << *unknown;
     return static_cast<int>(ExitCode::usage);
@@ -189,6 +203,7 @@ int main(int argc, char** argv) {
     if (*validate) return run_validate(vr);
     if (*tree) return run_tree(tr);
     if (*rend) return run_render(rr);
+    if (*merge) return run_merge(mr);
     if (*schema) return run_schema(markdown);
     if (*explain) return run_explain(code);
     return ExitCode::usage;

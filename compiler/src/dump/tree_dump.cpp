@@ -109,7 +109,25 @@ json node_json(const Tree& tree, NodeId id, const IdScheme& ids) {
   return j;
 }
 
+json shape_json(const Tree& tree, NodeId id) {
+  const Node& n = tree.node(id);
+  json j;
+  j["kind_id"] = static_cast<int>(kind_of(n.data));
+  j["params"] = params_json(n.data);
+  if (n.colour) j["colour"] = colour_json(*n.colour);
+  if (n.pattern) j["pattern"] = pattern_json(*n.pattern);
+  if (n.material) j["material"] = material_json(*n.material);
+  if (!n.children.empty()) {
+    json children = json::array();
+    for (NodeId c : n.children) children.push_back(shape_json(tree, c));
+    j["children"] = children;
+  }
+  return j;
+}
+
 }  // namespace
+
+std::string shape_form(const Tree& tree, NodeId node) { return shape_json(tree, node).dump(); }
 
 std::string dump_tree(const CompiledSpec& spec) {
   json j;

@@ -81,6 +81,16 @@ struct RenderRequest {
 };
 ExitCode run_render(const RenderRequest& request);
 
+// `reefc merge PART... -o OUT`: the parts `compile --shard K/N` wrote (every shard of one
+// spec compiled with the same options, each once) as one file, the very bytes that
+// compiling the whole spec at once writes. Parts that do not make one whole are refused
+// with ExitCode::invalid; an unreadable part or an output it cannot write, ExitCode::usage.
+struct MergeRequest {
+  std::vector<std::string> parts;
+  std::string output;  // .glb or .gltf (with its .bin); "-": a .glb on stdout
+};
+ExitCode run_merge(const MergeRequest& request);
+
 // `reefc schema [--markdown]`.
 ExitCode run_schema(bool markdown);
 

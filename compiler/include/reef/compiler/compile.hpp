@@ -44,12 +44,42 @@ struct CompileOptions {
   // then differs from run to run: only for a quick look, never for goldens or CI.
   bool parallel_mesher = false;
   std::function<void(const std::string& item, std::size_t evaluations, std::size_t expected)> progress;
+  // Only these items (indices into the spec's, ascending, whole groups of alike items:
+  // shard_items); empty: every item.
+  std::vector<std::size_t> only = {};
 };
 
 struct ItemMesh {
   std::string name;
   MeshResult result;
+  std::size_t item = 0;  // its index in the spec's items
+  // An item alike others (alike_items) is meshed once in its own frame: the first of them
+  // holds the mesh, the others name it here (their result.mesh empty, their status and
+  // report its); each is put in place by its placement.
+  std::optional<std::size_t> mesh_of = std::nullopt;  // the index in the same results
+  std::optional<mat4> placement = std::nullopt;
 };
+
+// For each scene item, the first item alike it (itself when none comes before): the same
+// shape below the item's own transform (tree_dump's shape_form: kinds, parameters, colours,
+// patterns, materials; names and places aside) and the same expected pieces. Under
+// mesh.bounds every item is its own (the bounds are checked on each surface in place).
+std::vector<std::size_t> alike_items(const CompiledSpec& spec);
+
+// Item k's mesh where the item is (model units): its own, or the one it shares, placed.
+Mesh item_world_mesh(const std::vector<ItemMesh>& results, std::size_t k);
+
+// The meshing cost of an item, estimated before any meshing: its subtree's nodes times its
+// primitives (the triangles grow with the primitives, each sized by its own radius, and
+// every field evaluation walks the nodes).
+double item_cost(const CompiledSpec& spec, std::size_t item);
+
+// Shard k of n (1-based) of the spec's meshes: groups of alike items handed out by cost
+// (the costliest first, each to the shard with the least so far, ties to the lower shard),
+// the same on every machine; the items of shard k, ascending.
+std::vector<std::size_t> shard_items(const CompiledSpec& spec, std::uint32_t k, std::uint32_t n);
+// How many meshes the spec's items make (groups of alike items).
+std::size_t distinct_meshes(const CompiledSpec& spec);
 
 // Whether a mesh of `found` separate pieces is what the item expects (SceneItem::pieces):
 // check_pieces's error, with what set the expectation (the creature, or the spec's key).

@@ -13,4 +13,9 @@ std::string dump_tree(const CompiledSpec& spec);
 // One scene item's subtree in the same canonical form: equal dumps mesh alike.
 std::string dump_item(const CompiledSpec& spec, std::size_t item);
 
+// A subtree's canonical form without what only names it (ids, origins, names, bounds):
+// the kinds, parameters, colours, patterns and materials the mesher sees, so that equal
+// forms mesh to the same triangles wherever the subtree sits in the spec.
+std::string shape_form(const Tree& tree, NodeId node);
+
 }  // namespace reef::compiler

@@ -10,6 +10,7 @@
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/api/writers.hpp"
 #include "reef/compiler/compile.hpp"
+#include "reef/compiler/population.hpp"
 #include "reef/compiler/timeline/frames.hpp"
 
 namespace reef::compiler {
@@ -37,14 +38,18 @@ struct MeshStep {
   bool parallel_mesher = false;
   bool quiet = true;  // no progress on stderr
   std::function<void(const std::string& spec)> on_mesh;
+  // compile --shard K/N: only shard K's items (shard_items), each node naming its item, the
+  // file naming the shard, for merge.
+  std::optional<Shard> shard = std::nullopt;
 };
 MeshStep mesh_step(const CompileRequest& request, std::optional<QualityPreset> quality);
 
 // One spec meshed, ready for its writer.
 struct Built {
   QualityPreset preset = QualityPreset::preview;
-  std::vector<ItemMesh> results;          // a static spec: every item's, failed ones too
+  std::vector<ItemMesh> results;          // a static spec: every item's, failed ones too (meshes moved to items)
   std::vector<NamedMesh> items;           // a static spec: the meshed items
+  std::vector<std::size_t> node_of;       // each meshed result's node in items
   std::optional<TimelineResult> timeline;  // a timeline: its flipbook
   GltfOptions gltf;
   std::string title;  // the spec file's stem
@@ -59,6 +64,9 @@ LoadedSpec item_failures(const std::string& spec_path, const LoadedSpec& loaded,
 
 // The files at their paths, companions first, each atomically; or the one file to stdout.
 Status write_files(const std::vector<FileBytes>& files, bool to_stdout);
+
+// Whether the spec's text, read but not checked, has a timeline.
+bool has_timeline_text(const std::string& text, const std::string& name);
 
 // `reefc compile --seeds`: the request's output is a template.
 ExitCode run_population(const CompileRequest& request);

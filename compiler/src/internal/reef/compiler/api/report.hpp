@@ -9,8 +9,9 @@
 
 namespace reef::compiler {
 
-// The item's mesh, its fidelity and timings, and how many of its features it keeps.
-nlohmann::ordered_json item_report(const ItemMesh& mesh, const CompiledSpec& spec);
+// The item's mesh (`mesh`: where the item is), its fidelity and timings, and how many of its
+// features it keeps.
+nlohmann::ordered_json item_report(const ItemMesh& m, const Mesh& mesh, const CompiledSpec& spec);
 // What a run wrote and at which quality: the keys that `reefc compile --json` and the
 // timeline's --json share, added to `summary` in that order.
 void add_output(nlohmann::ordered_json& summary, const std::string& output, QualityPreset preset);
