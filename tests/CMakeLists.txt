@@ -117,6 +117,9 @@ add_dependencies(reef_reliability_tests reefc)
 add_dependencies(reef_cli_tests reefc)
 reef_test(reef_population_tests e2e/population_test.cpp)
 add_dependencies(reef_population_tests reefc)
+# Many scene items: threads, shared meshes, shards and their merge (issue 29).
+reef_test(reef_scale_tests e2e/scale_test.cpp)
+add_dependencies(reef_scale_tests reefc)
 # Diagnostics with their source line and caret, colour and SARIF: the library, then reefc
 # on pipes and on a pseudo-terminal.
 reef_test(reef_diagnostics_tests compiler/excerpt_test.cpp compiler/sarif_test.cpp)
