@@ -229,6 +229,45 @@ void BM_Timeline(benchmark::State& state) {
 }
 BENCHMARK(BM_Timeline)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
+// A scene of many items, 12 anemones (Stomphia coccinea, two tentacle cycles), each its
+// own height so that none shares a mesh, at draft and preview on 1 and 2 threads: scene
+// items meshed per minute, and the file written. A bed of creatures (issue 29) is such a
+// scene with more items.
+std::string many_items_text(int count) {
+  std::string s = "version: 1\nunits: cm\nseed: 5\nscene:\n";
+  for (int i = 0; i < count; ++i)
+    s += "  - kind: stomphia_coccinea\n    name: a_" + std::to_string(i) + "\n    transform: {translate: [" +
+         std::to_string(8 * (i % 4)) + ", 0, " + std::to_string(8 * (i / 4)) + "], rotate: [0, " + std::to_string(37 * i % 360) +
+         ", 0]}\n    tentacles: {cycles: [6, 10]}\n    body: {height: " + std::to_string(2.6 + 0.05 * i) + "}\n";
+  return s;
+}
+
+void BM_ManyItems(benchmark::State& state) {
+  const std::string text = many_items_text(12);
+  const auto preset = static_cast<QualityPreset>(state.range(0));
+  const auto threads = static_cast<unsigned>(state.range(1));
+  std::size_t items = 0, bytes = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const LoadedSpec loaded = load_spec_text(text, "many_items.yaml");
+    CompileOptions opt;
+    opt.quality = preset;
+    opt.threads = threads;
+    const auto meshes = mesh_spec(*loaded.spec, opt);
+    std::vector<NamedMesh> named;
+    for (const auto& m : meshes) named.push_back({m.name, m.result.mesh});
+    bytes = encode_gltf(named, gltf_options_for(*loaded.spec, loaded.hash, preset), true).main.size();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    items = meshes.size();
+  }
+  state.SetLabel(std::string(preset_name(preset)) + ", " + std::to_string(threads) + " thread(s)");
+  state.counters["items"] = double(items);
+  state.counters["items_per_minute"] = seconds > 0 ? 60.0 * double(items) / seconds : 0.0;
+  state.counters["glb_bytes"] = double(bytes);
+}
+BENCHMARK(BM_ManyItems)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
 }  // namespace
 
 // The heap as reefc prepares it, so that the figures are the command's.
