@@ -30,7 +30,7 @@ reef_require_tool(${REEF_NPM_TOOLS_FOUND} "the npm test tools (tests/tools/node_
 
 # Under ThreadSanitizer only the binaries that run threads are built (the others stay out of
 # `all`); see the tsan.* entries below.
-set(REEF_TSAN_TESTS reef_runtime_tests reef_creature_mesh_tests reef_population_tests reef_timeline_tests)
+set(REEF_TSAN_TESTS reef_runtime_tests reef_creature_mesh_tests reef_population_tests reef_timeline_tests reef_scale_tests)
 
 # The GoogleTest tests of the slow tier: final quality, or every example compiled over and
 # over (the determinism sweep was 495 s of a Release run on a loaded machine; the
@@ -146,6 +146,11 @@ if(REEF_SANITIZE_THREAD)
   set_tests_properties(tsan.scene_items_in_parallel tsan.population_seeds_in_parallel tsan.timeline_frames_in_parallel PROPERTIES LABELS e2e)
   set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.population_seeds_in_parallel tsan.timeline_frames_in_parallel PROPERTIES
     TIMEOUT 1800
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+  # Alike items sharing a mesh, and shards, meshed side by side in reefc at 1, 2 and 3 threads.
+  reef_filtered_test(tsan.alike_items_and_shards_in_parallel reef_scale_tests
+    "Scale.ManyItemsGiveTheSameBytesOnOneTwoAndThreeThreads:Scale.TwoAndThreeShardsMergeToTheWholesBytes")
+  set_tests_properties(tsan.alike_items_and_shards_in_parallel PROPERTIES LABELS e2e TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
   return()
 endif()
