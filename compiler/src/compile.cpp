@@ -88,7 +88,8 @@ Status check_item_pieces(const SceneItem& item, std::size_t found) {
 
 namespace {
 
-// An item's shape (below its own transform) and where that transform puts it.
+// An item's shape (below the affine map at its root: its own transform, or a placement
+// such as a bed's) and where that map puts it.
 struct ItemShape {
   NodeId node = 0;
   std::optional<mat4> placement;
@@ -97,7 +98,7 @@ struct ItemShape {
 ItemShape shape_of(const CompiledSpec& spec, const SceneItem& item) {
   const Node& root = spec.tree.node(item.root);
   const auto* a = std::get_if<Affine>(&root.data);
-  if (a && root.children.size() == 1 && root.origin == item.pointer + "/transform") return {root.children[0], a->forward};
+  if (a && root.children.size() == 1) return {root.children[0], a->forward};
   return {item.root, std::nullopt};
 }
 

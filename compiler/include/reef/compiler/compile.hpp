@@ -61,7 +61,7 @@ struct ItemMesh {
 };
 
 // For each scene item, the first item alike it (itself when none comes before): the same
-// shape below the item's own transform (tree_dump's shape_form: kinds, parameters, colours,
+// shape below the affine map at the item's root (its transform) (tree_dump's shape_form: kinds, parameters, colours,
 // patterns, materials; names and places aside) and the same expected pieces. Under
 // mesh.bounds every item is its own (the bounds are checked on each surface in place).
 std::vector<std::size_t> alike_items(const CompiledSpec& spec);
