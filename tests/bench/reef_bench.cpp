@@ -61,6 +61,18 @@ void BM_ParseValidate(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseValidate)->Unit(benchmark::kMicrosecond);
 
+// The star's spec, whose part of the schema the anemone's third pass left as it was: a
+// comparison across that change measures the reader and validator, not a larger schema.
+void BM_ParseValidateStar(benchmark::State& state) {
+  const std::string text = example_text("dermasterias_imbricata.yaml");
+  for (auto _ : state) {
+    Diagnostics d;
+    auto doc = read_document(text, "bench.yaml", d);
+    benchmark::DoNotOptimize(validate_against_schema(*doc, d));
+  }
+}
+BENCHMARK(BM_ParseValidateStar)->Unit(benchmark::kMicrosecond);
+
 void BM_CompileTree(benchmark::State& state) {
   const std::string text = example_text();
   for (auto _ : state) benchmark::DoNotOptimize(load_spec_text(text, "bench.yaml").spec->tree.size());

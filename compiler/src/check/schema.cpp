@@ -226,7 +226,7 @@ class Checker {
       return fail(DiagnosticCode::bad_length, v, ptr,
                   "found " + found + ", expected at most " + characters(s["maxLength"].get<std::size_t>()));
     if (s.contains("pattern")) {
-      static std::map<std::string, std::regex> cache;
+      thread_local std::map<std::string, std::regex> cache;  // specs may be validated on several threads at once
       const std::string pattern = s["pattern"].get<std::string>();
       auto it = cache.find(pattern);
       if (it == cache.end()) it = cache.emplace(pattern, std::regex(pattern, std::regex::ECMAScript)).first;
