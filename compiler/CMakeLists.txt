@@ -15,6 +15,7 @@ add_library(reef_compiler
   src/source/document.cpp src/source/diagnostic.cpp src/source/reader.cpp src/source/excerpt.cpp src/source/sarif.cpp src/source/input.cpp
   src/check/schema.cpp src/check/describe.cpp src/check/warnings.cpp src/schema/vocabulary.cpp src/schema/spec_schema.cpp
   src/lower/access.cpp src/lower/node_reader.cpp src/lower/builder.cpp src/lower/lower.cpp src/lower/phyllotaxis.cpp src/lower/pattern.cpp src/lower/pattern_params.cpp src/lower/surface_scatter.cpp src/lower/settings.cpp src/lower/colour_pattern.cpp
+  src/lower/bed.cpp src/lower/bed_params.cpp
   creatures/registry.cpp ${REEF_CREATURE_SOURCES}
   src/schema/kind_schema.cpp
   src/dump/tree_dump.cpp src/dump/tree_diff.cpp src/dump/tree_lines.cpp src/dump/golden.cpp src/dump/reference.cpp

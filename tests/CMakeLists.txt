@@ -91,6 +91,9 @@ reef_test(reef_compiler_tests
   compiler/pattern_options_test.cpp compiler/describe_test.cpp compiler/feature_test.cpp compiler/kind_schema_test.cpp)
 # The bump method's private header (compiler/src/lower/surface_scatter.hpp), tested directly.
 target_include_directories(reef_compiler_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler/src)
+# The bed: its expansion, its placement (meshed at draft: no instance inside another, each
+# resting on the rock), its streams and its errors.
+reef_test(reef_bed_tests compiler/bed_test.cpp)
 reef_test(reef_golden_tests e2e/golden_test.cpp)
 # Golden checks for anyone's specs (reefc tree --check): the diff, the check, the CLI.
 reef_test(reef_tree_diff_tests compiler/tree_diff_test.cpp)

@@ -1,5 +1,6 @@
 #include "reef/compiler/compile.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -46,7 +47,17 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
   if (validate_against_schema(*doc, local)) {
     out.spec = lower_spec(*doc, local);
     if (out.spec) warn_about(*doc, *out.spec, local);
-    if (out.spec && doc->find("timeline")) check_timeline(*doc, out, local, threads);
+    if (out.spec && doc->find("timeline")) {
+      // A track names its item by its place in the scene list, which a bed's instances shift.
+      const auto bed = std::find_if(out.spec->items.begin(), out.spec->items.end(),
+                                    [](const SceneItem& i) { return !i.bed.empty(); });
+      if (bed != out.spec->items.end())
+        local.error(DiagnosticCode::semantic, doc->find("timeline")->position, "/timeline",
+                    "a timeline does not go with a bed yet (its tracks name items by their place in the scene, "
+                    "which a bed's instances shift): expected a spec with one or the other");
+      else
+        check_timeline(*doc, out, local, threads);
+    }
   }
   local.set_file(name);
   for (const Diagnostic& d : local.list()) out.diagnostics.add(d);

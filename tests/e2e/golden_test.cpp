@@ -36,6 +36,11 @@ struct Based {
 constexpr Based kBased[] = {{"tide_pool", "escape_response.tree.jsonl"},
                             {"escape_response.frame_17", "escape_response.tree.jsonl"}};
 
+// The reef bed's 300 distinct creatures dump to some 12 MB of lines: too much to hold in
+// the repository. Its determinism is checked here all the same, and its placement and
+// streams by tests/compiler/bed_test.cpp on smaller beds.
+bool without_golden(const std::string& stem) { return stem == "reef_bed"; }
+
 const char* base_of(const std::string& stem) {
   for (const Based& b : kBased)
     if (stem == b.stem) return b.base;
@@ -71,6 +76,7 @@ TEST(Golden, EveryExampleAndTheTimelineMiddleFrameMatchTheirGoldens) {
     ASSERT_TRUE(loaded.spec);
     const std::string dump = dump_tree(*loaded.spec);
     EXPECT_EQ(dump, dump_tree(*load_spec(spec.string()).spec)) << "the dump is not deterministic";
+    if (without_golden(spec.stem().string())) continue;
     expect_matches(spec.stem().string(), dump);
   }
   // A timeline's middle frame, as `reefc tree SPEC --frame N` prints it.

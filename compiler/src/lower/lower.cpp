@@ -1,5 +1,6 @@
 #include "reef/compiler/lower/lower.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -15,6 +16,7 @@
 #include "reef/compiler/lower/node_reader.hpp"
 #include "reef/compiler/lower/creatures.hpp"
 #include "reef/compiler/lower/settings.hpp"
+#include "reef/compiler/lower/bed.hpp"
 
 namespace reef::compiler {
 
@@ -277,7 +279,21 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
   LowerContext cx{out.tree, diagnostics, out.seed, 0, limits, false};
   const Value& scene = member(spec, "scene");
   std::set<std::string> names;
-  std::vector<NodeId> roots;
+  // The items the scene writes first, then each bed on them: a bed's instances take its
+  // place in the list.
+  std::vector<std::vector<SceneItem>> placed(scene.items.size());
+  std::vector<SceneItem> written;
+  std::size_t total_primitives = 0;
+  const auto count_primitives = [&](const Value& item, const std::string& ptr) {
+    total_primitives += cx.primitives;
+    cx.primitives = 0;
+    if (total_primitives > limits.max_scene_primitives && !cx.limit_reported) {
+      diagnostics.error(DiagnosticCode::limit, item.position, ptr,
+                        "the scene has more than " + std::to_string(limits.max_scene_primitives) +
+                            " primitives over all its items");
+      cx.limit_reported = true;
+    }
+  };
   for (std::size_t i = 0; i < scene.items.size(); ++i) {
     const Value& item = scene.items[i];
     const std::string ptr = pointer_append("/scene", i);
@@ -295,10 +311,35 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
           .error(DiagnosticCode::duplicate_name, member(item, "name").position, pointer_append(ptr, "name"),
                  "two scene items are named '" + si.name + "'", "glTF node names should be unique")
           .token = member(item, "name").is_written_scalar();
+    if (is_bed(si.kind)) continue;
+    cx.primitives = 0;
     si.root = lower_node(cx, item, ptr);
-    roots.push_back(si.root);
-    out.items.push_back(si);
+    count_primitives(item, ptr);
+    placed[i] = {si};
+    written.push_back(si);
   }
+  const auto failed_so_far = [&] {
+    for (std::size_t i = errors_before; i < diagnostics.list().size(); ++i)
+      if (diagnostics.list()[i].severity == Severity::error) return true;
+    return false;
+  };
+  std::size_t items = written.size();
+  for (std::size_t i = 0; i < scene.items.size(); ++i) {
+    const Value& item = scene.items[i];
+    // A bed on items that failed to lower would only repeat their errors.
+    if (!is_bed(text(item, "kind")) || failed_so_far()) continue;
+    const std::string ptr = pointer_append("/scene", i);
+    cx.primitives = 0;
+    placed[i] = expand_bed(cx, item, ptr, text(item, "name"), written, limits.max_items - std::min(items, limits.max_items));
+    items += placed[i].size();
+    count_primitives(item, ptr);
+  }
+  std::vector<NodeId> roots;
+  for (const std::vector<SceneItem>& slot : placed)
+    for (const SceneItem& si : slot) {
+      roots.push_back(si.root);
+      out.items.push_back(si);
+    }
   press_contacts(spec, out, diagnostics);
   // From each item's own root: a contact's node has its partners under it too.
   for (std::size_t i = 0; i < out.items.size(); ++i)

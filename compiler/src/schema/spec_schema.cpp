@@ -111,6 +111,21 @@ void add_kinds(const Kinds& kinds, const Json& pieces, Json& defs, Json& names, 
   }
 }
 
+// A scene item: any node, or a bed (which only the scene list may hold).
+Json scene_item(const Json& node_kinds) {
+  Json kinds = node_kinds;
+  kinds.push_back("bed");
+  const auto when = [](const Json& kind) {
+    return Json{{"properties", {{"kind", kind}}}, {"required", Json::array({"kind"})}};
+  };
+  return {{"type", "object"},
+          {"description", "A scene item: a node, or a bed of creatures that expands into one item per creature."},
+          {"required", Json::array({"kind"})},
+          {"properties", {{"kind", {{"type", "string"}, {"enum", kinds}, {"description", "What the item is."}}}}},
+          {"allOf", Json::array({{{"if", when({{"enum", node_kinds}})}, {"then", {{"$ref", "#/definitions/node"}}}},
+                                 {{"if", when({{"const", "bed"}})}, {"then", {{"$ref", "#/definitions/bed"}}}}})}};
+}
+
 Json definitions() {
   Json defs = shared_definitions(), names = Json::array(), cases = Json::array();
   add_kinds(spec_kind_schemas(), raw_pieces(), defs, names, cases);
@@ -123,6 +138,8 @@ Json definitions() {
                   {"required", Json::array({"kind"})},
                   {"properties", {{"kind", {{"type", "string"}, {"enum", names}, {"description", "What the node is."}}}}},
                   {"allOf", cases}};
+  defs["bed"] = bed_definition();
+  defs["scene_item"] = scene_item(names);
   return defs;
 }
 
@@ -130,8 +147,10 @@ Json scene() {
   return {{"type", "array"},
           {"minItems", 1},
           {"maxItems", 64},
-          {"items", {{"$ref", "#/definitions/node"}}},
-          {"description", "The scene items; each is meshed on its own into one glTF node."}};
+          {"items", {{"$ref", "#/definitions/scene_item"}}},
+          {"description",
+           "The scene items; each is meshed on its own into one glTF node (a bed into one per creature, at most 10000 "
+           "items in all)."}};
 }
 
 Json contact() {

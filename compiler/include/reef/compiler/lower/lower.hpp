@@ -22,6 +22,7 @@ struct SceneItem {
   // is what its `pieces` says, any number when it says nothing.
   std::size_t pieces = 0;
   bool creature = false;
+  std::string bed;  // the bed it is an instance of (the bed's name); empty for an item the scene writes
 };
 
 // A feature on the tree (reef/attr/feature.hpp) in world space, with its scene item's name:
@@ -48,7 +49,9 @@ struct CompiledSpec {
 };
 
 struct LowerLimits {
-  std::size_t max_primitives = 20'000;  // after creatures expand
+  std::size_t max_primitives = 20'000;          // of one scene item, after creatures expand
+  std::size_t max_scene_primitives = 2'000'000;  // of all the items together
+  std::size_t max_items = 10'000;               // scene items, after beds expand
 };
 
 // `spec` must have passed the schema (defaults filled). Semantic errors are reported

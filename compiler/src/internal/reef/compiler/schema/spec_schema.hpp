@@ -19,6 +19,9 @@ nlohmann::ordered_json spec_schema();
 // The patterns (ring, grid, phyllotaxis, scatter), in that order.
 std::vector<std::pair<std::string, KindSchema>> pattern_schemas();
 
+// The bed (lower/bed_params.cpp): a scene item, not a node.
+nlohmann::ordered_json bed_definition();
+
 // The top-level `timeline` object.
 nlohmann::ordered_json timeline_schema();
 
