@@ -163,6 +163,11 @@ foreach(spec ${REEF_EXAMPLES})
   if(timeline_line)
     set(qualities draft preview)
   endif()
+  # The reef bed meshes 300 creatures: at draft alone that took 3.6 min on 2 shared cores
+  # (2026-12-21); final, not measured, is kept out even of the slow tier.
+  if(name STREQUAL "reef_bed")
+    set(qualities draft preview)
+  endif()
   foreach(quality ${qualities})
     set(glb ${PROJECT_BINARY_DIR}/e2e/${name}.${quality}.glb)
     add_test(NAME e2e.compile.${name}.${quality}

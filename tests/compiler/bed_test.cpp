@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -154,17 +155,22 @@ TEST_F(MeshedBed, NoInstanceIsInsideAnother) {
     }
   }
   RecordProperty("pairs_checked", static_cast<int>(pairs));
+  std::printf("%zu pairs of instances whose meshes' boxes meet, none inside another\n", pairs);
 }
 
-// Each instance's lowest point along its own up axis lies on the substrate's surface, within
-// 0.02 cm (the draft mesh's own error; the instances are 1.2 to 2.9 cm tall).
+// Each instance's lowest point along its own up axis lies on the substrate's surface. It is
+// a mesh vertex, so within a draft facet of the true point: within 0.02 cm of the rock for
+// the normal-turned capsules (0.013 measured), within 0.1 cm for the upright blobs on
+// slopes up to 40 degrees (0.063), whose lowest vertex beside the point of contact lies a
+// facet's width times the slope's tangent above or below the rock. A placement that
+// ignored the capsules' bases (1 cm above their origins) would float them 1 cm.
 TEST_F(MeshedBed, EveryInstanceRestsOnTheSubstrate) {
   const CompiledSpec& s = *spec_;
   const NodeId rock = s.items[0].root;
   const FieldFunction field = [&](vec3 p) { return evaluate(s.tree, rock, p); };
   SurfaceSearchSettings ss;
-  ss.step = 0.01;
-  double worst = 0;
+  ss.step = 0.002;
+  double highest = 0, deepest = 0, worst_normal = 0;
   for (std::size_t i = 1; i < meshes_->size(); ++i) {
     const Mesh& mesh = (*meshes_)[i].result.mesh;
     const vec3 up = glm::normalize(vec3(placement(s, s.items[i])[1]));
@@ -174,16 +180,24 @@ TEST_F(MeshedBed, EveryInstanceRestsOnTheSubstrate) {
     const auto hit = find_surface(field, low, ss);
     ASSERT_TRUE(hit) << s.items[i].name;
     const double gap = glm::length(hit->point - low);
-    worst = std::max(worst, gap);
-    EXPECT_LT(gap, 0.02) << s.items[i].name << "'s lowest point is " << gap << " from the rock";
+    const bool buried = field(low).value > kIso;
+    (buried ? deepest : highest) = std::max(buried ? deepest : highest, gap);
+    const bool upright = s.items[i].name.find("/blob/") != std::string::npos;
+    if (!upright) worst_normal = std::max(worst_normal, gap);
+    EXPECT_LT(gap, upright ? 0.1 : 0.02) << s.items[i].name << "'s lowest point is " << gap << (buried ? " inside" : " above")
+                                        << " the rock";
   }
-  RecordProperty("worst_gap_cm", std::to_string(worst));
+  RecordProperty("highest_cm", std::to_string(highest));
+  RecordProperty("deepest_cm", std::to_string(deepest));
+  std::printf("lowest points: at most %.4f cm above the rock, %.4f cm into it; %.4f for the normal-turned\n", highest,
+              deepest, worst_normal);
 }
 
 // The footprint holds the whole mesh: every vertex of each instance lies in the sphere its
 // placement kept clear (the footprint of its template, moved by its placement).
 TEST_F(MeshedBed, EveryMeshLiesInItsFootprint) {
   const CompiledSpec& s = *spec_;
+  double worst = 0;
   for (std::size_t i = 1; i < meshes_->size(); ++i) {
     const mat4& m = placement(s, s.items[i]);
     const Footprint f = footprint(s.tree, s.tree.node(s.items[i].root).children[0]);
@@ -192,9 +206,12 @@ TEST_F(MeshedBed, EveryMeshLiesInItsFootprint) {
     double farthest = 0;
     for (const vec3& p : (*meshes_)[i].result.mesh.positions) farthest = std::max(farthest, glm::length(p - centre));
     EXPECT_LE(farthest, radius) << s.items[i].name;
-    // And it is not the box's loose sphere: a capsule's support reaches 1.21 from its centre, its box's corners 1.53.
-    EXPECT_LT(f.radius, 0.9 * 0.5 * s.tree.node(s.tree.node(s.items[i].root).children[0]).bounds.diagonal()) << s.items[i].name;
+    worst = std::max(worst, farthest / radius);
+    // And it is not the box's loose sphere (its support's box's corners, twice as far).
+    EXPECT_LT(f.radius, 0.6 * 0.5 * s.tree.node(s.tree.node(s.items[i].root).children[0]).bounds.diagonal())
+        << s.items[i].name;
   }
+  std::printf("the farthest vertex lies at %.4f of its footprint's radius\n", worst);
 }
 
 TEST(Bed, TheSameSeedGivesTheSameBed) {

@@ -183,7 +183,7 @@ TEST(Schema, MessagesCountAndNameThingsProperly) {
   EXPECT_EQ(first_message(item + "    transform: {rotate: [0, 45, 0, 1]}\n"),
             "found an array of 4 items, expected exactly 3 numbers");
   EXPECT_EQ(first_message(item + "    name: ''\n"), "found an empty string, expected at least 1 character");
-  EXPECT_EQ(first_message("version: 1\nscene: {}\n"), "found an object, expected an array of 1 to 64 nodes");
+  EXPECT_EQ(first_message("version: 1\nscene: {}\n"), "found an object, expected an array of 1 to 64 items");
   EXPECT_EQ(first_message(item + "output: {transmission: 'yes'}\n"), "found the string 'yes', expected true or false");
   EXPECT_EQ(first_message(item + "    transform: {translate: 5}\n"), "found 5, expected an array of 3 numbers from -1000000 to 1000000 (vec3)");
   EXPECT_EQ(first_message("version: 1\nscene:\n  - kind: point\n    radius: 0x7d0\n"), "found 0x7d0, expected at most 1000");

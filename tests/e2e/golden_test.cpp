@@ -36,8 +36,8 @@ struct Based {
 constexpr Based kBased[] = {{"tide_pool", "escape_response.tree.jsonl"},
                             {"escape_response.frame_17", "escape_response.tree.jsonl"}};
 
-// The reef bed's 300 distinct creatures dump to some 12 MB of lines: too much to hold in
-// the repository. Its determinism is checked here all the same, and its placement and
+// The reef bed's 300 distinct creatures dump to 16 MB of lines (reefc tree --format lines,
+// 2026-12-21): too much to hold in the repository. Its determinism is checked here all the same, and its placement and
 // streams by tests/compiler/bed_test.cpp on smaller beds.
 bool without_golden(const std::string& stem) { return stem == "reef_bed"; }
 

@@ -418,7 +418,8 @@ std::optional<std::vector<std::size_t>> counts_of(LowerContext& cx, const BedSpe
 Footprint footprint(const Tree& tree, NodeId id) {
   const Box box = tree.node(id).bounds;
   if (box.empty()) return {};
-  return {box.centre(), reach(tree, id, box.centre(), true)};
+  // Grown by 1%: a mesh's vertices lie on the surface only to within the mesher's tolerance.
+  return {box.centre(), 1.01 * reach(tree, id, box.centre(), true)};
 }
 
 std::vector<SurfaceTriangle> surface_triangles(const Tree& tree, NodeId id, int cells) {

@@ -139,7 +139,7 @@ Json definitions() {
                   {"properties", {{"kind", {{"type", "string"}, {"enum", names}, {"description", "What the node is."}}}}},
                   {"allOf", cases}};
   defs["bed"] = bed_definition();
-  defs["scene_item"] = scene_item(names);
+  defs["item"] = scene_item(names);
   return defs;
 }
 
@@ -147,7 +147,7 @@ Json scene() {
   return {{"type", "array"},
           {"minItems", 1},
           {"maxItems", 64},
-          {"items", {{"$ref", "#/definitions/scene_item"}}},
+          {"items", {{"$ref", "#/definitions/item"}}},
           {"description",
            "The scene items; each is meshed on its own into one glTF node (a bed into one per creature, at most 10000 "
            "items in all)."}};

@@ -91,7 +91,13 @@ std::vector<const json*> applicable(const json& raw, const Value& v) {
       const json& cond = sub["if"];
       if (!cond.contains("properties") || !cond["properties"].contains("kind")) continue;
       const Value* kind = v.find("kind");
-      if (kind && kind->type == Value::Type::string && kind->text == cond["properties"]["kind"]["const"].get<std::string>())
+      if (!kind || kind->type != Value::Type::string) continue;
+      // A node's case names its kind; a scene item's, the kinds that are nodes.
+      const json& want = cond["properties"]["kind"];
+      const bool holds = want.contains("const") ? kind->text == want["const"].get<std::string>()
+                                                : want.contains("enum") && std::find(want["enum"].begin(), want["enum"].end(),
+                                                                                     kind->text) != want["enum"].end();
+      if (holds)
         for (const json* x : applicable(sub["then"], v)) out.push_back(x);
     }
   if (s.contains("oneOf"))
