@@ -317,6 +317,16 @@ TEST(Bed, ASpeciesNeedsCountOrDensity) {
   EXPECT_NE(e[0].message.find("count or density"), std::string::npos) << e[0].message;
 }
 
+// A track names its item by its place in the scene list, which a bed's instances shift.
+TEST(Bed, ATimelineBesideABedIsRefused) {
+  const auto e = errors_of(bed_on("rock", kKnob) +
+                           "timeline:\n  fps: 2\n  phases: [{name: a, duration: 1}]\n  tracks:\n"
+                           "    - pointer: /scene/0/radius\n      keys: [{time: 0, value: 10}, {time: 1, value: 11}]\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].pointer, "/timeline");
+  EXPECT_NE(e[0].message.find("a timeline does not go with a bed yet"), std::string::npos) << e[0].message;
+}
+
 TEST(Bed, ABedInsideANodeIsRefusedByTheSchema) {
   const auto e = errors_of(
       "version: 1\nscene:\n  - kind: union\n    children:\n      - {kind: point, radius: 1}\n"
