@@ -35,6 +35,11 @@ constexpr ExpectedSize kSizes[] = {
     {"escape_response", "stomphia_coccinea", 0.0744, 0.1074},
     {"escape_response", "dermasterias_imbricata", 0.2769, 0.2769},
     {"escape_response", "rock", 0.4520, 0.4520},  // 16 cm in radius: 0.3956 at 14 cm, scaled
+    // A bed's instances by species (bed/SPECIES/INDEX), from the smallest to the largest.
+    {"reef_bed", "rock", 1.592, 1.592},
+    {"reef_bed", "bed/dermasterias_imbricata", 0.1037, 0.1278},
+    {"reef_bed", "bed/sea_urchin", 0.0461, 0.0648},
+    {"reef_bed", "bed/stomphia_coccinea", 0.0344, 0.0553},
 };
 
 const ExpectedSize* expected_size(const std::string& example, const std::string& item) {
@@ -62,7 +67,8 @@ TEST(ExampleMesh, IsAClosedOrientedManifoldPerNode) {
     // Metres: each item its own size (a flipbook's meshes are named ITEM_mesh_K).
     const std::string example = std::filesystem::path(path).filename().string().substr(
         0, std::filesystem::path(path).filename().string().find('.'));
-    const std::string item = std::regex_replace(nm.name, std::regex("_mesh(_[0-9]+)?$"), "");
+    const std::string item =
+        std::regex_replace(std::regex_replace(nm.name, std::regex("_mesh(_[0-9]+)?$"), ""), std::regex("/[0-9]+$"), "");
     const ExpectedSize* want = expected_size(example, item);
     ASSERT_NE(want, nullptr) << "no expected size for " << example << " / " << item << ": add it to kSizes";
     const double size = nm.mesh.bounds().diagonal();
