@@ -163,8 +163,8 @@ foreach(spec ${REEF_EXAMPLES})
   if(timeline_line)
     set(qualities draft preview)
   endif()
-  # The reef bed meshes 300 creatures: at draft alone that took 3.6 min on 2 shared cores
-  # (2026-12-21); final, not measured, is kept out even of the slow tier.
+  # The reef bed meshes 300 creatures: 1.3 to 3.6 min at draft and 2.1 min at preview on 2
+  # shared cores (2026-12-21); final, not measured, is kept out even of the slow tier.
   if(name STREQUAL "reef_bed")
     set(qualities draft preview)
   endif()
