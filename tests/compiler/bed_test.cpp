@@ -124,7 +124,7 @@ bool boxes_meet(const Box& a, const Box& b) { return !a.intersected(b).empty(); 
 class MeshedBed : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    spec_ = new CompiledSpec(lowered(small_bed(40, 25)));
+    spec_ = new CompiledSpec(lowered(small_bed(120, 25)));
     CompileOptions o;
     o.quality = QualityPreset::draft;
     meshes_ = new std::vector<ItemMesh>(mesh_spec(*spec_, o));
@@ -140,10 +140,11 @@ CompiledSpec* MeshedBed::spec_ = nullptr;
 std::vector<ItemMesh>* MeshedBed::meshes_ = nullptr;
 
 // No vertex of an instance's mesh lies inside another's, checked on every pair whose
-// meshes' boxes meet (uniform darts without the room check fail it: 20 of 65 meet).
+// meshes' boxes meet (8 pairs in this crowded bed of 145; darts kept without the room
+// check put a capsule's vertex inside a blob, checked by hand on 2026-12-21).
 TEST_F(MeshedBed, NoInstanceIsInsideAnother) {
   const std::vector<ItemMesh>& m = *meshes_;
-  ASSERT_EQ(m.size(), 66u);
+  ASSERT_EQ(m.size(), 146u);
   std::size_t pairs = 0;
   for (std::size_t i = 1; i < m.size(); ++i) {
     ASSERT_TRUE(m[i].result.status.ok()) << m[i].name << ": " << m[i].result.status.message;
@@ -154,6 +155,7 @@ TEST_F(MeshedBed, NoInstanceIsInsideAnother) {
         ASSERT_FALSE(inside(m[j].result.mesh, p)) << m[i].name << " has a vertex inside " << m[j].name;
     }
   }
+  EXPECT_GT(pairs, 0u) << "no two meshes' boxes meet: the bed checks nothing";
   RecordProperty("pairs_checked", static_cast<int>(pairs));
   std::printf("%zu pairs of instances whose meshes' boxes meet, none inside another\n", pairs);
 }
@@ -161,7 +163,7 @@ TEST_F(MeshedBed, NoInstanceIsInsideAnother) {
 // Each instance's lowest point along its own up axis lies on the substrate's surface. It is
 // a mesh vertex, so within a draft facet of the true point: within 0.02 cm of the rock for
 // the normal-turned capsules (0.013 measured), within 0.1 cm for the upright blobs on
-// slopes up to 40 degrees (0.063), whose lowest vertex beside the point of contact lies a
+// slopes up to 40 degrees (0.061), whose lowest vertex beside the point of contact lies a
 // facet's width times the slope's tangent above or below the rock. A placement that
 // ignored the capsules' bases (1 cm above their origins) would float them 1 cm.
 TEST_F(MeshedBed, EveryInstanceRestsOnTheSubstrate) {
