@@ -55,7 +55,10 @@ LoadedSpec load_spec_text(const std::string& text, const std::string& name, cons
 }
 
 LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits, unsigned threads) {
-  const SourceRead read = read_source(path, limits.max_bytes);
+  return load_spec_read(read_source(path, limits.max_bytes), path, limits, threads);
+}
+
+LoadedSpec load_spec_read(const SourceRead& read, const std::string& path, const ReaderLimits& limits, unsigned threads) {
   if (read.text) return load_spec_text(*read.text, source_name(path), limits, threads);
   LoadedSpec out;
   if (read.too_large) {
@@ -88,6 +91,7 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
   base.time_limit_seconds = options.time_limit_seconds;
   base.must_fit = spec.bounds;
   base.parallel_mesher = options.parallel_mesher;
+  base.cancel = options.cancel;
   unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   const bool concurrent_checks = threads > 1;  // the same answer either way
   std::atomic<std::size_t> next{0};

@@ -50,6 +50,7 @@ void mesh_static(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
   opt.time_limit_seconds = step.time_limit;
   opt.threads = step.threads;
   opt.parallel_mesher = step.parallel_mesher;
+  opt.cancel = step.cancel;
   const Progress progress(step.quiet);
   const Clock clock;
   if (!step.quiet)
@@ -69,6 +70,7 @@ void mesh_frames(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
   opt.quality = step.quality;
   opt.threads = step.threads;
   opt.time_limit_seconds = step.time_limit;
+  opt.cancel = step.cancel;
   FrameProgress progress(step.quiet);
   opt.progress = [&](std::size_t md, std::size_t m, std::size_t fd, std::size_t f) { progress(md, m, fd, f); };
   b.timeline = mesh_timeline(loaded, opt);

@@ -133,6 +133,7 @@ TimelineResult mesh_timeline(const LoadedSpec& loaded, const TimelineOptions& op
       mo.quality = options.quality ? quality_for(*options.quality) : s.quality;
       mo.max_triangles = s.max_triangles;
       mo.time_limit_seconds = options.time_limit_seconds;
+      mo.cancel = options.cancel;
       mo.must_fit = s.bounds;
       mo.concurrent_checks = false;  // the frames keep the cores busy
       results[j] = mesh_tree(s.tree, s.items[jobs[j].item].root, mo);

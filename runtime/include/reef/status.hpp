@@ -18,6 +18,7 @@ enum class StatusCode : std::uint8_t {
   io_error,
   invalid_argument,
   outside_bounds,      // the surface reaches outside the box the spec declared
+  cancelled,           // the caller's cancel flag was set: a newer input supersedes this work
 };
 
 struct Status {

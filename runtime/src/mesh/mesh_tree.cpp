@@ -305,7 +305,7 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
   }
 
   const auto deadline = start + std::chrono::duration<double>(options.time_limit_seconds);
-  // Progress and the time limit, every 2^16 values.
+  // Progress, the time limit and the cancel flag, every 2^16 values.
   std::size_t last_tick = 0;
   const auto tick = [&](std::size_t evaluations) {
     if (evaluations - last_tick < 0x10000) return;
@@ -313,6 +313,8 @@ MeshResult mesh_tree(const Tree& tree, NodeId node, const MeshOptions& options) 
     if (options.progress) options.progress(evaluations, expected_evaluations);
     if (options.time_limit_seconds > 0 && std::chrono::steady_clock::now() > deadline)
       throw Abort(StatusCode::time_limit, "time limit of " + std::to_string(options.time_limit_seconds) + " s reached while meshing");
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed))
+      throw Abort(StatusCode::cancelled, "cancelled while meshing");
   };
   const auto value_at = [&](vec3 p) { return kIso - (options.value_only ? field.value(p) : field.sample(p).value); };
   std::size_t evaluations = 0;

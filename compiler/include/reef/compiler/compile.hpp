@@ -1,5 +1,6 @@
 #pragma once
 // The whole path in a few calls: spec file -> checked spec -> tree -> meshes -> glTF.
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -8,6 +9,7 @@
 
 #include "reef/compiler/lower/lower.hpp"
 #include "reef/compiler/source/diagnostic.hpp"
+#include "reef/compiler/source/input.hpp"
 #include "reef/compiler/source/reader.hpp"
 #include "reef/compiler/version.hpp"
 #include "reef/compiler/timeline/timeline.hpp"
@@ -35,6 +37,10 @@ struct LoadedSpec {
 LoadedSpec load_spec(const std::string& path, const ReaderLimits& limits = {}, unsigned threads = 0);
 LoadedSpec load_spec_text(const std::string& text, const std::string& name, const ReaderLimits& limits = {},
                           unsigned threads = 0);
+// The same from what read_source(path, limits.max_bytes) gave: a caller that keeps the bytes
+// it read (reefc watch, comparing saves) loads exactly those.
+LoadedSpec load_spec_read(const SourceRead& read, const std::string& path, const ReaderLimits& limits = {},
+                          unsigned threads = 0);
 
 struct CompileOptions {
   std::optional<QualityPreset> quality;  // overrides the spec's preset
@@ -44,6 +50,7 @@ struct CompileOptions {
   // then differs from run to run: only for a quick look, never for goldens or CI.
   bool parallel_mesher = false;
   std::function<void(const std::string& item, std::size_t evaluations, std::size_t expected)> progress;
+  const std::atomic<bool>* cancel = nullptr;  // MeshOptions::cancel, for every item
 };
 
 struct ItemMesh {

@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <string_view>
@@ -49,6 +50,9 @@ struct MeshOptions {
   // Called now and then while meshing, with the field evaluations so far and an estimate
   // of how many the whole mesh takes (from the surface the seeding grid found).
   std::function<void(std::size_t evaluations, std::size_t expected)> progress;
+  // When set and true, meshing stops at its next check (every 2^16 values) with
+  // StatusCode::cancelled: reefc watch drops a compile that a newer save supersedes.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // An upper bound on the distance from p to the surface F = T: the distance to a surface

@@ -17,6 +17,7 @@ struct TimelineOptions {
   std::optional<QualityPreset> quality;  // overrides the spec's preset
   unsigned threads = 0;                  // meshes made at once; 0: hardware
   double time_limit_seconds = 0;         // per mesh; 0: none
+  const std::atomic<bool>* cancel = nullptr;  // MeshOptions::cancel, for every mesh
   // After every mesh: meshes done of all, frames whose every mesh is done.
   std::function<void(std::size_t meshes_done, std::size_t meshes, std::size_t frames_done, std::size_t frames)> progress;
 };

@@ -36,6 +36,7 @@ struct MeshStep {
   unsigned threads = 0;
   bool parallel_mesher = false;
   bool quiet = true;  // no progress on stderr
+  const std::atomic<bool>* cancel = nullptr;  // set: meshing stops with StatusCode::cancelled
   std::function<void(const std::string& spec)> on_mesh;
 };
 MeshStep mesh_step(const CompileRequest& request, std::optional<QualityPreset> quality);
