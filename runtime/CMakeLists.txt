@@ -36,7 +36,8 @@ reef_embed_text(${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp reef::viewer_asset
   page_template ${CMAKE_CURRENT_SOURCE_DIR}/src/export/viewer.html
   three_js ${REEF_THREE_DIR}/three.min.js
   gltf_loader_js ${REEF_THREE_DIR}/examples/js/loaders/GLTFLoader.js
-  orbit_controls_js ${REEF_THREE_DIR}/examples/js/controls/OrbitControls.js)
+  orbit_controls_js ${REEF_THREE_DIR}/examples/js/controls/OrbitControls.js
+  live_js ${CMAKE_CURRENT_SOURCE_DIR}/src/export/viewer_live.js)
 target_include_directories(reef_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # Private headers (the heap tuning, the value cache, sizing, parts): never installed, seen

@@ -17,6 +17,9 @@ struct HtmlOptions {
   std::string title = "Reef";           // the caption and the page's title: the spec's name
   std::array<std::uint8_t, 3> background{201, 206, 214};  // sRGB behind the model
   std::string generator = "Reef";
+  // The page `reefc watch` serves: with viewer_live.js, which fetches each model from the
+  // server (pass no .glb bytes); a written page (false) fetches nothing.
+  bool live = false;
 };
 
 // The page around these .glb bytes.
