@@ -29,8 +29,18 @@ target_include_directories(reef_compiler PUBLIC
 target_link_libraries(reef_compiler PUBLIC reef_runtime nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:reef_flags> $<BUILD_INTERFACE:reef_compiler_internal> $<BUILD_INTERFACE:reef_runtime_internal> yaml-cpp)
 
+# reefc watch's server: cpp-httplib (Debian's libcpp-httplib-dev, a shared library whose
+# pkg-config file carries the build flags it was made with), in reefc alone: the installed
+# library needs no HTTP server.
+find_path(REEF_HTTPLIB_INCLUDE httplib.h REQUIRED DOC "cpp-httplib's header (libcpp-httplib-dev)")
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+find_package(Threads REQUIRED)
+add_library(reef_watch STATIC src/api/watch.cpp src/api/watch_files.cpp)
+target_link_libraries(reef_watch PUBLIC reef_compiler reef_compiler_internal PkgConfig::HTTPLIB Threads::Threads
+  PRIVATE reef_flags reef_runtime_internal)
+
 add_executable(reefc src/cli/main.cpp)
-target_link_libraries(reefc PRIVATE reef_compiler reef_flags CLI11::CLI11)
+target_link_libraries(reefc PRIVATE reef_compiler reef_watch reef_flags CLI11::CLI11)
 set_target_properties(reefc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # Its man page and bash completion, written from its own --help after every link.
 add_custom_command(TARGET reefc POST_BUILD

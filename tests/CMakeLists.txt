@@ -126,6 +126,11 @@ add_dependencies(reef_diagnostics_cli_tests reefc)
 # stdin, and the command-line conventions (issue 26).
 reef_test(reef_edges_cli_tests e2e/edges_cli_test.cpp)
 add_dependencies(reef_edges_cli_tests reefc)
+# reefc watch, driven over HTTP with cpp-httplib's client: edits, a broken edit, a save
+# storm, a vanishing spec, a port in use, the signals.
+reef_test(reef_watch_tests e2e/watch_test.cpp)
+target_link_libraries(reef_watch_tests PRIVATE PkgConfig::HTTPLIB)
+add_dependencies(reef_watch_tests reefc)
 
 # Under ThreadSanitizer only what runs threads: scene items meshed side by side at 1 and 2
 # threads, and each mesh's checks and error report beside its shading.
@@ -239,6 +244,12 @@ if(REEF_CHROMIUM AND NODE_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tool
     COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_viewer_play.mjs
             ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb ${REEF_CHROMIUM})
   set_tests_properties(e2e.model_viewer.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft TIMEOUT 600 LABELS browser)
+endif()
+# reefc watch's page, live in headless Chromium: an edit swaps the model in with no reload.
+if(REEF_CHROMIUM AND NODE_EXECUTABLE)
+  add_test(NAME e2e.watch.page
+    COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/tools/watch_page.mjs $<TARGET_FILE:reefc> ${REEF_CHROMIUM})
+  set_tests_properties(e2e.watch.page PROPERTIES TIMEOUT 600 LABELS browser)
 endif()
 # And in Blender (Debian's, headless), through its own glTF importer.
 find_program(BLENDER_EXECUTABLE blender)

@@ -337,7 +337,7 @@ TEST(Edges, AnUnknownCommandIsNamedWithTheClosestOne) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err,
             "reefc: unknown command 'valdate' (did you mean 'validate'?); the commands are compile, validate, tree, render, "
-            "schema and explain (reefc --help)\n");
+            "schema, explain and watch (reefc --help)\n");
   const test::ReefcRun far = reefc("bogus");
   EXPECT_EQ(far.code, 2);
   EXPECT_NE(far.err.find("reefc: unknown command 'bogus'; the commands are"), std::string::npos) << far.err;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "reef/compiler/api.hpp"
+#include "reef/compiler/api/watch.hpp"
 #include "reef/compiler/source/diagnostic.hpp"
 #include "reef/compiler/version.hpp"
 
@@ -116,6 +117,25 @@ CLI::App* add_render(CLI::App& app, RenderRequest& r) {
   return rend;
 }
 
+CLI::App* add_watch(CLI::App& app, WatchRequest& w) {
+  auto* watch = app.add_subcommand("watch", "Recompile a spec on every save and show it in a browser, live");
+  watch->add_option("spec", w.spec, "The spec file (YAML or JSON)")->required();
+  watch->add_option("--port", w.port, "The port to serve on (default 8765); 0: any free one, printed on stdout");
+  watch->add_option("--quality", w.quality,
+                    "After the draft, mesh again at this preset: draft, preview or final (default: the spec's own)");
+  watch->add_option("--host", w.host,
+                    "The address to serve on (default 127.0.0.1, this machine only); another makes the page reachable "
+                    "from the network");
+  watch->add_option("--color", w.colour, kColourHelp)->check(CLI::IsMember({"auto", "always", "never"}));
+  watch->footer(footer(
+      "  reefc watch examples/stomphia_coccinea_72.yaml            # then open http://127.0.0.1:8765/\n"
+      "  reefc watch spec.yaml --port 0 --quality preview\n"
+      "Serves GET / (the viewer page, which swaps in each new model and keeps its camera), GET /model.glb (the last\n"
+      "good model), GET /status.json (state ok, compiling or error; revision; diagnostics; timings) and GET /events\n"
+      "(server-sent events). Ctrl-C or SIGTERM stops it (exit 0).\n"));
+  return watch;
+}
+
 // A first argument that is no option and names no subcommand: said with the closest name
 // (CLI11 would only say that a subcommand is required).
 std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv) {
@@ -168,6 +188,8 @@ int main(int argc, char** argv) {
   auto* explain = app.add_subcommand("explain", "Explain a diagnostic code (unknown-key, syntax-error, ...); all codes without one");
   explain->add_option("code", code, "The code, as diagnostics print it in [brackets]");
   explain->footer(footer("  reefc explain unknown-key\n  reefc explain\n"));
+  WatchRequest wr;
+  CLI::App* watch = add_watch(app, wr);
   if (const auto unknown = unknown_command(app, argc, argv)) {
     std::cerr << *unknown;
     return static_cast<int>(ExitCode::usage);
@@ -189,6 +211,7 @@ int main(int argc, char** argv) {
     if (*validate) return run_validate(vr);
     if (*tree) return run_tree(tr);
     if (*rend) return run_render(rr);
+    if (*watch) return run_watch(wr);
     if (*schema) return run_schema(markdown);
     if (*explain) return run_explain(code);
     return ExitCode::usage;
