@@ -273,6 +273,32 @@ TEST(Watch, EditRecompilesAndABrokenEditKeepsTheLastGoodModel) {
   EXPECT_EQ(w.stop(), 0) << w.err();
 }
 
+// A spec at preview: served at draft first (the first model), then at preview (the second).
+TEST(Watch, DraftFirstThenTheQualityAskedFor) {
+  Folder f;
+  const fs::path spec = f.path() / "ball.yaml";
+  std::string text = ball(1);
+  text.replace(text.find("quality: draft"), 14, "quality: preview");
+  save(spec, text);
+  Watch w(spec);
+  ASSERT_GT(w.port(), 0) << w.first_line() << w.err();
+  const json s = w.wait_ok_after(0);
+  ASSERT_EQ(s["state"], "ok") << s.dump(2) << w.err();
+  EXPECT_EQ(s["quality"], "preview");
+  EXPECT_EQ(model_field(s, "quality"), "preview");
+  EXPECT_EQ(model_field(s, "serial"), 2) << "the draft was not served first";
+  std::vector<std::string> meshed;
+  for (const json& stage : s["stages"])
+    if (stage["stage"] == "mesh") meshed.push_back(stage["quality"]);
+  EXPECT_EQ(meshed, (std::vector<std::string>{"draft", "preview"}));
+  EXPECT_EQ(glb_json(w.model())["asset"]["extras"]["quality"], "preview");
+  // --quality draft: the draft alone.
+  Watch d(spec, {"--port", "0", "--quality", "draft"});
+  const json only = d.wait_ok_after(0);
+  EXPECT_EQ(model_field(only, "quality"), "draft") << only.dump(2);
+  EXPECT_EQ(model_field(only, "serial"), 1);
+}
+
 // The event stream: the status at once, then an event for the new model after a save.
 TEST(Watch, EventsAnnounceEachNewModel) {
   Folder f;
