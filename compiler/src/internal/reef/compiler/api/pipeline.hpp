@@ -37,6 +37,7 @@ struct MeshStep {
   unsigned threads = 0;
   bool parallel_mesher = false;
   bool quiet = true;  // no progress on stderr
+  const std::atomic<bool>* cancel = nullptr;  // set: meshing stops with StatusCode::cancelled
   std::function<void(const std::string& spec)> on_mesh;
   // compile --shard K/N: only shard K's items (shard_items), each node naming its item, the
   // file naming the shard, for merge.
