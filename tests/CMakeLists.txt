@@ -201,10 +201,11 @@ foreach(spec ${REEF_EXAMPLES})
   if(timeline_line)
     set(qualities draft preview)
   endif()
-  # The reef bed meshes 300 creatures: 1.3 to 3.6 min at draft and 2.1 min at preview on 2
-  # shared cores (2026-12-21); final, not measured, is kept out even of the slow tier.
+  # The reef bed meshes 300 creatures (1.3 to 3.6 min at draft on 2 shared cores,
+  # 2026-12-21): at draft, in the Release tree only; the sanitizer tree meshes a bed of 145
+  # in MeshedBed.*, through the same code.
   if(name STREQUAL "reef_bed")
-    set(qualities draft preview)
+    set(qualities draft)
   endif()
   foreach(quality ${qualities})
     set(glb ${PROJECT_BINARY_DIR}/e2e/${name}.${quality}.glb)
@@ -213,7 +214,7 @@ foreach(spec ${REEF_EXAMPLES})
     # Draft is the sanitizer tree's; preview and final are the slow tier, which the Release
     # tree runs (the same code meshes finer).
     set(label e2e)
-    if(NOT quality STREQUAL "draft")
+    if(NOT quality STREQUAL "draft" OR name STREQUAL "reef_bed")
       set(label slow)
     endif()
     set_tests_properties(e2e.compile.${name}.${quality} PROPERTIES FIXTURES_SETUP e2e_${name}_${quality} TIMEOUT 600 LABELS ${label})

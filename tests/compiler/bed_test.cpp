@@ -128,16 +128,22 @@ class MeshedBed : public ::testing::Test {
     CompileOptions o;
     o.quality = QualityPreset::draft;
     meshes_ = new std::vector<ItemMesh>(mesh_spec(*spec_, o));
+    // Alike instances share one mesh, meshed in its own frame: each is checked where it is.
+    world_ = new std::vector<Mesh>;
+    for (std::size_t k = 0; k < meshes_->size(); ++k) world_->push_back(item_world_mesh(*meshes_, k));
   }
   static void TearDownTestSuite() {
+    delete world_;
     delete meshes_;
     delete spec_;
   }
   static CompiledSpec* spec_;
   static std::vector<ItemMesh>* meshes_;
+  static std::vector<Mesh>* world_;
 };
 CompiledSpec* MeshedBed::spec_ = nullptr;
 std::vector<ItemMesh>* MeshedBed::meshes_ = nullptr;
+std::vector<Mesh>* MeshedBed::world_ = nullptr;
 
 // No vertex of an instance's mesh lies inside another's, checked on every pair whose
 // meshes' boxes meet (8 pairs in this crowded bed of 145; darts kept without the room
@@ -149,10 +155,11 @@ TEST_F(MeshedBed, NoInstanceIsInsideAnother) {
   for (std::size_t i = 1; i < m.size(); ++i) {
     ASSERT_TRUE(m[i].result.status.ok()) << m[i].name << ": " << m[i].result.status.message;
     for (std::size_t j = 1; j < m.size(); ++j) {
-      if (i == j || !boxes_meet(m[i].result.mesh.bounds(), m[j].result.mesh.bounds())) continue;
+      const std::vector<Mesh>& w = *world_;
+      if (i == j || !boxes_meet(w[i].bounds(), w[j].bounds())) continue;
       ++pairs;
-      for (const vec3& p : m[i].result.mesh.positions)
-        ASSERT_FALSE(inside(m[j].result.mesh, p)) << m[i].name << " has a vertex inside " << m[j].name;
+      for (const vec3& p : w[i].positions)
+        ASSERT_FALSE(inside(w[j], p)) << m[i].name << " has a vertex inside " << m[j].name;
     }
   }
   EXPECT_GT(pairs, 0u) << "no two meshes' boxes meet: the bed checks nothing";
@@ -174,7 +181,7 @@ TEST_F(MeshedBed, EveryInstanceRestsOnTheSubstrate) {
   ss.step = 0.002;
   double highest = 0, deepest = 0, worst_normal = 0;
   for (std::size_t i = 1; i < meshes_->size(); ++i) {
-    const Mesh& mesh = (*meshes_)[i].result.mesh;
+    const Mesh& mesh = (*world_)[i];
     const vec3 up = glm::normalize(vec3(placement(s, s.items[i])[1]));
     vec3 low = mesh.positions.front();
     for (const vec3& p : mesh.positions)
@@ -206,7 +213,7 @@ TEST_F(MeshedBed, EveryMeshLiesInItsFootprint) {
     const vec3 centre = vec3(m * glm::dvec4(f.centre, 1.0));
     const double radius = f.radius * glm::length(vec3(m[0]));
     double farthest = 0;
-    for (const vec3& p : (*meshes_)[i].result.mesh.positions) farthest = std::max(farthest, glm::length(p - centre));
+    for (const vec3& p : (*world_)[i].positions) farthest = std::max(farthest, glm::length(p - centre));
     EXPECT_LE(farthest, radius) << s.items[i].name;
     worst = std::max(worst, farthest / radius);
     // And it is not the box's loose sphere (its support's box's corners, twice as far).

@@ -151,6 +151,10 @@ TEST(Reliability, AKilledCompileLeavesTheEarlierFileIntact) {
 TEST(Reliability, EveryExampleGivesTheSameBytesAtOneAndTwoThreads) {
   for (const auto& e : fs::directory_iterator(test::source_dir() + "/examples")) {
     if (e.path().extension() != ".yaml") continue;
+    // The bed's 300 items mesh one by one through the path that Scale.ManyItemsGiveTheSame-
+    // BytesOnOneTwoAndThreeThreads checks, and Bed.TheSameSeedGivesTheSameBed pins its tree:
+    // three more compiles of it here would double the sweep.
+    if (e.path().stem() == "reef_bed") continue;
     SCOPED_TRACE(e.path().filename().string());
     std::string first_glb, first_tree;
     for (int run = 0; run < 3; ++run) {
