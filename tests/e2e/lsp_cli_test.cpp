@@ -23,7 +23,7 @@ TEST(LspCli, ServesAnEditorsSessionAndExitsZeroAfterShutdown) {
   EXPECT_EQ(p["diagnostics"][0]["code"], "enum-mismatch");
   EXPECT_EQ(p["diagnostics"][0]["range"], json::parse(R"({"start": {"line": 2, "character": 11}, "end": {"line": 2, "character": 15}})"));
   const json hover = s.request("textDocument/hover", {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 2}, {"character", 6}}}});
-  EXPECT_NE(hover["result"]["contents"]["value"].get<std::string>().find("What the node is."), std::string::npos) << hover.dump();
+  EXPECT_NE(hover["result"]["contents"]["value"].get<std::string>().find("What the item is."), std::string::npos) << hover.dump();
   EXPECT_TRUE(s.request("shutdown", nullptr)["result"].is_null());
   s.notify("exit", nullptr);
   EXPECT_EQ(s.finish(), 0);
