@@ -420,5 +420,25 @@ TEST(LspDefinition, ANameInAContactGoesToTheItemsName) {
   EXPECT_TRUE(s.request("textDocument/definition", at(4, 12))["result"].is_null()) << "a name is no reference";
 }
 
+TEST(LspDefinition, ABedsSubstrateGoesToTheItemsName) {
+  LspSession s;
+  s.initialize();
+  const std::string text =
+      "version: 1\n"
+      "scene:\n"
+      "  - kind: point\n"
+      "    name: rock\n"
+      "    radius: 10\n"
+      "  - kind: bed\n"
+      "    name: bed\n"
+      "    onto: rock\n"
+      "    species:\n"
+      "      - {name: blob, count: 3, template: {kind: point, radius: 0.5}}\n";
+  s.open(kUri, text);
+  const json r = s.request("textDocument/definition", at(7, 12));  // "rock" in onto
+  EXPECT_EQ(r["result"], json({{"uri", kUri}, {"range", range(3, 10, 3, 14)}})) << r.dump();
+  EXPECT_EQ(labels(s.request("textDocument/completion", at(7, 10))), (std::vector<std::string>{"rock", "bed"}));
+}
+
 }  // namespace
 }  // namespace reef

@@ -205,7 +205,7 @@ int main(int argc, char** argv) {
   explain->footer(footer("  reefc explain unknown-key\n  reefc explain\n"));
   auto* lsp = app.add_subcommand("lsp", "Serve the Language Server Protocol on stdin and stdout (an editor starts it)");
   lsp->footer("\nAn editor's LSP client runs it: diagnostics as `reefc validate` gives them, hover text and completion "
-              "from the schema, go-to-definition for the names in `contact` (docs/editors.md).\n\nExamples:\n"
+              "from the schema, go-to-definition for the names in `contact` and a bed's `onto` (docs/editors.md).\n\nExamples:\n"
               "  reefc lsp\n\nExit codes: 0 after the client's shutdown and exit; 1 when the client exits (or the input "
               "ends) without a shutdown; 3 an internal error, a bug in Reef.");
   MergeRequest mr;

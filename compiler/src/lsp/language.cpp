@@ -103,8 +103,10 @@ std::string kind_hover(const std::string& kind) {
   return "**" + kind + "**: a node kind\n\n" + text_of(defs[kind], "description");
 }
 
-// Where a spec names a scene item: a contact's two items and its firm one.
+// Where a spec names a scene item: a contact's two items and its firm one, and a bed's
+// substrate (a scene item's `onto` that is a name; a scatter's is a node written inline).
 bool names_an_item(const std::vector<std::string>& path) {
+  if (path.size() == 3 && path[0] == "scene" && path[2] == "onto") return true;
   if (path.empty() || path[0] != "contact") return false;
   return (path.size() == 4 && path[2] == "between") || (path.size() == 3 && path[2] == "firm");
 }
