@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <string>
@@ -128,6 +129,29 @@ Value default_value(const json& j, Position pos) {
 
 namespace {
 
+// An `if` that asks only which kind an object is, {properties: {kind: {const or enum}},
+// required: [kind]} (every node's and scene item's case): answered by comparing the kind,
+// where a quiet walk would take it through the whole checker. Any other condition: nullopt.
+std::optional<bool> kind_is(const json& cond, const Value& v) {
+  if (v.type != Value::Type::mapping || !cond.is_object() || cond.size() != 2) return std::nullopt;
+  const auto props = cond.find("properties");
+  const auto required = cond.find("required");
+  if (props == cond.end() || required == cond.end() || !props->is_object() || props->size() != 1 ||
+      !required->is_array() || required->size() != 1 || (*required)[0] != "kind")
+    return std::nullopt;
+  const auto want = props->find("kind");
+  if (want == props->end() || !want->is_object() || want->size() != 1) return std::nullopt;
+  const Value* kind = v.find("kind");
+  if (!kind) return false;
+  const auto is_kind = [&](const json& word) {
+    return word.is_string() && kind->type == Value::Type::string && kind->text == word.get_ref<const std::string&>();
+  };
+  if (const auto c = want->find("const"); c != want->end()) return is_kind(*c);
+  if (const auto e = want->find("enum"); e != want->end() && e->is_array())
+    return std::any_of(e->begin(), e->end(), is_kind);
+  return std::nullopt;
+}
+
 std::string describe(const Value& v) {
   switch (v.type) {
     case Value::Type::null: return "null";
@@ -191,8 +215,9 @@ class Checker {
     if (s.contains("allOf"))
       for (const json& sub : s["allOf"]) ok = check(sub, v, ptr) && ok;
     if (s.contains("if")) {
+      const std::optional<bool> asked = kind_is(s["if"], v);
       Checker quiet(nullptr, false);
-      if (quiet.check(s["if"], v, ptr) && s.contains("then")) ok = check(s["then"], v, ptr) && ok;
+      if ((asked ? *asked : quiet.check(s["if"], v, ptr)) && s.contains("then")) ok = check(s["then"], v, ptr) && ok;
     }
     if (s.contains("oneOf")) ok = check_one_of(s, raw, v, ptr) && ok;
     return ok;
