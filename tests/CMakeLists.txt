@@ -1,11 +1,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The paths a test needs (support/paths.hpp) in one generated translation unit, so that no
+# other test object holds the clone's path and ccache serves them to any clone.
+set(REEF_VIEWER_HTML ${PROJECT_BINARY_DIR}/e2e/viewer/stomphia_coccinea_72.draft.html)
+set(REEF_VIEWER_GLB ${PROJECT_BINARY_DIR}/e2e/stomphia_coccinea_72.draft.glb)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp CONTENT "#include \"support/paths.hpp\"
+namespace reef::test::paths {
+const char* const source_dir = \"${PROJECT_SOURCE_DIR}\";
+const char* const binary_dir = \"${PROJECT_BINARY_DIR}\";
+const char* const reefc = \"$<TARGET_FILE:reefc>\";
+const char* const viewer_html = \"${REEF_VIEWER_HTML}\";
+const char* const viewer_glb = \"${REEF_VIEWER_GLB}\";
+}  // namespace reef::test::paths
+")
+add_library(reef_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
+target_include_directories(reef_test_paths PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reef_test_paths PRIVATE reef_flags)
+
 add_library(reef_test_support INTERFACE)
 target_include_directories(reef_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(reef_test_support INTERFACE
-  REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" REEF_BINARY_DIR="${PROJECT_BINARY_DIR}" REEF_REEFC="$<TARGET_FILE:reefc>")
-target_link_libraries(reef_test_support INTERFACE reef_flags reef_compiler_internal reef_runtime_internal GTest::gtest GTest::gtest_main)
+target_link_libraries(reef_test_support INTERFACE reef_test_paths reef_flags reef_compiler_internal reef_runtime_internal GTest::gtest
+  GTest::gtest_main)
 
 # A test tool that is missing: under CI=true configuring fails (a CI machine must never
 # test less without saying so); elsewhere a warning says which tests are left out.
@@ -58,6 +74,32 @@ set(REEF_SLOW_TESTS
 set(REEF_BROWSER_TESTS
   Writers.TimelinePagePlaysTheAnimation)
 
+# In the sanitizer tree a GoogleTest binary runs as a few ctest entries, GoogleTest's own
+# shards, rather than one entry per test: each start of an instrumented binary (some 400 MB)
+# costs about 0.4 s of CPU, which over its 640 entries was a fifth of that tree's test time.
+# NAME=SHARDS:COST, COST being a shard's CPU seconds there, roughly, so that a fresh tree's
+# ctest (which has no timings yet) starts the longest first. A binary not listed is 1:10.
+# The slow and browser tests are not registered in this tree (the plain tree runs them).
+set(REEF_SANITIZER_SHARDS reef_creature_mesh_tests=4:40 reef_compiler_tests=3:40 reef_runtime_tests=2:30
+  reef_timeline_tests=2:30 reef_edges_cli_tests=2:30 reef_writers_tests=2:20 reef_scale_tests=2:20
+  reef_diagnostics_cli_tests=2:20 reef_golden_tests=1:50 reef_material_tests=1:30 reef_golden_cli_tests=1:20)
+function(reef_sharded_test name label left_out)
+  set(shards 1)
+  set(cost 10)
+  foreach(entry ${REEF_SANITIZER_SHARDS})
+    if(entry MATCHES "^${name}=([0-9]+):([0-9]+)$")
+      set(shards ${CMAKE_MATCH_1})
+      set(cost ${CMAKE_MATCH_2})
+    endif()
+  endforeach()
+  math(EXPR last "${shards} - 1")
+  foreach(k RANGE ${last})
+    add_test(NAME ${name}/${k} COMMAND ${name} "--gtest_filter=-${left_out}" --gtest_brief=1)
+    set_tests_properties(${name}/${k} PROPERTIES LABELS ${label} TIMEOUT 1800 COST ${cost}
+      ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE};GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${k}")
+  endforeach()
+endfunction()
+
 # A GoogleTest binary, its tests discovered one ctest entry each. The label is `e2e` for the
 # binaries of e2e/ and `unit` for the others; every test gets node (REEF_NODE) so that the
 # ones that run the npm tools run here and nowhere else.
@@ -83,11 +125,16 @@ function(reef_test name)
     list(APPEND left_out Heap.PreparedHeapAsksForHugePages)
   endif()
   list(JOIN left_out ":" left_out)
+  if(REEF_SANITIZE)
+    reef_sharded_test(${name} ${label} "${left_out}")
+    return()
+  endif()
   list(JOIN REEF_SLOW_TESTS ":" slow)
   list(JOIN REEF_BROWSER_TESTS ":" browser)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${left_out}" PROPERTIES TIMEOUT 600 LABELS ${label}
     ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${slow}" PROPERTIES TIMEOUT 1200 LABELS slow
+  # COST: a fresh tree's ctest, with no timings yet, starts the slow ones first.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${slow}" PROPERTIES TIMEOUT 1200 LABELS slow COST 20
     ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${browser}" PROPERTIES TIMEOUT 600 LABELS browser
     ENVIRONMENT "REEF_NODE=${NODE_EXECUTABLE}")
@@ -217,7 +264,13 @@ foreach(spec ${REEF_EXAMPLES})
     if(NOT quality STREQUAL "draft" OR name STREQUAL "reef_bed")
       set(label slow)
     endif()
-    set_tests_properties(e2e.compile.${name}.${quality} PROPERTIES FIXTURES_SETUP e2e_${name}_${quality} TIMEOUT 600 LABELS ${label})
+    # Roughly its CPU seconds, so that a fresh tree's ctest starts the longest first.
+    set(cost 10)
+    if(quality STREQUAL "final" OR name MATCHES "^(reef_bed|escape_response|sea_urchin)$")
+      set(cost 40)
+    endif()
+    set_tests_properties(e2e.compile.${name}.${quality} PROPERTIES FIXTURES_SETUP e2e_${name}_${quality} TIMEOUT 600 LABELS ${label}
+      COST ${cost})
     add_test(NAME e2e.manifold.${name}.${quality} COMMAND ${CMAKE_COMMAND} -E env REEF_GLB=${glb} $<TARGET_FILE:reef_glb_check>)
     add_test(NAME e2e.validator.${name}.${quality}
       COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs ${glb})
@@ -241,7 +294,6 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e)
 # (it loads without a console error and draws the model). tools/setup.sh --test installs
 # Chromium; without it (and not under CI=true) the Chromium tests skip and model-viewer's
 # is not registered.
-set(REEF_VIEWER_HTML ${PROJECT_BINARY_DIR}/e2e/viewer/stomphia_coccinea_72.draft.html)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/e2e/viewer)
 add_test(NAME e2e.viewer.compile
   COMMAND ${CMAKE_COMMAND} -E env CI=true $<TARGET_FILE:reefc> compile ${PROJECT_SOURCE_DIR}/examples/stomphia_coccinea_72.yaml
@@ -255,9 +307,7 @@ if(NOT REEF_CHROMIUM)
 endif()
 add_executable(reef_html_tests e2e/html_viewer_test.cpp)
 target_link_libraries(reef_html_tests PRIVATE reef_runtime reef_test_support PkgConfig::STB)
-target_compile_definitions(reef_html_tests PRIVATE REEF_VIEWER_HTML="${REEF_VIEWER_HTML}"
-  REEF_VIEWER_GLB="${PROJECT_BINARY_DIR}/e2e/stomphia_coccinea_72.draft.glb" REEF_CHROMIUM="${REEF_CHROMIUM}"
-  REEF_THREE_DIR="${REEF_THREE_DIR}")
+target_compile_definitions(reef_html_tests PRIVATE REEF_CHROMIUM="${REEF_CHROMIUM}" REEF_THREE_DIR="${REEF_THREE_DIR}")
 # One fixture each (a list does not survive gtest_discover_tests): the page's compile
 # requires the .glb's, so both come first.
 set_tests_properties(e2e.viewer.compile PROPERTIES FIXTURES_REQUIRED e2e_stomphia_coccinea_72_draft)
@@ -286,7 +336,8 @@ if(REEF_CHROMIUM AND NODE_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tool
   add_test(NAME e2e.model_viewer.escape_response.draft
     COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/tools/model_viewer_play.mjs
             ${PROJECT_BINARY_DIR}/e2e/escape_response.draft.glb ${REEF_CHROMIUM})
-  set_tests_properties(e2e.model_viewer.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft TIMEOUT 600 LABELS browser)
+  set_tests_properties(e2e.model_viewer.escape_response.draft PROPERTIES FIXTURES_REQUIRED e2e_escape_response_draft TIMEOUT 600 LABELS browser
+    COST 80)
 endif()
 # reefc watch's page, live in headless Chromium: an edit swaps the model in with no reload.
 if(REEF_CHROMIUM AND NODE_EXECUTABLE)
@@ -324,8 +375,9 @@ set_tests_properties(ctest.empty_filter_fails PROPERTIES LABELS unit
 if(REEF_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(bench bench/reef_bench.cpp)
-  target_link_libraries(bench PRIVATE reef_compiler reef_compiler_internal reef_runtime reef_runtime_internal reef_flags benchmark::benchmark)
-  target_compile_definitions(bench PRIVATE REEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(bench PRIVATE reef_compiler reef_compiler_internal reef_runtime reef_runtime_internal reef_flags benchmark::benchmark
+    reef_test_paths)
+  target_include_directories(bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
 # The docs: schema/reef.schema.json is what `reefc schema` prints, schema/REFERENCE.md what

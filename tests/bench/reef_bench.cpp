@@ -24,6 +24,7 @@
 #include "reef/export/gltf.hpp"
 #include "reef/io/read_file.hpp"
 #include "reef/mesh/heap.hpp"
+#include "support/paths.hpp"
 
 namespace {
 

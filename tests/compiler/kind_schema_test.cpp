@@ -4,12 +4,13 @@
 
 #include "reef/compiler/schema/kind_schema.hpp"
 #include "reef/tree.hpp"
+#include "support/paths.hpp"
 
 namespace reef::compiler {
 namespace {
 
 nlohmann::ordered_json committed_schema() {
-  std::ifstream in(REEF_SOURCE_DIR "/schema/reef.schema.json");
+  std::ifstream in(std::string(REEF_SOURCE_DIR) + "/schema/reef.schema.json");
   return nlohmann::ordered_json::parse(in);
 }
 

@@ -21,6 +21,7 @@
 
 #include "reef/export/html.hpp"
 #include "support/read_text.hpp"
+#include "support/paths.hpp"
 
 namespace reef {
 namespace {

@@ -11,6 +11,7 @@
 #include "reef/mesh/mesh.hpp"
 #include "reef/mesh/mesh_check.hpp"
 #include "reef/tree.hpp"
+#include "support/paths.hpp"
 
 namespace reef::test {
 

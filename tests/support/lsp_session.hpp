@@ -16,6 +16,7 @@
 
 #include "reef/compiler/lsp/server.hpp"
 #include "reef/compiler/lsp/transport.hpp"
+#include "support/paths.hpp"
 
 namespace reef::test {
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <string>
 #include <vector>
+#include "support/paths.hpp"
 
 namespace reef::test {
 
