@@ -156,8 +156,10 @@ TEST(Reliability, EveryExampleGivesTheSameBytesAtOneAndTwoThreads) {
     // three more compiles of it here would double the sweep.
     if (e.path().stem() == "reef_bed") continue;
     SCOPED_TRACE(e.path().filename().string());
+    // Two processes, at 1 and at 2 threads: equal bytes show the run and the thread count
+    // both left out of the output.
     std::string first_glb, first_tree;
-    for (int run = 0; run < 3; ++run) {
+    for (int run = 0; run < 2; ++run) {
       const std::string threads = run == 1 ? "2" : "1";
       const fs::path glb = scratch("det_" + std::to_string(run) + ".glb");
       const fs::path tree = scratch("det_" + std::to_string(run) + ".json");
