@@ -139,7 +139,7 @@ void sizing_hint(const Lathe& prim, std::vector<SizingPiece>& out) {
     double lo_r = std::numeric_limits<double>::infinity(), hi_r = 0;
     for (std::size_t i = k * kSamplesPerSpan; i <= (k + 1) * kSamplesPerSpan && i < prim.outline_r.size(); ++i)
       lo_r = std::min(lo_r, prim.outline_r[i]), hi_r = std::max(hi_r, prim.outline_r[i]);
-    const double rim = k == 0 || k + 2 == n;
+    const bool rim = k == 0 || k + 2 == n;
     const double radius = rim ? prim.shape.radius : std::max(prim.shape.radius, 0.35 * (lo_r + prim.shape.radius));
     const Box ring{vec3(-hi_r, prim.heights[k], -hi_r), vec3(hi_r, prim.heights[k + 1], hi_r)};
     out.push_back({ring.grown(prim.shape.radius), radius});
