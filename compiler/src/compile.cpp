@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdlib>
 #include <cstdio>
 #include <map>
+#include <mutex>
 #include <span>
 #include <thread>
 
 #include "reef/compiler/dump/tree_dump.hpp"
+#include "reef/compiler/mesh_in_order.hpp"
 #include "reef/compiler/population.hpp"
 
 #include "reef/compiler/check/schema.hpp"
@@ -198,7 +201,61 @@ std::size_t distinct_meshes(const CompiledSpec& spec) {
   return n;
 }
 
+namespace {
+
+// The hand-out of one meshing: slots go to `done` in order as they finish; a mesh is begun
+// only while fewer than `window` are made and not handed out.
+class HandOut {
+ public:
+  HandOut(std::vector<ItemMesh>& out, const std::vector<std::size_t>& jobs, const InOrder& in_order, std::size_t window)
+      : out_(out), jobs_(jobs), in_order_(in_order), window_(window), finished_(out.size(), 0) {}
+  // Waits until job j may begin.
+  void wait_for_room(std::size_t j) {
+    std::unique_lock lock(mutex_);
+    room_.wait(lock, [&] { return j < jobs_handed_ + window_; });
+  }
+  void finished(std::size_t slot) {
+    std::lock_guard lock(mutex_);
+    finished_[slot] = 1;
+    most_held_ = std::max(most_held_, ++held_);
+    while (handed_ < out_.size() && (out_[handed_].mesh_of || finished_[handed_])) hand(handed_++);
+    room_.notify_all();
+  }
+  std::size_t most_held() const { return most_held_; }
+
+ private:
+  void hand(std::size_t k) {
+    ItemMesh& m = out_[k];
+    if (m.mesh_of) {
+      const ItemMesh& shown = out_[*m.mesh_of];
+      m.result.status = shown.result.status;
+      m.result.report = shown.result.report;
+    }
+    if (in_order_.done) in_order_.done(out_, k);
+    if (m.mesh_of) return;
+    ++jobs_handed_;
+    if (!in_order_.ahead_per_thread) return;
+    m.result.mesh = Mesh{};
+    --held_;
+  }
+  std::vector<ItemMesh>& out_;
+  const std::vector<std::size_t>& jobs_;
+  const InOrder& in_order_;
+  const std::size_t window_;
+  std::mutex mutex_;
+  std::condition_variable room_;
+  std::vector<char> finished_;
+  std::size_t handed_ = 0, jobs_handed_ = 0, held_ = 0, most_held_ = 0;
+};
+
+}  // namespace
+
 std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& options) {
+  return mesh_spec_in_order(spec, options, {});
+}
+
+std::vector<ItemMesh> mesh_spec_in_order(const CompiledSpec& spec, const CompileOptions& options, const InOrder& in_order,
+                                         MeshingStats* stats) {
   const std::vector<std::size_t> first = alike_items(spec);
   std::vector<std::size_t> group_size(spec.items.size(), 0);
   for (std::size_t f : first) ++group_size[f];
@@ -207,6 +264,10 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
     for (std::size_t i = 0; i < spec.items.size(); ++i) chosen.push_back(i);
   std::vector<ItemMesh> out(chosen.size());
   const std::vector<std::size_t> jobs = plan_jobs(spec, first, chosen, out);
+  // Alike items share one mesh, made in their own frame, each put in place by its placement
+  // (known before meshing, so that a hand-out may read any slot's).
+  for (ItemMesh& m : out)
+    if (group_size[first[m.item]] > 1) m.placement = shape_of(spec, spec.items[m.item]).placement;
   MeshOptions base;
   base.quality = options.quality ? quality_for(*options.quality) : spec.quality;
   base.max_triangles = spec.max_triangles;
@@ -216,9 +277,13 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
   base.cancel = options.cancel;
   unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   const bool concurrent_checks = threads > 1;  // the same answer either way
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, jobs.size())));
+  const std::size_t window = in_order.ahead_per_thread ? in_order.ahead_per_thread * threads : jobs.size() + 1;
+  HandOut hand_out(out, jobs, in_order, window);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      hand_out.wait_for_room(j);
       ItemMesh& m = out[jobs[j]];
       const SceneItem& item = spec.items[m.item];
       MeshOptions mo = base;
@@ -228,27 +293,19 @@ std::vector<ItemMesh> mesh_spec(const CompiledSpec& spec, const CompileOptions& 
       const std::string name = item.name;
       if (options.progress)
         mo.progress = [&options, name](std::size_t e, std::size_t expected) { options.progress(name, e, expected); };
-      // Alike items share one mesh, made in their own frame; an item of its own is meshed in place.
-      const ItemShape shape = shape_of(spec, item);
       const bool shared = group_size[first[m.item]] > 1;
-      m.result = mesh_tree(spec.tree, shared ? shape.node : item.root, mo);
-      if (shared) m.placement = shape.placement;
-      if (m.result.status.code == StatusCode::mesh_components)
-        m.result.status = check_item_pieces(item, m.result.report.final_check.components);
+      MeshResult result = mesh_tree(spec.tree, shared ? shape_of(spec, item).node : item.root, mo);
+      if (result.status.code == StatusCode::mesh_components)
+        result.status = check_item_pieces(item, result.report.final_check.components);
+      m.result = std::move(result);
+      hand_out.finished(jobs[j]);
     }
   };
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, jobs.size())));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
-  for (ItemMesh& m : out) {
-    if (!m.mesh_of) continue;
-    const ItemMesh& shown = out[*m.mesh_of];
-    m.result.status = shown.result.status;
-    m.result.report = shown.result.report;
-    m.placement = shape_of(spec, spec.items[m.item]).placement;
-  }
+  if (stats) *stats = {hand_out.most_held(), jobs.size()};
   return out;
 }
 

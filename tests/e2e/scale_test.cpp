@@ -15,7 +15,9 @@
 
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/compile.hpp"
+#include "reef/compiler/mesh_in_order.hpp"
 #include "reef/export/gltf.hpp"
+#include "reef/export/gltf_stream.hpp"
 #include "support/helpers.hpp"
 #include "support/read_text.hpp"
 #include "support/run_reefc.hpp"
@@ -274,6 +276,109 @@ TEST(Scale, ShardsShareOutWholeGroupsByTheirEstimatedCost) {
     EXPECT_LE(*std::max_element(load.begin(), load.end()) - *std::min_element(load.begin(), load.end()), costliest) << n;
   }
   EXPECT_EQ(compiler::shard_items(spec, 1, 4), std::vector<std::size_t>{12});  // the costly one alone
+}
+
+// A slow anemone first, then `balls` distinct balls (each a few milliseconds at draft): while
+// one thread meshes the anemone, the others would finish every ball, each held until the
+// anemone's turn, unless the meshing waits.
+std::string slow_first(int balls) {
+  std::string s = "version: 1\nseed: 3\nmesh: {quality: draft}\nscene:\n  - {kind: stomphia_coccinea, name: slow}\n";
+  for (int i = 0; i < balls; ++i)
+    s += "  - {kind: point, name: ball_" + std::to_string(i) + ", radius: " + std::to_string(0.5 + 0.01 * i) +
+         ", transform: {translate: [" + std::to_string(4 * i + 20) + ", 0, 0]}}\n";
+  return s;
+}
+
+TEST(Scale, MeshesHandedOutInOrderAreHeldAFewAtATimeWhereHoldingAllHoldsEveryOne) {
+  const compiler::CompiledSpec spec = test::compile_text(slow_first(30));
+  compiler::CompileOptions two;
+  two.threads = 2;
+  compiler::MeshingStats held, streamed;
+  std::vector<std::size_t> order;
+  compiler::InOrder all;  // mesh_spec's way: every mesh kept to the end
+  all.done = [&](std::vector<compiler::ItemMesh>&, std::size_t) {};
+  compiler::mesh_spec_in_order(spec, two, all, &held);
+  EXPECT_EQ(held.meshes, 31u);
+  EXPECT_EQ(held.most_held, 31u);
+  compiler::InOrder in_order;
+  in_order.ahead_per_thread = compiler::kMeshesAheadPerThread;
+  in_order.done = [&](std::vector<compiler::ItemMesh>& results, std::size_t k) {
+    order.push_back(k);
+    EXPECT_TRUE(results[k].result.status.ok()) << results[k].result.status.message;
+    EXPECT_FALSE(results[k].result.mesh.triangles.empty()) << k;  // at hand when its turn comes
+    for (std::size_t i = 0; i < k; ++i) EXPECT_TRUE(results[i].result.mesh.triangles.empty()) << i << " still held at " << k;
+  };
+  const std::vector<compiler::ItemMesh> out = compiler::mesh_spec_in_order(spec, two, in_order, &streamed);
+  EXPECT_EQ(streamed.meshes, 31u);
+  EXPECT_LE(streamed.most_held, 2 * compiler::kMeshesAheadPerThread);
+  ASSERT_EQ(order.size(), 31u);
+  for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(order[k], k);
+  for (const compiler::ItemMesh& m : out) EXPECT_TRUE(m.result.mesh.triangles.empty()) << m.name << " kept";
+}
+
+// A file streamed node by node is the one written of all the nodes at once: shared meshes,
+// placements, node extras and quantised attributes included, and a file of no mesh.
+TEST(Scale, AStreamedGltfIsByteForByteTheOneWrittenAtOnce) {
+  const Folder f("stream");
+  const compiler::CompiledSpec spec = test::compile_text(blobs({0.6, 0.7, 0.6, 0.8, 0.6}));
+  const std::vector<compiler::ItemMesh> meshes = compiler::mesh_spec(spec, {});
+  std::vector<NamedMesh> nodes;
+  for (const compiler::ItemMesh& m : meshes) {
+    ASSERT_TRUE(m.result.status.ok()) << m.result.status.message;
+    NamedMesh nm{m.name, m.result.mesh};
+    nm.mesh_of = m.mesh_of;
+    nm.placement = m.placement;
+    nm.extras["item"] = std::to_string(m.item);
+    nodes.push_back(std::move(nm));
+  }
+  ASSERT_TRUE(nodes[2].mesh_of && nodes[4].mesh_of);
+  for (const bool quantise : {false, true})
+    for (const std::size_t count : {nodes.size(), std::size_t(0)}) {
+      SCOPED_TRACE(std::string(quantise ? "quantised, " : "") + std::to_string(count) + " nodes");
+      GltfOptions options = compiler::gltf_options_for(spec, "0123", QualityPreset::draft);
+      options.quantise = quantise;
+      const std::vector<NamedMesh> some(nodes.begin(), nodes.begin() + std::ptrdiff_t(count));
+      for (const char* name : {"s.glb", "s.gltf", "s.bin"}) fs::remove(f / name);
+      GltfStream glb(f / "s.glb", options), text(f / "s.gltf", options);
+      for (const NamedMesh& nm : some) {
+        glb.add(nm);
+        text.add(nm);
+      }
+      EXPECT_FALSE(fs::exists(f / "s.glb"));
+      EXPECT_FALSE(fs::exists(f / "s.bin"));
+      ASSERT_TRUE(glb.finish().ok());
+      ASSERT_TRUE(text.finish().ok());
+      const std::vector<unsigned char> whole = encode_gltf(some, options, true).main;
+      EXPECT_TRUE(read_text(f / "s.glb") == std::string(whole.begin(), whole.end()));
+      const GltfBytes parts = encode_gltf(some, options, false, "s.bin");
+      EXPECT_TRUE(read_text(f / "s.gltf") == std::string(parts.main.begin(), parts.main.end()));
+      EXPECT_TRUE(read_text(f / "s.bin") == std::string(parts.bin.begin(), parts.bin.end()));
+    }
+  // An unfinished stream leaves nothing.
+  fs::remove(f / "s.glb");
+  {
+    GltfStream dropped(f / "s.glb", compiler::gltf_options_for(spec, "0123", QualityPreset::draft));
+    dropped.add(nodes[0]);
+  }
+  EXPECT_FALSE(fs::exists(f / "s.glb"));
+}
+
+// reefc compile writes a .glb as its meshes come, a few held at once, with the very bytes of
+// the held path (stdout); the .html page, which embeds the whole .glb, holds every mesh.
+TEST(Scale, CompileStreamsItsGlbHoldingAFewMeshesWithTheHeldBytes) {
+  const Folder f("streamed");
+  const std::string spec = write(f.path / "slow_first.yaml", slow_first(30));
+  const test::ReefcRun glb = reefc("compile " + spec + " -q --threads 2 --json -o " + f / "s.glb");
+  ASSERT_EQ(glb.code, 0) << glb.err;
+  const nlohmann::json summary = nlohmann::json::parse(glb.out);
+  EXPECT_EQ(summary["items"].size(), 31u);
+  EXPECT_LE(summary["most_meshes_held"].get<std::size_t>(), 2 * compiler::kMeshesAheadPerThread);
+  const test::ReefcRun page = reefc("compile " + spec + " -q --threads 2 --json -o " + f / "s.html");
+  ASSERT_EQ(page.code, 0) << page.err;
+  EXPECT_EQ(nlohmann::json::parse(page.out)["most_meshes_held"], 31);
+  const test::ReefcRun held = reefc("compile " + spec + " -q --threads 1 -o -");
+  ASSERT_EQ(held.code, 0) << held.err;
+  EXPECT_TRUE(held.out == read_text(f / "s.glb")) << "the streamed .glb is not the held one's bytes";
 }
 
 }  // namespace

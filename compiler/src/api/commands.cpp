@@ -140,13 +140,8 @@ std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& s
     std::cerr << printable(a.spec) << ": error: " << printable(built.status.message) << "\n";
     return ExitCode::invalid;
   }
-  for (std::size_t k = 0; k < built.results.size(); ++k) {
-    const ItemMesh& m = built.results[k];
-    if (!m.result.status.ok()) continue;
-    nlohmann::ordered_json j = item_report(m, placed_mesh(built.items, built.node_of[k]), *loaded.spec);
-    if (m.mesh_of) j["mesh_of"] = built.results[*m.mesh_of].name;  // shares that item's mesh
-    summary["items"].push_back(std::move(j));
-  }
+  for (std::optional<nlohmann::ordered_json>& j : built.reports)
+    if (j) summary["items"].push_back(std::move(*j));
   report_failures(a.spec, loaded, built, colour);
   if (!built.status.ok()) return ExitCode::invalid;
   return std::nullopt;
@@ -281,15 +276,22 @@ ExitCode run_compile(const CompileRequest& a) {
   LoadedSpec loaded;
   Built built;
   nlohmann::ordered_json summary;
-  const MeshStep step = mesh_step(a, quality);
+  MeshStep step = mesh_step(a, quality);
+  if (writer->streams && a.output != "-") step.stream_to = a.output;
   Clock total;
   if (auto code = load_and_mesh(a, step, writer, loaded, built, summary)) return *code;
   Clock write_clock;
-  const std::vector<FileBytes> files = writer->encode(built.scene(), a.output);
-  if (const Status s = write_files(files, a.output == "-"); !s.ok()) return io_error(s);
+  std::vector<FileBytes> files;
+  if (built.stream) {
+    if (const Status s = built.stream->finish(); !s.ok()) return io_error(s);
+  } else {
+    files = writer->encode(built.scene(), a.output);
+    if (const Status s = write_files(files, a.output == "-"); !s.ok()) return io_error(s);
+  }
   Progress(step.quiet).stage("write", write_clock.seconds());
   summary["stages"].push_back({{"stage", "write"}, {"seconds", write_clock.seconds()}});
   add_output(summary, a.output, built.preset);
+  if (!built.timeline) summary["most_meshes_held"] = built.most_meshes_held;
   if (built.timeline) add_timeline_summary(summary, *built.timeline, files.back().bytes.size());
   summary["reproducible"] = !a.parallel_mesher;
   summary["seconds"] = total.seconds();

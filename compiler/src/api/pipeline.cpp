@@ -11,6 +11,8 @@
 #include <iostream>
 
 #include "reef/compiler/api/console.hpp"
+#include "reef/compiler/api/report.hpp"
+#include "reef/compiler/mesh_in_order.hpp"
 #include "reef/compiler/source/diagnostic.hpp"
 #include "reef/compiler/source/reader.hpp"
 #include "reef/format.hpp"
@@ -44,6 +46,9 @@ struct FrameProgress {
   }
 };
 
+// Meshes go out in the spec's order as they are done: to the stream (each then freed), or
+// into b.items for the writer table. Each item's report is made while its mesh is at hand
+// (an alike item's from the mesh it shares, when that goes out).
 void mesh_static(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
   CompileOptions opt;
   opt.quality = step.quality;
@@ -58,27 +63,49 @@ void mesh_static(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
       progress.meshing(item, e, expected, clock.seconds());
     };
   if (step.shard) opt.only = shard_items(*loaded.spec, step.shard->index, step.shard->count);
-  b.results = mesh_spec(*loaded.spec, opt);
-  b.node_of.assign(b.results.size(), 0);
-  for (std::size_t k = 0; k < b.results.size(); ++k) {
-    ItemMesh& m = b.results[k];
-    if (!m.result.status.ok()) {
-      if (b.status.ok()) b.status = Status::error(m.result.status.code, "scene item '" + m.name + "': " + m.result.status.message);
-      continue;
-    }
-    // Moved, not copied: a scene of many items holds each mesh once.
-    NamedMesh nm{m.name, std::move(m.result.mesh)};
-    if (m.mesh_of) nm.mesh_of = b.node_of[*m.mesh_of];
-    nm.placement = m.placement;
-    if (step.shard) nm.extras["item"] = std::to_string(m.item);
-    b.node_of[k] = b.items.size();
-    b.items.push_back(std::move(nm));
-  }
   b.gltf = gltf_options_for(*loaded.spec, loaded.hash, b.preset, !step.parallel_mesher);
   if (step.shard) {
     b.gltf.extras["shard"] = std::to_string(step.shard->index) + "/" + std::to_string(step.shard->count);
     b.gltf.extras["shard_items"] = std::to_string(loaded.spec->items.size());
   }
+  if (!step.stream_to.empty()) b.stream = std::make_unique<GltfStream>(step.stream_to, b.gltf);
+  std::vector<std::vector<std::size_t>> sharing;  // each result's alike results after it
+  std::size_t nodes = 0;
+  InOrder in_order;
+  in_order.ahead_per_thread = b.stream ? kMeshesAheadPerThread : 0;
+  in_order.done = [&](std::vector<ItemMesh>& results, std::size_t k) {
+    if (k == 0) {
+      b.node_of.assign(results.size(), 0);
+      b.reports.resize(results.size());
+      sharing.resize(results.size());
+      for (std::size_t i = 0; i < results.size(); ++i)
+        if (results[i].mesh_of) sharing[*results[i].mesh_of].push_back(i);
+    }
+    ItemMesh& m = results[k];
+    if (!m.result.status.ok()) {
+      if (b.status.ok()) b.status = Status::error(m.result.status.code, "scene item '" + m.name + "': " + m.result.status.message);
+      return;
+    }
+    if (!m.mesh_of) {
+      b.reports[k] = item_report(m, m.placement ? moved_mesh(m.result.mesh, *m.placement) : m.result.mesh, *loaded.spec);
+      for (std::size_t i : sharing[k]) {
+        ItemMesh alike = results[i];
+        alike.result.report = m.result.report;
+        b.reports[i] = item_report(alike, moved_mesh(m.result.mesh, *alike.placement), *loaded.spec);
+        (*b.reports[i])["mesh_of"] = m.name;  // shares that item's mesh
+      }
+    }
+    NamedMesh nm{m.name, m.mesh_of ? Mesh{} : std::move(m.result.mesh)};
+    if (m.mesh_of) nm.mesh_of = b.node_of[*m.mesh_of];
+    nm.placement = m.placement;
+    if (step.shard) nm.extras["item"] = std::to_string(m.item);
+    b.node_of[k] = nodes++;
+    if (b.stream) b.stream->add(nm);
+    else b.items.push_back(std::move(nm));
+  };
+  MeshingStats stats;
+  b.results = mesh_spec_in_order(*loaded.spec, opt, in_order, &stats);
+  b.most_meshes_held = stats.most_held;
 }
 
 void mesh_frames(const LoadedSpec& loaded, const MeshStep& step, Built& b) {

@@ -37,8 +37,8 @@ std::vector<FileBytes> encode_page(const Scene& s, const std::string& path) {
 
 // .obj is not here: it carries neither materials nor animation, and no test reads it back.
 constexpr std::array kWriters{
-    Writer{".glb", "binary glTF", true, true, true, true, encode_glb},
-    Writer{".gltf", "glTF text with its .bin beside it", false, true, true, false, encode_gltf_text},
+    Writer{".glb", "binary glTF", true, true, true, true, encode_glb, true},
+    Writer{".gltf", "glTF text with its .bin beside it", false, true, true, false, encode_gltf_text, true},
     Writer{".html", "a page to look at, three.js inlined, playing a timeline", true, true, true, true, encode_page},
 };
 

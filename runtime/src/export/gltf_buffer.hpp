@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reef/export/gltf.hpp"
@@ -32,15 +33,22 @@ struct Accessor {
 const char* type_name(int width);
 
 struct Buffer {
-  std::vector<unsigned char> bin;
+  std::vector<unsigned char> bin;  // the bytes not yet flushed (take_bytes)
+  std::size_t flushed = 0;         // the bytes before bin's, already taken
   std::vector<View> views;
   std::vector<Accessor> accessors;
 
+  std::size_t size() const { return flushed + bin.size(); }
+  // The bytes appended since the last call, for a writer that streams them out.
+  std::vector<unsigned char> take_bytes() {
+    flushed += bin.size();
+    return std::exchange(bin, {});
+  }
   // Appends `data` at a 4-byte boundary as a new view of its own; returns the view.
   template <typename T>
   int view(const std::vector<T>& data, int target, std::size_t stride = 0) {
-    while (bin.size() % 4 != 0) bin.push_back(0);
-    const std::size_t offset = bin.size();
+    pad();
+    const std::size_t offset = size();
     const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
     bin.insert(bin.end(), bytes, bytes + data.size() * sizeof(T));
     views.push_back({offset, data.size() * sizeof(T), stride, target});
@@ -48,7 +56,7 @@ struct Buffer {
   }
   int accessor(int view, int component, int width, std::size_t count, bool normalized = false);
   void pad() {
-    while (bin.size() % 4 != 0) bin.push_back(0);
+    while (size() % 4 != 0) bin.push_back(0);
   }
 };
 

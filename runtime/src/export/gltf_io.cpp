@@ -13,6 +13,7 @@
 
 #include "gltf_buffer.hpp"
 #include "reef/export/gltf.hpp"
+#include "reef/export/gltf_stream.hpp"
 #include "reef/io/atomic_file.hpp"
 #include "reef/mesh/parts.hpp"
 
@@ -169,13 +170,17 @@ void finish_model(tinygltf::Model& model, gltf::Buffer& buffer, const gltf::Mate
   model.defaultScene = 0;
 }
 
-tinygltf::Model build_model(const std::vector<NamedMesh>& nodes, const GltfOptions& opt) {
-  tinygltf::Model model = start_model(opt.generator, opt.extras);
+// A file's glTF records as its nodes are added, each node's mesh written to the buffer
+// unless it reuses an earlier node's.
+struct ModelUnderWay {
+  tinygltf::Model model;
   gltf::Buffer buffer;
-  gltf::MaterialTable materials(opt);
+  gltf::MaterialTable materials;
   std::vector<std::pair<int, gltf::VertexAttributes>> meshes;  // each node's mesh
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const NamedMesh& nm = nodes[i];
+  const GltfOptions& opt;
+  explicit ModelUnderWay(const GltfOptions& o) : model(start_model(o.generator, o.extras)), materials(o), opt(o) {}
+  void add(const NamedMesh& nm) {
+    const std::size_t i = meshes.size();
     if (nm.mesh_of && *nm.mesh_of < i) {
       const std::pair<int, gltf::VertexAttributes> shown = meshes[*nm.mesh_of];
       meshes.push_back(shown);
@@ -185,30 +190,56 @@ tinygltf::Model build_model(const std::vector<NamedMesh>& nodes, const GltfOptio
     }
     model.nodes.push_back(node_for(nm, meshes.back().first, meshes.back().second, opt));
   }
-  finish_model(model, buffer, materials, opt.quantise);
-  return model;
+  void finish() { finish_model(model, buffer, materials, opt.quantise); }
+};
+
+tinygltf::Model build_model(const std::vector<NamedMesh>& nodes, const GltfOptions& opt) {
+  ModelUnderWay m(opt);
+  for (const NamedMesh& nm : nodes) m.add(nm);
+  m.finish();
+  return std::move(m.model);
 }
 
 std::vector<unsigned char> to_bytes(const std::string& s) { return {s.begin(), s.end()}; }
 
-GltfBytes model_bytes(tinygltf::Model& model, bool binary, const std::string& bin_uri) {
+std::string glb_text(tinygltf::Model& model) {
   tinygltf::TinyGLTF writer;
   std::ostringstream os;
   writer.WriteGltfSceneToStream(&model, os, false, true);
-  GltfBytes out;
-  out.main = to_bytes(os.str());
-  if (binary) return out;
-  // tinygltf embeds buffers in a .gltf as base64: take the GLB's JSON chunk and point its
-  // buffer at the .bin instead.
-  const auto& glb = out.main;
+  return os.str();
+}
+
+nlohmann::json json_chunk(const std::string& glb) {
   std::uint32_t json_len = 0;
   std::memcpy(&json_len, glb.data() + 12, 4);
-  nlohmann::json j = nlohmann::json::parse(glb.begin() + 20, glb.begin() + 20 + json_len);
+  return nlohmann::json::parse(glb.begin() + 20, glb.begin() + 20 + json_len);
+}
+
+// tinygltf embeds buffers in a .gltf as base64: the GLB's JSON chunk, its buffer pointed at
+// the .bin instead.
+std::vector<unsigned char> gltf_text(nlohmann::json j, const std::string& bin_uri) {
   j["buffers"][0]["uri"] = bin_uri;
-  out.bin = model.buffers[0].data;
-  out.main = to_bytes(j.dump(1));
-  out.main.push_back('\n');
+  std::vector<unsigned char> out = to_bytes(j.dump(1));
+  out.push_back('\n');
   return out;
+}
+
+GltfBytes model_bytes(tinygltf::Model& model, bool binary, const std::string& bin_uri) {
+  GltfBytes out;
+  const std::string glb = glb_text(model);
+  if (binary) {
+    out.main = to_bytes(glb);
+    return out;
+  }
+  out.bin = model.buffers[0].data;
+  out.main = gltf_text(json_chunk(glb), bin_uri);
+  return out;
+}
+
+void put_u32(AtomicFile& f, std::uint32_t x) {
+  unsigned char b[4];
+  std::memcpy(b, &x, 4);  // glTF is little-endian, as every machine Reef builds on
+  f.append(b);
 }
 
 std::map<std::string, std::string> strings_of(const tinygltf::Value& v) {
@@ -352,6 +383,68 @@ GltfBytes assemble_gltf(const std::vector<GltfPart>& parts, const std::vector<Gl
   }
   finish_model(model, buffer, materials, quantised);
   return model_bytes(model, binary, bin_uri);
+}
+
+struct GltfStream::State {
+  std::string path, bin_uri;
+  bool binary;
+  GltfOptions opt;
+  ModelUnderWay model;
+  AtomicFile bin;  // a .glb's binary chunk (never named: copied into the file at the end), or the .bin
+  State(const std::string& p, bool b, const std::string& bin_path, const GltfOptions& o)
+      : path(p), bin_uri(std::filesystem::path(bin_path).filename().string()), binary(b), opt(o), model(opt), bin(bin_path) {}
+  void flush() { bin.append(model.buffer.take_bytes()); }
+};
+
+GltfStream::GltfStream(const std::string& path, const GltfOptions& options) {
+  const bool binary = std::filesystem::path(path).extension() != ".gltf";
+  const std::string bin = binary ? path : std::filesystem::path(path).replace_extension(".bin").string();
+  s_ = std::make_unique<State>(path, binary, bin, options);
+}
+
+GltfStream::~GltfStream() = default;
+
+Status GltfStream::status() const { return s_->bin.status(); }
+
+void GltfStream::add(const NamedMesh& node) {
+  s_->model.add(node);
+  s_->flush();
+}
+
+Status GltfStream::finish() {
+  State& s = *s_;
+  s.model.buffer.pad();
+  s.flush();
+  s.model.finish();  // the model's buffer is empty: its bytes are in s.bin
+  if (!s.bin.status().ok()) return s.bin.status();
+  nlohmann::json j = json_chunk(glb_text(s.model.model));
+  const std::size_t length = s.model.buffer.size();
+  j["buffers"][0]["byteLength"] = length;
+  if (!s.binary) {
+    if (Status st = s.bin.commit(); !st.ok()) return st;  // the .bin first, as write_gltf
+    return write_file_atomically(s.path, gltf_text(std::move(j), s.bin_uri));
+  }
+  // The GLB's framing as tinygltf writes it: the JSON chunk padded with spaces, the binary
+  // chunk (none when empty) with zeros.
+  const std::string text = j.dump();
+  const std::uint32_t text_pad = (4 - text.size() % 4) % 4, bin_pad = (4 - length % 4) % 4;
+  const std::size_t total = 12 + 8 + text.size() + text_pad + (length ? 8 + length + bin_pad : 0);
+  if (total > 0xffffffffu) return Status::error(StatusCode::io_error, "cannot write '" + s.path + "': over 4 GiB, the most a .glb holds");
+  AtomicFile out(s.path);
+  out.append(std::span(reinterpret_cast<const unsigned char*>("glTF"), 4));
+  put_u32(out, 2);
+  put_u32(out, std::uint32_t(total));
+  put_u32(out, std::uint32_t(text.size() + text_pad));
+  put_u32(out, 0x4E4F534A);  // JSON
+  out.append(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
+  out.append(std::vector<unsigned char>(text_pad, ' '));
+  if (length) {
+    put_u32(out, std::uint32_t(length + bin_pad));
+    put_u32(out, 0x004E4942);  // BIN
+    out.append_file(s.bin);
+    out.append(std::vector<unsigned char>(bin_pad, 0));
+  }
+  return out.commit();
 }
 
 Status write_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& options, const std::string& path) {

@@ -7,10 +7,13 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 namespace reef {
 
 namespace {
+namespace fs = std::filesystem;
+
 Status io_error(const std::string& what, const std::string& path) {
   return Status::error(StatusCode::io_error, "cannot " + what + " '" + path + "': " + std::strerror(errno));
 }
@@ -27,40 +30,75 @@ bool write_all(int fd, std::span<const unsigned char> bytes) {
   }
   return true;
 }
+
+fs::path folder_of(const fs::path& target) { return target.has_parent_path() ? target.parent_path() : fs::path("."); }
 }  // namespace
 
-Status write_file_atomically(const std::string& path, std::span<const unsigned char> bytes) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
-  if (fd < 0) return io_error("write into folder", dir.string());
-  if (!write_all(fd, bytes) || ::fsync(fd) != 0) {
-    const Status s = io_error("write", path);
-    ::close(fd);
-    return s;
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  const fs::path dir = folder_of(path_);
+  fd_ = ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0644);
+  if (fd_ < 0) status_ = io_error("write into folder", dir.string());
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void AtomicFile::fail(const std::string& what, const std::string& path) {
+  if (status_.ok()) status_ = io_error(what, path);
+}
+
+void AtomicFile::append(std::span<const unsigned char> bytes) {
+  if (!status_.ok()) return;
+  if (!write_all(fd_, bytes)) return fail("write", path_);
+  size_ += bytes.size();
+}
+
+void AtomicFile::append_file(const AtomicFile& from) {
+  if (!from.status_.ok() && status_.ok()) status_ = from.status_;
+  std::vector<unsigned char> chunk(std::size_t(1) << 20);
+  for (std::size_t at = 0; status_.ok() && at < from.size_;) {
+    const ssize_t n = ::pread(from.fd_, chunk.data(), std::min(chunk.size(), from.size_ - at), off_t(at));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return fail("read back", from.path_);
+    append(std::span(chunk.data(), std::size_t(n)));
+    at += std::size_t(n);
+  }
+}
+
+Status AtomicFile::commit() {
+  if (!status_.ok()) return status_;
+  if (::fsync(fd_) != 0) {
+    fail("write", path_);
+    return status_;
   }
   // Give the finished file a private name, then move it over the target in one step.
-  const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+  const fs::path target(path_);
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd_);
   // Built by appending: g++ 12 warns falsely (-Wrestrict) on a chain of string +.
   std::string name = ".";
   name += target.filename().string();
   name += ".reef-";
   name += std::to_string(::getpid());
-  const fs::path temp = dir / name;
+  const fs::path temp = folder_of(target) / name;
   ::unlink(temp.c_str());
   if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) != 0) {
-    const Status s = io_error("name", temp.string());
-    ::close(fd);
-    return s;
+    fail("name", temp.string());
+    return status_;
   }
-  ::close(fd);
+  ::close(fd_);
+  fd_ = -1;
   if (std::rename(temp.c_str(), target.c_str()) != 0) {
-    const Status s = io_error("replace", path);
+    fail("replace", path_);
     ::unlink(temp.c_str());
-    return s;
   }
-  return Status::success();
+  return status_;
+}
+
+Status write_file_atomically(const std::string& path, std::span<const unsigned char> bytes) {
+  AtomicFile file(path);
+  file.append(bytes);
+  return file.commit();
 }
 
 }  // namespace reef

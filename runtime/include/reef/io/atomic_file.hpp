@@ -11,4 +11,30 @@ namespace reef {
 // leaves no partial file and the earlier file intact.
 Status write_file_atomically(const std::string& path, std::span<const unsigned char> bytes);
 
+// The same written in pieces: the bytes gather in an unnamed file in the target's folder,
+// which takes the target's name at commit() and vanishes if it never comes (a failure, an
+// exception, a crash or kill -9), leaving the earlier file intact.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  // The first failure (opening, writing), or success.
+  const Status& status() const { return status_; }
+  std::size_t size() const { return size_; }
+  void append(std::span<const unsigned char> bytes);
+  // Everything `from` holds so far, from its start.
+  void append_file(const AtomicFile& from);
+  // Flushed to disk, then given the target's name in one step; the first failure if any.
+  Status commit();
+
+ private:
+  void fail(const std::string& what, const std::string& path);
+  std::string path_;
+  int fd_ = -1;
+  std::size_t size_ = 0;
+  Status status_;
+};
+
 }  // namespace reef

@@ -3,6 +3,8 @@
 // lower (static, or a timeline's frames) -> mesh -> encode with the writer table -> write.
 // `compile`, `compile --seeds` and `render` are thin shapes of it.
 #include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/population.hpp"
 #include "reef/compiler/timeline/frames.hpp"
+#include "reef/export/gltf_stream.hpp"
 
 namespace reef::compiler {
 
@@ -42,6 +45,10 @@ struct MeshStep {
   // compile --shard K/N: only shard K's items (shard_items), each node naming its item, the
   // file naming the shard, for merge.
   std::optional<Shard> shard = std::nullopt;
+  // A static scene's .glb or .gltf streamed here as its meshes are done (each freed once
+  // written), to be put in place by Built::stream->finish(); empty: every mesh held in
+  // Built::items for the writer table.
+  std::string stream_to = {};
 };
 MeshStep mesh_step(const CompileRequest& request, std::optional<QualityPreset> quality);
 
@@ -52,6 +59,9 @@ struct Built {
   std::vector<NamedMesh> items;           // a static spec: the meshed items
   std::vector<std::size_t> node_of;       // each meshed result's node in items
   std::optional<TimelineResult> timeline;  // a timeline: its flipbook
+  std::vector<std::optional<nlohmann::ordered_json>> reports;  // each meshed result's item_report
+  std::unique_ptr<GltfStream> stream;     // MeshStep::stream_to's file, when set, not yet in place
+  std::size_t most_meshes_held = 0;       // made and not yet written or freed, at once
   GltfOptions gltf;
   std::string title;  // the spec file's stem
   Status status;      // the first failure, "scene item 'x': ..." for items

@@ -35,6 +35,9 @@ struct Writer {
   bool materials = false;      // per-part materials
   bool single_file = false;    // one file, so it may go to stdout
   std::vector<FileBytes> (*encode)(const Scene& scene, const std::string& path) = nullptr;
+  // A static scene to a file can go out as its meshes are done (GltfStream), its bytes
+  // those of encode.
+  bool streams = false;
 };
 
 std::span<const Writer> writers();

@@ -1,0 +1,36 @@
+#pragma once
+// A .glb or .gltf written as its nodes come: each mesh's bytes go to the binary chunk at
+// once, so that its caller may free it, and only the records over them (views, accessors
+// with their bounds, meshes, nodes) stay until the JSON is written at the end. The file is
+// byte for byte what write_gltf writes of the same nodes.
+#include <memory>
+#include <string>
+
+#include "reef/export/gltf.hpp"
+#include "reef/status.hpp"
+
+namespace reef {
+
+class GltfStream {
+ public:
+  // .glb or .gltf by the path's extension, as write_gltf. Nothing is at `path` (or at a
+  // .gltf's .bin) before finish(): the bytes gather in unnamed files in its folder.
+  GltfStream(const std::string& path, const GltfOptions& options);
+  ~GltfStream();
+  GltfStream(const GltfStream&) = delete;
+  GltfStream& operator=(const GltfStream&) = delete;
+  // The next node in the file's order. A node that reuses an earlier one's mesh (mesh_of)
+  // needs only its own fields: that mesh is already written.
+  void add(const NamedMesh& node);
+  // The file in place (a .gltf's .bin first), each atomically; the first failure if any
+  // (opening the folder, writing), in which case nothing is left behind.
+  Status finish();
+  // The first failure so far, or success.
+  Status status() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace reef
