@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -146,6 +147,90 @@ TEST(Reliability, AKilledCompileLeavesTheEarlierFileIntact) {
     EXPECT_TRUE(e.path().extension() != ".glb" || e.path() == out) << e.path();
   for (const auto& e : fs::directory_iterator(out.parent_path()))
     EXPECT_EQ(e.path().filename().string().find(".reef-"), std::string::npos) << e.path();
+}
+
+// Balls that stream out at once, then `slow` anemones that mesh for a while.
+std::string balls_then_anemones(int balls, int slow, const std::string& last = "") {
+  std::string s = "version: 1\nseed: 3\nmesh: {quality: draft}\nscene:\n";
+  for (int i = 0; i < balls; ++i)
+    s += "  - {kind: point, name: ball_" + std::to_string(i) + ", radius: " + std::to_string(0.5 + 0.01 * i) +
+         ", transform: {translate: [" + std::to_string(4 * i) + ", 0, 0]}}\n";
+  for (int i = 0; i < slow; ++i)
+    s += "  - {kind: stomphia_coccinea, name: slow_" + std::to_string(i) + ", seed: " + std::to_string(i + 1) +
+         ", transform: {translate: [0, 0, " + std::to_string(20 * (i + 1)) + "]}}\n";
+  return s + last;
+}
+
+// A folder of its own, empty but for what the test puts there.
+fs::path own_folder(const std::string& name) {
+  const fs::path dir = scratch(name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The compile streams its meshes into an unnamed file in the output's folder: when the last
+// item fails, after many were written, nothing takes the output's name and nothing is left.
+TEST(Reliability, AStreamedCompileThatFailsLateLeavesTheEarlierFileAndNothingElse) {
+  const fs::path dir = own_folder("late_failure");
+  const std::string spec = (dir / "late.yaml").string();
+  std::ofstream(spec) << balls_then_anemones(24, 0, "  - {kind: point, name: one, radius: 1, pieces: 2, transform: {translate: [0, 9, 0]}}\n");
+  const fs::path out = dir / "late.glb";
+  std::ofstream(out, std::ios::binary) << "an earlier, good file";
+  const Outcome o = reefc("compile " + spec + " --threads 2 -o " + out.string());
+  EXPECT_EQ(o.code, 1) << o.err;
+  EXPECT_NE(o.err.find("scene item 'one'"), std::string::npos) << o.err;
+  EXPECT_EQ(read_text(out), "an earlier, good file");
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"late.glb", "late.yaml"}));
+  fs::remove_all(dir);
+}
+
+// How many bytes the process has written so far into an unnamed file in `dir`
+// (O_TMPFILE: /proc shows it as DIR/#INODE (deleted)).
+std::uintmax_t unnamed_bytes_in(pid_t pid, const fs::path& dir) {
+  std::error_code ec;
+  std::uintmax_t most = 0;
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
+    const std::string target = fs::read_symlink(fd.path(), ec).string();
+    if (ec || target.rfind((dir / "#").string(), 0) != 0) continue;
+    most = std::max(most, fs::file_size(fd.path(), ec));
+  }
+  return most;
+}
+
+TEST(Reliability, AStreamedCompileKilledMidStreamLeavesTheEarlierFileAndNothingElse) {
+  const fs::path dir = own_folder("killed_stream");
+  const std::string spec = (dir / "stream.yaml").string();
+  std::ofstream(spec) << balls_then_anemones(12, 6);
+  const fs::path out = dir / "stream.glb";
+  std::ofstream(out, std::ios::binary) << "an earlier, good file";
+  std::vector<std::string> args{REEF_REEFC, "compile", spec, "--threads", "2", "-q", "-o", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, REEF_REEFC, nullptr, nullptr, argv.data(), environ), 0);
+  // Killed once the balls' bytes are in the unnamed file, while the anemones mesh.
+  std::uintmax_t written = 0;
+  for (int i = 0; i < 6000 && written == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    written = unnamed_bytes_in(pid, dir);
+  }
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the compile finished before it could be killed";
+  EXPECT_GT(written, 0u) << "no streamed bytes were seen before the kill";
+  EXPECT_EQ(read_text(out), "an earlier, good file");
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"stream.glb", "stream.yaml"}));
+  fs::remove_all(dir);
 }
 
 TEST(Reliability, EveryExampleGivesTheSameBytesAtOneAndTwoThreads) {
