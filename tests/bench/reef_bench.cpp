@@ -7,12 +7,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <thread>
 
 #include "reef/attr/random.hpp"
+#include "reef/compiler/api/pipeline.hpp"
 #include "reef/compiler/check/schema.hpp"
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/lsp/server.hpp"
@@ -381,6 +383,59 @@ void BM_ManyItems(benchmark::State& state) {
   state.counters["glb_bytes"] = double(bytes);
 }
 BENCHMARK(BM_ManyItems)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// examples/reef_bed.yaml with a tenth of its creatures (1 star, 9 urchins, 20 anemones) on
+// its rock; empty if the example no longer has the counts this cuts.
+std::string small_bed_text() {
+  std::string text = example_text("reef_bed.yaml");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"count: 10\n", "count: 1\n"}, {"count: 90\n", "count: 9\n"},
+                                 {"count: 200\n", "count: 20\n"}}) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) return {};
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// The small bed through reefc compile's own path (load, mesh, each mesh streamed into the
+// .glb): creatures per minute at draft and preview on 1 and 2 threads, the rock's meshing
+// and the load counted in the time.
+void BM_Bed(benchmark::State& state) {
+  const std::string text = small_bed_text();
+  if (text.empty()) {
+    state.SkipWithError("examples/reef_bed.yaml no longer has the counts 10, 90 and 200");
+    return;
+  }
+  MeshStep step;
+  step.quality = static_cast<QualityPreset>(state.range(0));
+  step.threads = static_cast<unsigned>(state.range(1));
+  step.stream_to = "/tmp/reef_bench_bed_" + std::to_string(::getpid()) + ".glb";
+  std::size_t creatures = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const LoadedSpec loaded = load_spec_text(text, "reef_bed_30.yaml");
+    if (!loaded.spec) {
+      state.SkipWithError("the small bed does not load");
+      return;
+    }
+    Built built = mesh_loaded(loaded, "reef_bed_30.yaml", step);
+    if (!built.status.ok() || !built.stream->finish().ok()) {
+      state.SkipWithError(("the small bed did not compile: " + built.status.message).c_str());
+      return;
+    }
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    creatures = static_cast<std::size_t>(std::count_if(loaded.spec->items.begin(), loaded.spec->items.end(),
+                                                       [](const SceneItem& i) { return !i.bed.empty(); }));
+  }
+  std::error_code ec;
+  state.counters["glb_bytes"] = double(std::filesystem::file_size(step.stream_to, ec));
+  std::filesystem::remove(step.stream_to, ec);
+  state.SetLabel(std::string(preset_name(*step.quality)) + ", " + std::to_string(step.threads) + " thread(s)");
+  state.counters["creatures"] = double(creatures);
+  state.counters["creatures_per_minute"] = seconds > 0 ? 60.0 * double(creatures) / seconds : 0.0;
+}
+BENCHMARK(BM_Bed)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 
