@@ -379,6 +379,11 @@ TEST(Scale, CompileStreamsItsGlbHoldingAFewMeshesWithTheHeldBytes) {
   const test::ReefcRun held = reefc("compile " + spec + " -q --threads 1 -o -");
   ASSERT_EQ(held.code, 0) << held.err;
   EXPECT_TRUE(held.out == read_text(f / "s.glb")) << "the streamed .glb is not the held one's bytes";
+  // A name is read without regard to case: S.GLTF is glTF text, its buffer in S.bin.
+  const test::ReefcRun text = reefc("compile " + spec + " -q --threads 2 -o " + f / "S.GLTF");
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text(f / "S.GLTF"))["buffers"][0]["uri"], "S.bin");
+  EXPECT_EQ(read_text(f / "S.bin").size(), nlohmann::json::parse(read_text(f / "S.GLTF"))["buffers"][0]["byteLength"].get<std::size_t>());
 }
 
 }  // namespace

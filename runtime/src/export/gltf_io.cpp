@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -397,7 +398,10 @@ struct GltfStream::State {
 };
 
 GltfStream::GltfStream(const std::string& path, const GltfOptions& options) {
-  const bool binary = std::filesystem::path(path).extension() != ".gltf";
+  // Without regard to case, as reefc's writer table reads a name: x.GLTF is text.
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const bool binary = ext != ".gltf";
   const std::string bin = binary ? path : std::filesystem::path(path).replace_extension(".bin").string();
   s_ = std::make_unique<State>(path, binary, bin, options);
 }

@@ -13,7 +13,7 @@ namespace reef {
 
 class GltfStream {
  public:
-  // .glb or .gltf by the path's extension, as write_gltf. Nothing is at `path` (or at a
+  // .gltf text when the path's extension is .gltf in any case, else .glb. Nothing is at `path` (or at a
   // .gltf's .bin) before finish(): the bytes gather in unnamed files in its folder.
   GltfStream(const std::string& path, const GltfOptions& options);
   ~GltfStream();

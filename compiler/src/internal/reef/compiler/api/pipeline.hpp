@@ -1,6 +1,7 @@
 #pragma once
 // The one pipeline under every command that meshes: checks (before any work) -> load ->
-// lower (static, or a timeline's frames) -> mesh -> encode with the writer table -> write.
+// lower (static, or a timeline's frames) -> mesh -> encode with the writer table -> write
+// (a static scene's .glb or .gltf file streamed as its meshes come instead, the same bytes).
 // `compile`, `compile --seeds` and `render` are thin shapes of it.
 #include <functional>
 #include <memory>
