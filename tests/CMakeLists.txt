@@ -227,9 +227,10 @@ if(REEF_SANITIZE_THREAD)
   set_tests_properties(tsan.scene_items_in_parallel tsan.checks_beside_shading tsan.population_seeds_in_parallel tsan.timeline_frames_in_parallel PROPERTIES
     TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
-  # Alike items sharing a mesh, and shards, meshed side by side in reefc at 1, 2 and 3 threads.
+  # Alike items sharing a mesh, and shards, meshed side by side in reefc at 1, 2 and 3 threads;
+  # meshes handed to the streaming writer in order while two threads wait for room.
   reef_filtered_test(tsan.alike_items_and_shards_in_parallel reef_scale_tests
-    "Scale.ManyItemsGiveTheSameBytesOnOneTwoAndThreeThreads:Scale.TwoAndThreeShardsMergeToTheWholesBytes")
+    "Scale.ManyItemsGiveTheSameBytesOnOneTwoAndThreeThreads:Scale.TwoAndThreeShardsMergeToTheWholesBytes:Scale.MeshesHandedOutInOrderAreHeldAFewAtATimeWhereHoldingAllHoldsEveryOne")
   set_tests_properties(tsan.alike_items_and_shards_in_parallel PROPERTIES LABELS e2e TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
   return()
