@@ -168,6 +168,10 @@ TEST(Docs, EveryExampleHasAPreviewInTheReadme) {
   // The viewer page's screenshot, which the README's "A page to look at" shows.
   known.insert("viewer");
   EXPECT_NE(readme.find("docs/images/viewer.png"), std::string::npos) << "the README does not show the viewer page";
+  // The bed's viewer page, which the spec writer's guide shows beside the bed's render.
+  known.insert("reef_bed_viewer");
+  EXPECT_NE(read_text(root / "docs" / "spec-writers-guide.md").find("images/reef_bed_viewer.png"), std::string::npos)
+      << "docs/spec-writers-guide.md does not show the bed's viewer page";
   // No image outlives its example.
   if (fs::exists(root / "docs" / "images"))
     for (const auto& e : fs::directory_iterator(root / "docs" / "images"))
