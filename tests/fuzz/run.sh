@@ -4,8 +4,9 @@
 #   tests/fuzz/run.sh SECONDS [JOBS]
 #
 # Builds build-fuzz/spec_fuzzer with clang, ASan and UBSan if needed, seeds the working
-# corpus build-fuzz/corpus from examples/ (but the escape response: its 35 frames take
-# over 25 s under ASan on a loaded machine, past the per-input timeout), tests/specs/,
+# corpus build-fuzz/corpus from examples/ (but the escape response and the reef bed: its 35
+# frames and its 300 creatures take over 25 s under ASan on a loaded machine, past the
+# per-input timeout; tests/fuzz/seeds/small_bed.yaml stands in for the bed), tests/specs/,
 # tests/fuzz/seeds/, tests/fuzz/regressions/ and the committed minimised corpus
 # tests/fuzz/corpus/, runs JOBS fuzzers (default 1) for SECONDS of wall time and prints
 # the total number of executions. Crashes, timeouts and out-of-memory inputs go
@@ -44,7 +45,7 @@ while IFS= read -r -d '' f; do
   rel=${f#"$root"/}
   cp -n "$f" "$corpus/seed_${rel//\//_}"
 done < <(find "$root/examples" "$root/tests/specs" "$root/tests/fuzz/seeds" "$root/tests/fuzz/regressions" \
-  -type f \( -name '*.yaml' -o -name '*.yml' -o -name '*.json' \) ! -name escape_response.yaml -print0 2>/dev/null)
+  -type f \( -name '*.yaml' -o -name '*.yml' -o -name '*.json' \) ! -name escape_response.yaml ! -name reef_bed.yaml -print0 2>/dev/null)
 if [[ -d $root/tests/fuzz/corpus ]]; then
   cp -n "$root"/tests/fuzz/corpus/* "$corpus"/ 2>/dev/null || true
 fi
