@@ -4,7 +4,10 @@
 # into it (its surface lumpy as a boulder's), cut flat where it sits on the ground. A `bed`
 # places the creatures on it by Poisson-disk dart throwing on its surface: none meets
 # another, each rests on the rock, turned to the rock's normal (the urchins stand upright),
-# and nothing sits under an overhang. The instances are named bed/SPECIES/INDEX.
+# and nothing sits under an overhang. The anemones and stars are pressed into the rock
+# (`press`): each yields to it, so an anemone's pedal disk and a star's underside follow the
+# rock's surface over a patch instead of touching it at a point. The instances are named
+# bed/SPECIES/INDEX.
 #
 # Lighter than the single-creature examples so that the 300 mesh at draft in minutes: the
 # anemones have 32 tentacles in three cycles (not 72) at a half to two thirds of natural
@@ -46,6 +49,7 @@ scene:
         scale: [0.35, 0.45]
         max_slope: 50
         clearance: 0.5
+        press: 0.2
       - name: sea_urchin
         template:
           kind: intersection
@@ -75,6 +79,7 @@ scene:
         scale: [0.4, 0.55]
         max_slope: 100
         clearance: 0.3
+        press: 0.3
         vary:
           - {field: /tentacles/cycles/2, min: 14, max: 18}
           - {field: /colours/column, choose: ["#f5c9a6", "#f0b48c", "#f7d8bd"]}

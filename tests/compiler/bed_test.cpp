@@ -14,6 +14,7 @@
 #include "reef/compiler/lower/bed.hpp"
 #include "reef/eval/evaluate.hpp"
 #include "reef/search/surface_search.hpp"
+#include "support/helpers.hpp"
 
 namespace reef::compiler {
 namespace {
@@ -265,6 +266,70 @@ TEST(Bed, AChangedCountMovesNoOtherSpeciesDraws) {
   }
 }
 
+// How far p lies inside the surface of the node's field (negative: outside), to first order.
+double depth_inside(const Tree& t, NodeId root, vec3 p) {
+  const FieldSample f = evaluate(t, root, p);
+  const double g = glm::length(f.gradient);
+  return g > 0 ? (f.value - kIso) / g : (f.value > kIso ? 1.0 : -1.0);
+}
+
+// How one instance's mesh meets the rock: its deepest vertex in the rock's field, and the
+// area of its triangles that lie on the rock's surface (each vertex within `tolerance`).
+struct OnRock {
+  double deepest = -1e9, area = 0;
+};
+OnRock on_rock(const CompiledSpec& s, const Mesh& m, double tolerance) {
+  OnRock r;
+  std::vector<char> on(m.positions.size());
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const double d = depth_inside(s.tree, s.items[0].root, m.positions[i]);
+    r.deepest = std::max(r.deepest, d);
+    on[i] = std::abs(d) <= tolerance;
+  }
+  for (const auto& t : m.triangles)
+    if (on[t[0]] && on[t[1]] && on[t[2]])
+      r.area += 0.5 * glm::length(glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]));
+  return r;
+}
+
+// Pressed 0.2 into the rock, each capsule's round end (radius 0.24 to 0.36) is cut by the
+// rock: it sits on a patch of the rock's surface about 0.18 to 0.33 cm2 (a spherical cap's
+// base, the rock nearly flat beneath it), with no vertex inside the rock; resting unpressed,
+// the same capsules touch the rock at a point (no patch). The rock's own mesh keeps its shape.
+TEST(Bed, APressedInstanceSitsOnAPatchOfTheSubstrateWithNoGapAndNoOverlap) {
+  const std::string knobs =
+      "version: 1\nunits: cm\nseed: 3\nmesh: {quality: preview}\nscene:\n"
+      "  - {kind: point, name: rock, radius: 10, transform: {scale: [1, 0.6, 1]}}\n"
+      "  - kind: bed\n    onto: rock\n    species:\n"
+      "      - name: knob\n"
+      "        template: {kind: segment, a: [0, 1.3, 0], b: [0, 2.4, 0], radius: 0.3}\n"
+      "        count: 12\n        scale: [0.8, 1.2]\n        clearance: 0.1\n";
+  const CompiledSpec pressed = lowered(knobs + "        press: 0.2\n"), resting = lowered(knobs);
+  const auto pm = mesh_spec(pressed, CompileOptions{}), rm = mesh_spec(resting, CompileOptions{});
+  ASSERT_EQ(pm.size(), 13u);
+  ASSERT_EQ(rm.size(), 13u);
+  const double tolerance = 0.005;
+  double least = 1e9, deepest = -1e9, resting_most = 0;
+  for (std::size_t i = 1; i < pm.size(); ++i) {
+    ASSERT_TRUE(pm[i].result.status.ok()) << pm[i].name << ": " << pm[i].result.status.message;
+    EXPECT_FALSE(pm[i].mesh_of) << pm[i].name << " shares a mesh: a pressed instance's cut is its own";
+    const Mesh& m = pm[i].result.mesh;
+    EXPECT_TRUE(test::is_closed_manifold(m)) << pm[i].name;
+    const OnRock p = on_rock(pressed, m, tolerance);
+    least = std::min(least, p.area);
+    deepest = std::max(deepest, p.deepest);
+    EXPECT_GT(p.area, 0.12) << pm[i].name << " sits on no patch of the rock";
+    EXPECT_LT(p.area, 0.45) << pm[i].name;
+    EXPECT_LE(p.deepest, tolerance) << pm[i].name << " has a vertex inside the rock";
+    const OnRock r = on_rock(resting, item_world_mesh(rm, i), tolerance);
+    resting_most = std::max(resting_most, r.area);
+    EXPECT_LT(r.area, 0.01) << rm[i].name;
+  }
+  EXPECT_EQ(pm[0].result.mesh.positions, rm[0].result.mesh.positions) << "the pressed rock changed its shape";
+  std::printf("pressed: patches of at least %.3f cm2, deepest vertex %.4f cm in the rock; resting: at most %.4f cm2\n", least,
+              deepest, resting_most);
+}
+
 std::string bed_on(const std::string& onto, const std::string& species) {
   return "version: 1\nunits: cm\nscene:\n  - {kind: point, name: rock, radius: 10}\n"
          "  - {kind: intersection, name: nothing, children: [{kind: point, radius: 1}, "
@@ -342,6 +407,18 @@ TEST(Bed, ABedInsideANodeIsRefusedByTheSchema) {
       "      - {kind: bed, onto: x, species: []}\n");
   ASSERT_FALSE(e.empty());
   EXPECT_EQ(e[0].pointer, "/scene/0/children/1/kind");
+}
+
+TEST(Bed, APressOverHalfAnInstancesHeightIsAnError) {
+  const auto e = errors_of(bed_on("rock", "      - {name: knob, template: {kind: point, radius: 0.5, centre: [0, 0.5, 0]}, "
+                                          "count: 3, press: 0.6}\n"));
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].pointer, "/scene/2/species/0/press");
+  EXPECT_EQ(e[0].position.line, 9);
+  EXPECT_NE(e[0].message.find("(1 high at its centre, at scale 1) more than half its height into the substrate: expected a "
+                              "press of at most 0.5"),
+            std::string::npos)
+      << e[0].message;
 }
 
 }  // namespace

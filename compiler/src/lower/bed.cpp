@@ -202,24 +202,26 @@ mat3 y_onto(vec3 to) {
   return rotation(glm::normalize(glm::cross(vec3(0, 1, 0), to)), std::acos(c));
 }
 
-// The lowest point of a template's surface on the vertical line through its box's centre
-// (its base); the bottom of its box there when the line meets no surface.
-vec3 base_of(const Tree& tree, NodeId id) {
+// The lowest (or, `from_top`, the highest) point of a template's surface on the vertical
+// line through its box's centre: its base (its top); the box's bottom (top) there when the
+// line meets no surface.
+vec3 end_of(const Tree& tree, NodeId id, bool from_top) {
   const Box b = tree.node(id).bounds;
   const vec3 c = b.centre();
   const auto inside = [&](double y) { return evaluate(tree, id, {c.x, y, c.z}).value > kIso; };
   const int steps = 256;
+  const double start = from_top ? b.hi.y : b.lo.y, step = (from_top ? -1 : 1) * b.size().y / steps;
   for (int i = 0; i <= steps; ++i) {
-    const double y = b.lo.y + b.size().y * i / steps;
+    const double y = start + step * i;
     if (!inside(y)) continue;
-    double out = i == 0 ? b.lo.y : y - b.size().y / steps, in = y;
+    double out = i == 0 ? start : y - step, in = y;
     for (int k = 0; k < 50; ++k) {
       const double mid = 0.5 * (out + in);
       (inside(mid) ? in : out) = mid;
     }
     return {c.x, in, c.z};
   }
-  return {c.x, b.lo.y, c.z};
+  return {c.x, start, c.z};
 }
 
 // Bounds how far a matrix stretches a length: the square root of Gershgorin's bound on the
@@ -301,6 +303,7 @@ struct Instance {
   std::size_t primitives = 0;
   double scale = 1, yaw = 0;
   vec3 base{0.0}, centre{0.0};  // its base and its footprint's centre, in its frame
+  double height = 0;            // from its base to its top at its centre, in its frame (unscaled)
   double radius = 0;            // its footprint's radius in its frame (unscaled)
   std::string name, pointer;
 };
@@ -364,7 +367,8 @@ Instance lower_instance(LowerContext& cx, const BedSpecies& s, const std::vector
   in.primitives = cx.primitives;
   relabel(cx, nodes, templ_ptr, in.pointer + "/template");
   const Box box = cx.tree.node(in.local).bounds;
-  in.base = box.empty() ? vec3(0.0) : base_of(cx.tree, in.local);
+  in.base = box.empty() ? vec3(0.0) : end_of(cx.tree, in.local, false);
+  in.height = box.empty() ? 0.0 : end_of(cx.tree, in.local, true).y - in.base.y;
   const Footprint f = footprint(cx.tree, in.local);
   in.centre = f.centre;
   in.radius = f.radius;
@@ -549,6 +553,14 @@ std::vector<SceneItem> expand_bed(LowerContext& cx, const Value& v, const std::s
                      format_number(extent.diagonal()) + " across: expected smaller instances or a larger substrate");
         return {};
       }
+      if (s.press > 0.5 * in.scale * in.height) {
+        error_at(cx, s, s.press,
+                 "press " + format_number(s.press) + " sinks an instance of '" + species + "' (" +
+                     format_number(in.scale * in.height) + " high at its centre, at scale " + format_number(in.scale) +
+                     ") more than half its height into the substrate: expected a press of at most " +
+                     format_number(0.5 * in.scale * in.height));
+        return {};
+      }
       largest = std::max(largest, in.scale * in.radius + 0.5 * s.clearance);
       instances[si].push_back(std::move(in));
     }
@@ -574,11 +586,12 @@ std::vector<SceneItem> expand_bed(LowerContext& cx, const Value& v, const std::s
         if (!hit || std::acos(std::clamp(hit->normal.y, -1.0, 1.0)) / kDeg > s.max_slope) continue;
         const vec3 up = s.orient == BedOrient::normal ? hit->normal : vec3(0, 1, 0);
         const mat3 turn = y_onto(up) * rotation({0, 1, 0}, in.yaw) * in.scale;
-        const vec3 centre = hit->point + turn * (in.centre - in.base);
+        const vec3 seat = hit->point - s.press * up;
+        const vec3 centre = seat + turn * (in.centre - in.base);
         if (kept.room(centre, radius, 1.0) < radius) continue;
         kept.keep(centre, radius);
         mat4 m(turn);
-        m[3] = glm::dvec4(hit->point - turn * in.base, 1.0);
+        m[3] = glm::dvec4(seat - turn * in.base, 1.0);
         placed = m;
       }
       if (!placed) {
@@ -599,6 +612,8 @@ std::vector<SceneItem> expand_bed(LowerContext& cx, const Value& v, const std::s
       item.pieces = creature ? 1 : 0;
       item.bed = name;
       item.root = add_node(cx.tree, Affine::from_matrix(*placed), {in.local}, in.pointer);
+      // Pressed, it yields to the substrate as a soft item to a firm one (lower.cpp's contact).
+      if (s.press > 0) item.root = add_node(cx.tree, Difference{}, {item.root, rock}, pointer_append(in.pointer, "press"));
       out.push_back(std::move(item));
     }
   }

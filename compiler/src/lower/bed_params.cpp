@@ -92,6 +92,13 @@ SpecParams<BedSpecies> species_params() {
              "Steepest place an instance may sit: the largest angle, degrees, between the substrate's normal there and "
              "+y (90: not under overhangs; 180: anywhere).",
              {.def = 180, .min = 0, .max = 180}),
+      number(&S::press, "press",
+             "How deep each instance is pressed into the substrate, in the spec's units, along its +y: a pressed "
+             "instance yields to the substrate as a soft item does to a firm one in a contact (the instance minus the "
+             "substrate), so its underside follows the substrate's surface over a patch, with no gap and no "
+             "interpenetration, and the substrate keeps its shape. At most half an instance's height at its centre; "
+             "pressed instances share no mesh. 0: each rests its lowest point on the surface.",
+             {.def = 0, .min = 0, .max = 100000}),
       number(&S::variants, "variants",
              "How many distinct shapes the instances take (their seeds and vary draws repeat), for instances that can "
              "share a mesh; 0: every instance its own.",
@@ -142,7 +149,7 @@ schema::Json bed_definition() {
       "A bed of creatures on another scene item's surface: expanded at lowering into ordinary scene items, one per "
       "creature, named BED/SPECIES/INDEX. Instances are placed by Poisson-disk dart throwing on the substrate's "
       "surface (each dart moved onto it by the surface search), each footprint a sphere about its own box's centre that "
-      "holds its whole surface (plus clearance) and disjoint from every other, each resting its lowest point on the surface.";
+      "holds its whole surface (plus clearance) and disjoint from every other, each resting its lowest point on the surface (or, with press, set into it and cut by it).";
   Json props = {{"kind", {{"const", "bed"}, {"description", desc}}},
                 {"name", schema::name("Name of the bed: the first part of its instances' names.", "bed")}};
   props = schema::with(props, properties_of(bed_params()));

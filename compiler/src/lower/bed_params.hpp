@@ -29,7 +29,7 @@ struct BedSpecies {
   std::optional<double> count, density;
   std::array<double, 2> scale{};
   BedOrient orient{};
-  double clearance{}, max_slope{}, seed{}, variants{};
+  double clearance{}, max_slope{}, press{}, seed{}, variants{};
   std::vector<BedVary> vary;
   const Value* source = nullptr;
   std::string pointer;
