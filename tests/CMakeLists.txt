@@ -5,7 +5,8 @@ include(GoogleTest)
 # other test object holds the clone's path and ccache serves them to any clone.
 set(REEF_VIEWER_HTML ${PROJECT_BINARY_DIR}/e2e/viewer/stomphia_coccinea_72.draft.html)
 set(REEF_VIEWER_GLB ${PROJECT_BINARY_DIR}/e2e/stomphia_coccinea_72.draft.glb)
-file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp CONTENT "#include \"support/paths.hpp\"
+# Per configuration: a multi-config generator (Ninja Multi-Config, Visual Studio) has a reefc in each.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_paths_$<CONFIG>.cpp CONTENT "#include \"support/paths.hpp\"
 namespace reef::test::paths {
 const char* const source_dir = \"${PROJECT_SOURCE_DIR}\";
 const char* const binary_dir = \"${PROJECT_BINARY_DIR}\";
@@ -14,7 +15,7 @@ const char* const viewer_html = \"${REEF_VIEWER_HTML}\";
 const char* const viewer_glb = \"${REEF_VIEWER_GLB}\";
 }  // namespace reef::test::paths
 ")
-add_library(reef_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
+add_library(reef_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_paths_$<CONFIG>.cpp)
 target_include_directories(reef_test_paths PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reef_test_paths PRIVATE reef_flags)
 
@@ -150,7 +151,8 @@ endfunction()
 reef_test(reef_runtime_tests
   runtime/kernel_test.cpp runtime/kind_test.cpp runtime/primitive_test.cpp runtime/operator_test.cpp runtime/warp_test.cpp
   runtime/surface_search_test.cpp runtime/mesh_check_test.cpp runtime/mesher_test.cpp runtime/gltf_test.cpp
-  runtime/render_test.cpp runtime/heap_test.cpp runtime/value_cache_test.cpp runtime/feature_test.cpp)
+  runtime/render_test.cpp runtime/heap_test.cpp runtime/value_cache_test.cpp runtime/feature_test.cpp
+  runtime/atomic_file_test.cpp)
 reef_test(reef_compiler_tests
   compiler/flat_field_test.cpp compiler/creature_params_test.cpp compiler/reader_test.cpp compiler/schema_test.cpp compiler/phyllotaxis_test.cpp compiler/stomphia_test.cpp compiler/stomphia_crown_test.cpp compiler/dermasterias_test.cpp
   compiler/invalid_specs_test.cpp compiler/fuzz_regression_test.cpp compiler/pattern_test.cpp
@@ -228,9 +230,10 @@ if(REEF_SANITIZE_THREAD)
     TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
   # Alike items sharing a mesh, and shards, meshed side by side in reefc at 1, 2 and 3 threads;
-  # meshes handed to the streaming writer in order while two threads wait for room.
+  # meshes handed to the streaming writer in order while two threads wait for room, and a
+  # hand-out that throws.
   reef_filtered_test(tsan.alike_items_and_shards_in_parallel reef_scale_tests
-    "Scale.ManyItemsGiveTheSameBytesOnOneTwoAndThreeThreads:Scale.TwoAndThreeShardsMergeToTheWholesBytes:Scale.MeshesHandedOutInOrderAreHeldAFewAtATimeWhereHoldingAllHoldsEveryOne")
+    "Scale.ManyItemsGiveTheSameBytesOnOneTwoAndThreeThreads:Scale.TwoAndThreeShardsMergeToTheWholesBytes:Scale.MeshesHandedOutInOrderAreHeldAFewAtATimeWhereHoldingAllHoldsEveryOne:Scale.AHandOutThatThrowsStopsTheMeshingAndReachesTheCaller")
   set_tests_properties(tsan.alike_items_and_shards_in_parallel PROPERTIES LABELS e2e TIMEOUT 1800
     ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
   return()

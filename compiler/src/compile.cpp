@@ -5,6 +5,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <exception>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -209,10 +210,11 @@ class HandOut {
  public:
   HandOut(std::vector<ItemMesh>& out, const std::vector<std::size_t>& jobs, const InOrder& in_order, std::size_t window)
       : out_(out), jobs_(jobs), in_order_(in_order), window_(window), finished_(out.size(), 0) {}
-  // Waits until job j may begin.
-  void wait_for_room(std::size_t j) {
+  // Waits until job j may begin; false once a worker has failed.
+  bool wait_for_room(std::size_t j) {
     std::unique_lock lock(mutex_);
-    room_.wait(lock, [&] { return j < jobs_handed_ + window_; });
+    room_.wait(lock, [&] { return failure_ || j < jobs_handed_ + window_; });
+    return !failure_;
   }
   void finished(std::size_t slot) {
     std::lock_guard lock(mutex_);
@@ -220,6 +222,16 @@ class HandOut {
     most_held_ = std::max(most_held_, ++held_);
     while (handed_ < out_.size() && (out_[handed_].mesh_of || finished_[handed_])) hand(handed_++);
     room_.notify_all();
+  }
+  // A worker's exception (a hand-out's writer out of memory or disk, say): the others take
+  // no more jobs and the caller gets it once they have stopped.
+  void fail(std::exception_ptr e) {
+    std::lock_guard lock(mutex_);
+    if (!failure_) failure_ = e;
+    room_.notify_all();
+  }
+  void rethrow() const {
+    if (failure_) std::rethrow_exception(failure_);
   }
   std::size_t most_held() const { return most_held_; }
 
@@ -246,6 +258,7 @@ class HandOut {
   std::condition_variable room_;
   std::vector<char> finished_;
   std::size_t handed_ = 0, jobs_handed_ = 0, held_ = 0, most_held_ = 0;
+  std::exception_ptr failure_;
 };
 
 }  // namespace
@@ -281,9 +294,9 @@ std::vector<ItemMesh> mesh_spec_in_order(const CompiledSpec& spec, const Compile
   const std::size_t window = in_order.ahead_per_thread ? in_order.ahead_per_thread * threads : jobs.size() + 1;
   HandOut hand_out(out, jobs, in_order, window);
   std::atomic<std::size_t> next{0};
-  auto worker = [&] {
+  auto work = [&] {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
-      hand_out.wait_for_room(j);
+      if (!hand_out.wait_for_room(j)) return;
       ItemMesh& m = out[jobs[j]];
       const SceneItem& item = spec.items[m.item];
       MeshOptions mo = base;
@@ -301,10 +314,19 @@ std::vector<ItemMesh> mesh_spec_in_order(const CompiledSpec& spec, const Compile
       hand_out.finished(jobs[j]);
     }
   };
+  auto worker = [&] {
+    try {
+      work();
+    } catch (...) {
+      next = jobs.size();
+      hand_out.fail(std::current_exception());
+    }
+  };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+  hand_out.rethrow();
   if (stats) *stats = {hand_out.most_held(), jobs.size()};
   return out;
 }

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "reef/compiler/api.hpp"
 #include "reef/compiler/compile.hpp"
@@ -314,6 +315,31 @@ TEST(Scale, MeshesHandedOutInOrderAreHeldAFewAtATimeWhereHoldingAllHoldsEveryOne
   ASSERT_EQ(order.size(), 31u);
   for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(order[k], k);
   for (const compiler::ItemMesh& m : out) EXPECT_TRUE(m.result.mesh.triangles.empty()) << m.name << " kept";
+}
+
+// A hand-out that throws (its writer out of memory, say) on a worker thread stops the
+// meshing and reaches the caller as the exception, on one thread or two, with no slot
+// handed out after it (a thread's exception would otherwise end the process).
+TEST(Scale, AHandOutThatThrowsStopsTheMeshingAndReachesTheCaller) {
+  const compiler::CompiledSpec spec = test::compile_text(slow_first(12));
+  for (unsigned threads : {1u, 2u}) {
+    compiler::CompileOptions o;
+    o.threads = threads;
+    std::vector<std::size_t> handed;
+    compiler::InOrder in_order;
+    in_order.ahead_per_thread = compiler::kMeshesAheadPerThread;
+    in_order.done = [&](std::vector<compiler::ItemMesh>&, std::size_t k) {
+      handed.push_back(k);
+      if (k == 3) throw std::runtime_error("no room for slot 3");
+    };
+    try {
+      compiler::mesh_spec_in_order(spec, o, in_order);
+      ADD_FAILURE() << "no exception on " << threads << " thread(s)";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "no room for slot 3");
+    }
+    EXPECT_EQ(handed, (std::vector<std::size_t>{0, 1, 2, 3})) << threads << " thread(s)";
+  }
 }
 
 // A file streamed node by node is the one written of all the nodes at once: shared meshes,

@@ -133,6 +133,7 @@ std::optional<ExitCode> load_and_mesh(const CompileRequest& a, const MeshStep& s
     std::cerr << "reefc: warning: --unreproducible-parallel-mesh: the mesh differs from run to run\n";
   Clock mesh_clock;
   built = mesh_loaded(loaded, a.spec, step);
+  if (built.stream && !built.stream->status().ok()) return io_error(built.stream->status());
   progress.stage("mesh", mesh_clock.seconds());
   summary["stages"].push_back({{"stage", "mesh"}, {"seconds", mesh_clock.seconds()}});
   if (loaded.timeline) {

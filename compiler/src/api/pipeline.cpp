@@ -68,7 +68,10 @@ void mesh_static(const LoadedSpec& loaded, const MeshStep& step, Built& b) {
     b.gltf.extras["shard"] = std::to_string(step.shard->index) + "/" + std::to_string(step.shard->count);
     b.gltf.extras["shard_items"] = std::to_string(loaded.spec->items.size());
   }
-  if (!step.stream_to.empty()) b.stream = std::make_unique<GltfStream>(step.stream_to, b.gltf);
+  if (!step.stream_to.empty()) {
+    b.stream = std::make_unique<GltfStream>(step.stream_to, b.gltf);
+    if (!b.stream->status().ok()) return;  // a file that cannot be written is known before any meshing
+  }
   std::vector<std::vector<std::size_t>> sharing;  // each result's alike results after it
   std::size_t nodes = 0;
   InOrder in_order;

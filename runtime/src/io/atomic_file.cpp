@@ -1,6 +1,7 @@
 #include "reef/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -34,14 +35,41 @@ bool write_all(int fd, std::span<const unsigned char> bytes) {
 fs::path folder_of(const fs::path& target) { return target.has_parent_path() ? target.parent_path() : fs::path("."); }
 }  // namespace
 
+namespace {
+bool g_unnamed_files = true;
+
+// The private name a finished file takes before it moves over the target.
+fs::path private_name(const fs::path& target, const std::string& tail) {
+  // Built by appending: g++ 12 warns falsely (-Wrestrict) on a chain of string +.
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".reef-";
+  name += tail;
+  return folder_of(target) / name;
+}
+}  // namespace
+
+void AtomicFile::use_unnamed_files(bool on) { g_unnamed_files = on; }
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   const fs::path dir = folder_of(path_);
-  fd_ = ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0644);
+  fd_ = g_unnamed_files ? ::open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0644) : -1;
+  // A file system without unnamed files (NFS, some FUSE ones; EISDIR from an old kernel):
+  // a named one beside the target, removed unless it is committed.
+  if (fd_ < 0 && (!g_unnamed_files || errno == EOPNOTSUPP || errno == EISDIR)) {
+    std::string templ = private_name(fs::path(path_), "XXXXXX").string();
+    fd_ = ::mkostemp(templ.data(), O_CLOEXEC);
+    if (fd_ >= 0) {
+      named_ = templ;
+      ::fchmod(fd_, 0644);
+    }
+  }
   if (fd_ < 0) status_ = io_error("write into folder", dir.string());
 }
 
 AtomicFile::~AtomicFile() {
   if (fd_ >= 0) ::close(fd_);
+  if (!named_.empty()) ::unlink(named_.c_str());
 }
 
 void AtomicFile::fail(const std::string& what, const std::string& path) {
@@ -72,22 +100,22 @@ Status AtomicFile::commit() {
     fail("write", path_);
     return status_;
   }
-  // Give the finished file a private name, then move it over the target in one step.
+  // Give the finished file a private name (a named one has it), then move it over the
+  // target in one step.
   const fs::path target(path_);
-  const std::string proc = "/proc/self/fd/" + std::to_string(fd_);
-  // Built by appending: g++ 12 warns falsely (-Wrestrict) on a chain of string +.
-  std::string name = ".";
-  name += target.filename().string();
-  name += ".reef-";
-  name += std::to_string(::getpid());
-  const fs::path temp = folder_of(target) / name;
-  ::unlink(temp.c_str());
-  if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) != 0) {
-    fail("name", temp.string());
-    return status_;
+  fs::path temp = named_;
+  if (named_.empty()) {
+    const std::string proc = "/proc/self/fd/" + std::to_string(fd_);
+    temp = private_name(target, std::to_string(::getpid()));
+    ::unlink(temp.c_str());
+    if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+      fail("name", temp.string());
+      return status_;
+    }
   }
   ::close(fd_);
   fd_ = -1;
+  named_.clear();
   if (std::rename(temp.c_str(), target.c_str()) != 0) {
     fail("replace", path_);
     ::unlink(temp.c_str());

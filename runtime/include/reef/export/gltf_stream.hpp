@@ -23,7 +23,9 @@ class GltfStream {
   // needs only its own fields: that mesh is already written.
   void add(const NamedMesh& node);
   // The file in place (a .gltf's .bin first), each atomically; the first failure if any
-  // (opening the folder, writing), in which case nothing is left behind.
+  // (opening the folder, writing). A failure before the first is in place leaves the
+  // earlier files as they were; a .gltf that fails after its .bin is in place leaves the
+  // new .bin beside the earlier .gltf (two files cannot be replaced in one step).
   Status finish();
   // The first failure so far, or success.
   Status status() const;

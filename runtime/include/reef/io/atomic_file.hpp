@@ -13,7 +13,10 @@ Status write_file_atomically(const std::string& path, std::span<const unsigned c
 
 // The same written in pieces: the bytes gather in an unnamed file in the target's folder,
 // which takes the target's name at commit() and vanishes if it never comes (a failure, an
-// exception, a crash or kill -9), leaving the earlier file intact.
+// exception, a crash or kill -9), leaving the earlier file intact. Where the folder's file
+// system has no unnamed files (O_TMPFILE: NFS, some FUSE ones), they gather in a hidden
+// named file beside the target (.NAME.reef-XXXXXX), removed on a failure or an exception;
+// only a crash or kill -9 leaves it behind.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -28,10 +31,14 @@ class AtomicFile {
   void append_file(const AtomicFile& from);
   // Flushed to disk, then given the target's name in one step; the first failure if any.
   Status commit();
+  // For tests: false makes every later file a named one, as on a file system without
+  // unnamed files. Not thread-safe; set it before any file is opened.
+  static void use_unnamed_files(bool on);
 
  private:
   void fail(const std::string& what, const std::string& path);
   std::string path_;
+  std::string named_;  // the named file's path, when unnamed files are not to be had
   int fd_ = -1;
   std::size_t size_ = 0;
   Status status_;
