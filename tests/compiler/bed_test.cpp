@@ -264,6 +264,17 @@ TEST(Bed, AChangedCountMovesNoOtherSpeciesDraws) {
     const std::string n = "bed/knob/" + std::to_string(k);
     EXPECT_EQ(item_json(base, n), item_json(more_knobs, n)) << n;
   }
+  // Each blob throws its own darts, so the ten added knobs move only the blobs whose first
+  // free dart they now cover (and those that move into another's room): few of them. A
+  // bed of one stream of darts for all would hand every dart after the first added knob's
+  // to another instance.
+  int moved = 0;
+  for (int k = 0; k < 15; ++k) {
+    const std::string n = "bed/blob/" + std::to_string(k);
+    moved += placement(base, *item_named(base, n)) != placement(more_knobs, *item_named(more_knobs, n));
+  }
+  EXPECT_LE(moved, 5) << "of 15 blobs";
+  std::printf("ten more knobs moved %d of the 15 blobs\n", moved);
 }
 
 // How far p lies inside the surface of the node's field (negative: outside), to first order.
