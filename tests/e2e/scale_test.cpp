@@ -402,9 +402,21 @@ TEST(Scale, CompileStreamsItsGlbHoldingAFewMeshesWithTheHeldBytes) {
   const test::ReefcRun page = reefc("compile " + spec + " -q --threads 2 --json -o " + f / "s.html");
   ASSERT_EQ(page.code, 0) << page.err;
   EXPECT_EQ(nlohmann::json::parse(page.out)["most_meshes_held"], 31);
-  const test::ReefcRun held = reefc("compile " + spec + " -q --threads 1 -o -");
-  ASSERT_EQ(held.code, 0) << held.err;
-  EXPECT_TRUE(held.out == read_text(f / "s.glb")) << "the streamed .glb is not the held one's bytes";
+  // To standard output too: streamed (its binary chunk in $TMPDIR), the file's bytes.
+  const test::ReefcRun piped = reefc("compile " + spec + " -q --threads 2 --report -o -");
+  ASSERT_EQ(piped.code, 0) << piped.err;
+  EXPECT_TRUE(piped.out == read_text(f / "s.glb")) << "the .glb on stdout is not the file's bytes";
+  const std::size_t at = piped.err.find("reefc: at most ");
+  ASSERT_NE(at, std::string::npos) << piped.err;
+  EXPECT_LE(std::stoul(piped.err.substr(at + 15)), 2 * compiler::kMeshesAheadPerThread) << piped.err;
+  EXPECT_NE(piped.err.find(" meshes held at once, of 31 items"), std::string::npos) << piped.err;
+  // A $TMPDIR that cannot hold the chunk is an I/O error before any meshing, with nothing on stdout.
+  const test::ReefcRun no_tmp = test::run_command("CI=true TMPDIR=" + (f / "none") + " " + REEF_REEFC + " compile " + spec + " -o -");
+  EXPECT_EQ(no_tmp.code, 2) << no_tmp.err;
+  EXPECT_TRUE(no_tmp.out.empty());
+  EXPECT_NE(no_tmp.err.find("cannot write into folder '" + (f / "none") + "': No such file or directory"), std::string::npos)
+      << no_tmp.err;
+  EXPECT_EQ(no_tmp.err.find("reefc: mesh "), std::string::npos) << no_tmp.err;  // no mesh stage
   // A name is read without regard to case: S.GLTF is glTF text, its buffer in S.bin.
   const test::ReefcRun text = reefc("compile " + spec + " -q --threads 2 -o " + f / "S.GLTF");
   ASSERT_EQ(text.code, 0) << text.err;

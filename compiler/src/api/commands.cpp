@@ -278,7 +278,7 @@ ExitCode run_compile(const CompileRequest& a) {
   Built built;
   nlohmann::ordered_json summary;
   MeshStep step = mesh_step(a, quality);
-  if (writer->streams && a.output != "-") step.stream_to = a.output;
+  if (writer->streams) step.stream_to = a.output;
   Clock total;
   if (auto code = load_and_mesh(a, step, writer, loaded, built, summary)) return *code;
   Clock write_clock;

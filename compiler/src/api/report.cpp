@@ -90,6 +90,9 @@ void print_text_report(const nlohmann::ordered_json& summary, std::ostream& err)
       if (ends_with(key, "_present")) err << ", " << key << " " << value["present"] << "/" << value["total"];
     err << "\n";
   }
+  if (summary.contains("most_meshes_held"))
+    err << "reefc: at most " << summary["most_meshes_held"] << " meshes held at once, of " << summary["items"].size()
+        << " items\n";
 }
 
 }  // namespace reef::compiler

@@ -1,11 +1,14 @@
 // The only translation unit that includes tinygltf.
 #include <tiny_gltf.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -237,7 +240,8 @@ GltfBytes model_bytes(tinygltf::Model& model, bool binary, const std::string& bi
   return out;
 }
 
-void put_u32(AtomicFile& f, std::uint32_t x) {
+template <class Sink>
+void put_u32(Sink& f, std::uint32_t x) {
   unsigned char b[4];
   std::memcpy(b, &x, 4);  // glTF is little-endian, as every machine Reef builds on
   f.append(b);
@@ -397,12 +401,44 @@ struct GltfStream::State {
   void flush() { bin.append(model.buffer.take_bytes()); }
 };
 
+namespace {
+// Where standard output's binary chunk gathers: $TMPDIR, else /tmp.
+std::string temporary_folder() {
+  const char* t = std::getenv("TMPDIR");
+  return t && *t ? t : "/tmp";
+}
+
+// The GLB's framing as tinygltf writes it: the JSON chunk padded with spaces, the binary
+// chunk (none when empty) with zeros.
+template <class Sink>
+Status write_glb(Sink& out, const std::string& text, const AtomicFile& bin, std::size_t length) {
+  const std::uint32_t text_pad = (4 - text.size() % 4) % 4, bin_pad = (4 - length % 4) % 4;
+  const std::size_t total = 12 + 8 + text.size() + text_pad + (length ? 8 + length + bin_pad : 0);
+  out.append(std::span(reinterpret_cast<const unsigned char*>("glTF"), 4));
+  put_u32(out, 2);
+  put_u32(out, std::uint32_t(total));
+  put_u32(out, std::uint32_t(text.size() + text_pad));
+  put_u32(out, 0x4E4F534A);  // JSON
+  out.append(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
+  out.append(std::vector<unsigned char>(text_pad, ' '));
+  if (length) {
+    put_u32(out, std::uint32_t(length + bin_pad));
+    put_u32(out, 0x004E4942);  // BIN
+    out.append_file(bin);
+    out.append(std::vector<unsigned char>(bin_pad, 0));
+  }
+  return out.commit();
+}
+}  // namespace
+
 GltfStream::GltfStream(const std::string& path, const GltfOptions& options) {
   // Without regard to case, as reefc's writer table reads a name: x.GLTF is text.
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  const bool binary = ext != ".gltf";
-  const std::string bin = binary ? path : std::filesystem::path(path).replace_extension(".bin").string();
+  const bool binary = path == "-" || ext != ".gltf";
+  const std::string bin = path == "-" ? (std::filesystem::path(temporary_folder()) / "reef-stdout.glb").string()
+                          : binary   ? path
+                                     : std::filesystem::path(path).replace_extension(".bin").string();
   s_ = std::make_unique<State>(path, binary, bin, options);
 }
 
@@ -428,27 +464,15 @@ Status GltfStream::finish() {
     if (Status st = s.bin.commit(); !st.ok()) return st;  // the .bin first, as write_gltf
     return write_file_atomically(s.path, gltf_text(std::move(j), s.bin_uri));
   }
-  // The GLB's framing as tinygltf writes it: the JSON chunk padded with spaces, the binary
-  // chunk (none when empty) with zeros.
   const std::string text = j.dump();
-  const std::uint32_t text_pad = (4 - text.size() % 4) % 4, bin_pad = (4 - length % 4) % 4;
-  const std::size_t total = 12 + 8 + text.size() + text_pad + (length ? 8 + length + bin_pad : 0);
+  const std::size_t total = 12 + 8 + text.size() + (4 - text.size() % 4) % 4 + (length ? 8 + length + (4 - length % 4) % 4 : 0);
   if (total > 0xffffffffu) return Status::error(StatusCode::io_error, "cannot write '" + s.path + "': over 4 GiB, the most a .glb holds");
-  AtomicFile out(s.path);
-  out.append(std::span(reinterpret_cast<const unsigned char*>("glTF"), 4));
-  put_u32(out, 2);
-  put_u32(out, std::uint32_t(total));
-  put_u32(out, std::uint32_t(text.size() + text_pad));
-  put_u32(out, 0x4E4F534A);  // JSON
-  out.append(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
-  out.append(std::vector<unsigned char>(text_pad, ' '));
-  if (length) {
-    put_u32(out, std::uint32_t(length + bin_pad));
-    put_u32(out, 0x004E4942);  // BIN
-    out.append_file(s.bin);
-    out.append(std::vector<unsigned char>(bin_pad, 0));
+  if (s.path == "-") {
+    DescriptorSink out(STDOUT_FILENO, "standard output");
+    return write_glb(out, text, s.bin, length);
   }
-  return out.commit();
+  AtomicFile out(s.path);
+  return write_glb(out, text, s.bin, length);
 }
 
 Status write_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& options, const std::string& path) {

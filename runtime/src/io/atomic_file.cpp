@@ -82,16 +82,39 @@ void AtomicFile::append(std::span<const unsigned char> bytes) {
   size_ += bytes.size();
 }
 
-void AtomicFile::append_file(const AtomicFile& from) {
-  if (!from.status_.ok() && status_.ok()) status_ = from.status_;
+Status AtomicFile::read_back(const std::function<bool(std::span<const unsigned char>)>& each) const {
+  if (!status_.ok()) return status_;
   std::vector<unsigned char> chunk(std::size_t(1) << 20);
-  for (std::size_t at = 0; status_.ok() && at < from.size_;) {
-    const ssize_t n = ::pread(from.fd_, chunk.data(), std::min(chunk.size(), from.size_ - at), off_t(at));
+  for (std::size_t at = 0; at < size_;) {
+    const ssize_t n = ::pread(fd_, chunk.data(), std::min(chunk.size(), size_ - at), off_t(at));
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return fail("read back", from.path_);
-    append(std::span(chunk.data(), std::size_t(n)));
+    if (n <= 0) return io_error("read back", path_);
+    if (!each(std::span(chunk.data(), std::size_t(n)))) break;
     at += std::size_t(n);
   }
+  return {};
+}
+
+void AtomicFile::append_file(const AtomicFile& from) {
+  if (!status_.ok()) return;
+  const Status read = from.read_back([&](std::span<const unsigned char> bytes) {
+    append(bytes);
+    return status_.ok();
+  });
+  if (!read.ok() && status_.ok()) status_ = read;
+}
+
+void DescriptorSink::append(std::span<const unsigned char> bytes) {
+  if (status_.ok() && !write_all(fd_, bytes)) status_ = io_error("write", name_);
+}
+
+void DescriptorSink::append_file(const AtomicFile& from) {
+  if (!status_.ok()) return;
+  const Status read = from.read_back([&](std::span<const unsigned char> bytes) {
+    append(bytes);
+    return status_.ok();
+  });
+  if (!read.ok() && status_.ok()) status_ = read;
 }
 
 Status AtomicFile::commit() {

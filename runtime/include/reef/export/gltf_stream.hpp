@@ -13,8 +13,10 @@ namespace reef {
 
 class GltfStream {
  public:
-  // .gltf text when the path's extension is .gltf in any case, else .glb. Nothing is at `path` (or at a
-  // .gltf's .bin) before finish(): the bytes gather in unnamed files in its folder.
+  // .gltf text when the path's extension is .gltf in any case, else .glb; "-": a .glb to
+  // standard output. Nothing is at `path` (or at a .gltf's .bin) before finish(): the bytes
+  // gather in unnamed files in its folder (standard output's in $TMPDIR, else /tmp). A .glb's
+  // binary chunk is copied into it at the end: the folder needs room for it twice.
   GltfStream(const std::string& path, const GltfOptions& options);
   ~GltfStream();
   GltfStream(const GltfStream&) = delete;

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <span>
 #include <string>
 
@@ -29,6 +30,9 @@ class AtomicFile {
   void append(std::span<const unsigned char> bytes);
   // Everything `from` holds so far, from its start.
   void append_file(const AtomicFile& from);
+  // Hands what it holds so far, from its start, to `each` in pieces (until `each` says
+  // false); a failure to read it back, if any.
+  Status read_back(const std::function<bool(std::span<const unsigned char>)>& each) const;
   // Flushed to disk, then given the target's name in one step; the first failure if any.
   Status commit();
   // For tests: false makes every later file a named one, as on a file system without
@@ -41,6 +45,23 @@ class AtomicFile {
   std::string named_;  // the named file's path, when unnamed files are not to be had
   int fd_ = -1;
   std::size_t size_ = 0;
+  Status status_;
+};
+
+// The same appends to an open descriptor (standard output) as they come: nothing to name
+// at the end, and what a failure leaves there is the reader's to judge.
+class DescriptorSink {
+ public:
+  DescriptorSink(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
+  const Status& status() const { return status_; }
+  void append(std::span<const unsigned char> bytes);
+  void append_file(const AtomicFile& from);
+  // The first failure, if any.
+  Status commit() const { return status_; }
+
+ private:
+  int fd_;
+  std::string name_;
   Status status_;
 };
 
