@@ -1,6 +1,7 @@
 #include "reef/compiler/population.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -445,24 +446,51 @@ void compile_seed(const Population& p, Outcome& o, unsigned threads, std::mutex&
   MeshStep step = mesh_step(r, p.quality);
   step.threads = threads;
   step.quiet = true;
+  // A static scene streams to its file as `reefc compile` does, holding a few meshes.
+  if (p.writer->streams && !loaded.timeline) {
+    std::error_code ec;  // this thread's own: a failure shows when the stream opens
+    if (const fs::path out(o.output); out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
+    step.stream_to = o.output;
+  }
   const Built built = mesh_loaded(loaded, r.spec, step);
+  if (built.stream && !built.stream->status().ok()) {
+    o.error = built.stream->status().message;
+    return;
+  }
   if (!built.status.ok()) {
     o.error = built.status.message;
     o.shown = item_failures(r.spec, loaded, built);
     return;
   }
-  const std::vector<FileBytes> files = p.writer->encode(built.scene(), o.output);
-  if (const Status s = write_seed_files(files); !s.ok()) {
-    o.error = s.message;
-    return;
+  std::size_t triangles = 0;
+  if (built.stream) {
+    if (const Status s = built.stream->finish(); !s.ok()) {
+      o.error = s.message;
+      return;
+    }
+    o.entry["sha256"] = file_sha256(o.output);
+    std::string ext = fs::path(o.output).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".gltf") {  // as the writer table reads a name: x.GLTF is text, its buffer x.bin
+      o.entry["bin"] = fs::path(o.output).replace_extension(".bin").string();
+      o.entry["bin_sha256"] = file_sha256(o.entry["bin"].get<std::string>());
+    }
+    o.entry["most_meshes_held"] = built.most_meshes_held;
+    for (const std::optional<json>& report : built.reports)
+      if (report) triangles += report->at("triangles").get<std::size_t>();
+  } else {
+    const std::vector<FileBytes> files = p.writer->encode(built.scene(), o.output);
+    if (const Status s = write_seed_files(files); !s.ok()) {
+      o.error = s.message;
+      return;
+    }
+    o.entry["sha256"] = sha256_hex(files.back().bytes);
+    if (files.size() > 1) {
+      o.entry["bin"] = files.front().path;
+      o.entry["bin_sha256"] = sha256_hex(files.front().bytes);
+    }
   }
   o.ok = true;
-  o.entry["sha256"] = sha256_hex(files.back().bytes);
-  if (files.size() > 1) {
-    o.entry["bin"] = files.front().path;
-    o.entry["bin_sha256"] = sha256_hex(files.front().bytes);
-  }
-  std::size_t triangles = 0;
   for (const NamedMesh& m : built.items) triangles += (m.mesh_of ? built.items.at(*m.mesh_of).mesh : m.mesh).triangles.size();
   if (built.timeline)
     for (const FlipbookItem& item : built.timeline->book.items)

@@ -153,6 +153,39 @@ TEST(Population, ManifestAndFilesEqualPlainCompiles) {
   EXPECT_EQ(hashes.size(), 3u) << "the seeds gave the same file";
 }
 
+// Each seed of a scene of many items streams its file as `compile` does: with one thread
+// a seed, at most 4 of its 16 meshes are held at once (every one, were the file written
+// whole), and the file is the plain compile's, .glb and .gltf alike.
+TEST(Population, EachSeedStreamsItsFileHoldingAFewMeshes) {
+  const Folder f("streamed_seeds");
+  std::string many = "version: 1\nseed: 1\nmesh: {quality: draft}\nscene:\n";
+  for (int i = 0; i < 16; ++i)
+    many += "  - {kind: point, name: ball_" + std::to_string(i) + ", radius: " + std::to_string(0.5 + 0.02 * i) +
+            ", transform: {translate: [" + std::to_string(3 * i) + ", 0, 0]}}\n";
+  const std::string spec = write(f, "many.yaml", many);
+  for (const std::string ext : {".glb", ".GLTF"}) {
+    const CommandResult r = reefc("compile " + spec + " --seeds 1-2 --threads 2 -q -o '" + f / ("out/{seed}" + ext) + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto lines = manifest_lines(f / "out/manifest.jsonl");
+    ASSERT_EQ(lines.size(), ext == ".glb" ? 2u : 4u);
+    const std::string single = write(f, "single.yaml", with_seed(many, 2));
+    // In a folder of its own under the same name, so that a .gltf names the same .bin.
+    std::filesystem::create_directories(f / "single");
+    ASSERT_EQ(reefc("compile " + single + " -q --threads 1 -o " + f / ("single/2" + ext)).code, 0);
+    const auto line = std::find_if(lines.begin(), lines.end(), [&](const nlohmann::json& l) { return l["output"] == f / ("out/2" + ext); });
+    ASSERT_NE(line, lines.end());
+    const nlohmann::json& j = *line;
+    EXPECT_LE(j["most_meshes_held"].get<int>(), 4);
+    EXPECT_TRUE(read_text(f / ("out/2" + ext)) == read_text(f / ("single/2" + ext))) << ext << ": not the plain compile's bytes";
+    EXPECT_EQ(run("sha256sum " + f / ("out/2" + ext)).out.substr(0, 64), j["sha256"]);
+    if (ext == ".GLTF") {
+      EXPECT_EQ(j["bin"], f / "out/2.bin");
+      EXPECT_TRUE(read_text(f / "out/2.bin") == read_text(f / "single/2.bin"));
+      EXPECT_EQ(run("sha256sum " + f / "out/2.bin").out.substr(0, 64), j["bin_sha256"]);
+    }
+  }
+}
+
 // A JSON spec without a seed gets one after its opening brace: the file is the plain
 // compile of that text.
 TEST(Population, JsonSpecWithoutASeed) {
