@@ -432,5 +432,26 @@ TEST(Bed, APressOverHalfAnInstancesHeightIsAnError) {
       << e[0].message;
 }
 
+// A contact between two instances, or an instance and its substrate, would change nothing:
+// the bed keeps instances apart and rests each on a point of the substrate.
+TEST(Bed, AContactBetweenInstancesOrWithTheSubstrateIsAnError) {
+  const std::string knobs = "      - {name: knob, template: {kind: point, radius: 0.5, centre: [0, 0.5, 0]}, count: 3}\n";
+  auto e = errors_of(bed_on("rock", knobs) + "contact:\n  - between: [bed/knob/0, bed/knob/1]\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].pointer, "/contact/0/between");
+  EXPECT_EQ(e[0].position.line, 11);
+  EXPECT_NE(e[0].message.find("are both a bed's instances, which the bed places clear of each other"), std::string::npos)
+      << e[0].message;
+  e = errors_of(bed_on("rock", knobs) + "contact:\n  - between: [rock, bed/knob/2]\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].message.find("'bed/knob/2' rests on its substrate 'rock', touching it at a point"), std::string::npos)
+      << e[0].message;
+  EXPECT_NE(e[0].message.find("expected `press` on its species"), std::string::npos) << e[0].message;
+  // An instance and another hand-written item may be in contact.
+  const CompiledSpec s = lowered(bed_on("rock", knobs) +
+                                 "  - {kind: point, name: pebble, radius: 12}\ncontact:\n  - between: [pebble, bed/knob/0]\n");
+  EXPECT_EQ(s.items.size(), 6u);
+}
+
 }  // namespace
 }  // namespace reef::compiler

@@ -611,6 +611,7 @@ std::vector<SceneItem> expand_bed(LowerContext& cx, const Value& v, const std::s
       item.creature = creature;
       item.pieces = creature ? 1 : 0;
       item.bed = name;
+      item.substrate = bed.onto;
       item.root = add_node(cx.tree, Affine::from_matrix(*placed), {in.local}, in.pointer);
       // Pressed, it yields to the substrate as a soft item to a firm one (lower.cpp's contact).
       if (s.press > 0) item.root = add_node(cx.tree, Difference{}, {item.root, rock}, pointer_append(in.pointer, "press"));

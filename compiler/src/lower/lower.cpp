@@ -123,6 +123,20 @@ double gap_between(const Box& a, const Box& b) {
   return glm::length(d);
 }
 
+// Why two items cannot be in contact because of a bed, or nothing: a bed places its
+// instances clear of each other, and one resting on its substrate touches it at a point.
+std::string bed_contact_error(const SceneItem& a, const SceneItem& b) {
+  if (!a.bed.empty() && !b.bed.empty())
+    return "the items '" + a.name + "' and '" + b.name + "' are both a bed's instances, which the bed places clear of " +
+           "each other: they never touch, so a contact changes nothing; expected a hand-written item on one side";
+  for (const auto& [on, under] : {std::pair{&a, &b}, std::pair{&b, &a}})
+    if (!on->bed.empty() && on->substrate == under->name)
+      return "'" + on->name + "' rests on its substrate '" + under->name + "', touching it at a point, so a contact " +
+             "changes nothing: expected `press` on its species in the bed, which sets each instance into the " +
+             "substrate and makes it yield to it";
+  return {};
+}
+
 // The spec's `contact`: each item in contact becomes its own field pressed by its
 // partners' undeformed fields, so both sides meet on one surface and keep their meshes.
 void press_contacts(const Value& spec, CompiledSpec& out, Diagnostics& diagnostics) {
@@ -164,6 +178,10 @@ void press_contacts(const Value& spec, CompiledSpec& out, Diagnostics& diagnosti
     if (side[0] == side[1]) {
       diagnostics.error(DiagnosticCode::semantic, between.items[1].position, pointer_append(ptr, 1),
                         "the item '" + between.items[1].text + "' cannot be in contact with itself: expected two different scene items");
+      continue;
+    }
+    if (const std::string why = bed_contact_error(out.items[side[0]], out.items[side[1]]); !why.empty()) {
+      diagnostics.error(DiagnosticCode::semantic, between.position, ptr, why);
       continue;
     }
     const Box& a = out.tree.node(out.items[side[0]].root).bounds;

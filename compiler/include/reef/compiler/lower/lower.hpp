@@ -23,6 +23,7 @@ struct SceneItem {
   std::size_t pieces = 0;
   bool creature = false;
   std::string bed;  // the bed it is an instance of (the bed's name); empty for an item the scene writes
+  std::string substrate;  // a bed instance's: the item it sits on
 };
 
 // A feature on the tree (reef/attr/feature.hpp) in world space, with its scene item's name:
