@@ -220,7 +220,14 @@ class HandOut {
     std::lock_guard lock(mutex_);
     finished_[slot] = 1;
     most_held_ = std::max(most_held_, ++held_);
-    while (handed_ < out_.size() && (out_[handed_].mesh_of || finished_[handed_])) hand(handed_++);
+    // After a failure nothing more goes out: the writer that threw is not called again.
+    while (!failure_ && handed_ < out_.size() && (out_[handed_].mesh_of || finished_[handed_])) {
+      try {
+        hand(handed_++);
+      } catch (...) {
+        failure_ = std::current_exception();
+      }
+    }
     room_.notify_all();
   }
   // A worker's exception (a hand-out's writer out of memory or disk, say): the others take
@@ -318,12 +325,15 @@ std::vector<ItemMesh> mesh_spec_in_order(const CompiledSpec& spec, const Compile
     try {
       work();
     } catch (...) {
-      next = jobs.size();
       hand_out.fail(std::current_exception());
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  try {
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  } catch (...) {  // no thread to be had: those started stop after their job
+    hand_out.fail(std::current_exception());
+  }
   worker();
   for (std::thread& t : pool) t.join();
   hand_out.rethrow();

@@ -61,11 +61,7 @@ std::optional<std::size_t> offset_of(const std::string& text, int line, int colu
   return at <= text.size() ? std::optional(at) : std::nullopt;
 }
 
-std::string file_sha256(const std::string& path) {
-  const std::optional<std::string> bytes = read_file(path);
-  if (!bytes) return {};
-  return sha256_hex(std::span(reinterpret_cast<const unsigned char*>(bytes->data()), bytes->size()));
-}
+std::string file_sha256(const std::string& path);
 
 
 }  // namespace
@@ -207,18 +203,49 @@ std::optional<SeedSlot> locate_seed(const std::string& text, const std::string& 
   return slot;
 }
 
-std::string sha256_hex(std::span<const unsigned char> bytes) {
-  static constexpr std::uint32_t k[64] = {
-      0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5, 0xd807aa98, 0x12835b01,
-      0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc,
-      0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da, 0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147,
-      0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
-      0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116, 0x1e376c08,
-      0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3, 0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208,
-      0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
-  std::uint32_t h[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  const auto rotr = [](std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); };
-  const auto block = [&](const unsigned char* p) {
+namespace {
+
+// SHA-256 (FIPS 180-4) fed in pieces, so that a file is hashed without holding it.
+class Sha256 {
+ public:
+  void update(std::span<const unsigned char> bytes) {
+    total_ += bytes.size();
+    for (unsigned char b : bytes) {
+      buffer_[filled_++] = b;
+      if (filled_ == 64) {
+        block(buffer_);
+        filled_ = 0;
+      }
+    }
+  }
+  std::string hex() {
+    const std::uint64_t bits = total_ * 8;
+    // A 1 bit, zeros, and the length in bits, to a whole number of blocks.
+    buffer_[filled_++] = 0x80;
+    if (filled_ > 56) {
+      std::fill(buffer_ + filled_, buffer_ + 64, 0);
+      block(buffer_);
+      filled_ = 0;
+    }
+    std::fill(buffer_ + filled_, buffer_ + 56, 0);
+    for (int i = 0; i < 8; ++i) buffer_[63 - i] = static_cast<unsigned char>(bits >> (8 * i));
+    block(buffer_);
+    char out[65];
+    for (int i = 0; i < 8; ++i) std::snprintf(out + 8 * i, 9, "%08x", h_[i]);
+    return std::string(out, 64);
+  }
+
+ private:
+  static std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+  void block(const unsigned char* p) {
+    static constexpr std::uint32_t k[64] = {
+        0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5, 0xd807aa98, 0x12835b01,
+        0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc,
+        0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da, 0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147,
+        0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+        0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116, 0x1e376c08,
+        0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3, 0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208,
+        0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
     std::uint32_t w[64];
     for (int i = 0; i < 16; ++i)
       w[i] = std::uint32_t(p[4 * i]) << 24 | std::uint32_t(p[4 * i + 1]) << 16 | std::uint32_t(p[4 * i + 2]) << 8 |
@@ -228,7 +255,7 @@ std::string sha256_hex(std::span<const unsigned char> bytes) {
       const std::uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
       w[i] = w[i - 16] + s0 + w[i - 7] + s1;
     }
-    std::uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7];
+    std::uint32_t a = h_[0], b = h_[1], c = h_[2], d = h_[3], e = h_[4], f = h_[5], g = h_[6], hh = h_[7];
     for (int i = 0; i < 64; ++i) {
       const std::uint32_t t1 = hh + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k[i] + w[i];
       const std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
@@ -241,23 +268,37 @@ std::string sha256_hex(std::span<const unsigned char> bytes) {
       b = a;
       a = t1 + t2;
     }
-    h[0] += a, h[1] += b, h[2] += c, h[3] += d, h[4] += e, h[5] += f, h[6] += g, h[7] += hh;
-  };
-  const std::size_t n = bytes.size(), full = n / 64 * 64;
-  for (std::size_t i = 0; i < full; i += 64) block(bytes.data() + i);
-  // The tail, a 1 bit, zeros, and the length in bits, to a whole number of blocks.
-  unsigned char tail[128] = {};
-  const std::size_t rest = n - full;
-  std::copy(bytes.begin() + static_cast<std::ptrdiff_t>(full), bytes.end(), tail);
-  tail[rest] = 0x80;
-  const std::size_t tail_size = rest < 56 ? 64 : 128;
-  const std::uint64_t bits = std::uint64_t(n) * 8;
-  for (int i = 0; i < 8; ++i) tail[tail_size - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
-  for (std::size_t i = 0; i < tail_size; i += 64) block(tail + i);
-  char hex[65];
-  for (int i = 0; i < 8; ++i) std::snprintf(hex + 8 * i, 9, "%08x", h[i]);
-  return std::string(hex, 64);
+    h_[0] += a, h_[1] += b, h_[2] += c, h_[3] += d, h_[4] += e, h_[5] += f, h_[6] += g, h_[7] += hh;
+  }
+  std::uint32_t h_[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  unsigned char buffer_[64] = {};
+  std::size_t filled_ = 0;
+  std::uint64_t total_ = 0;
+};
+
+}  // namespace
+
+std::string sha256_hex(std::span<const unsigned char> bytes) {
+  Sha256 h;
+  h.update(bytes);
+  return h.hex();
 }
+
+namespace {
+// A file's SHA-256, read a megabyte at a time; empty when it cannot be read whole.
+std::string file_sha256(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  Sha256 h;
+  std::vector<char> chunk(std::size_t(1) << 20);
+  while (in) {
+    in.read(chunk.data(), std::streamsize(chunk.size()));
+    h.update(std::span(reinterpret_cast<const unsigned char*>(chunk.data()), std::size_t(in.gcount())));
+  }
+  if (!in.eof()) return {};
+  return h.hex();
+}
+}  // namespace
 
 namespace {
 
@@ -268,6 +309,7 @@ struct Outcome {
   std::string error;  // one line, for the manifest
   LoadedSpec shown;   // the failure as diagnostics at their lines, for the terminal; none for others
   json entry;         // the manifest line
+  std::optional<std::size_t> held;  // a streamed file's most meshes held at once (for stderr: it varies with timing)
 };
 
 // A manifest line as a re-run reads it.
@@ -468,14 +510,20 @@ void compile_seed(const Population& p, Outcome& o, unsigned threads, std::mutex&
       o.error = s.message;
       return;
     }
-    o.entry["sha256"] = file_sha256(o.output);
+    std::vector<std::string> written{o.output};
     std::string ext = fs::path(o.output).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (ext == ".gltf") {  // as the writer table reads a name: x.GLTF is text, its buffer x.bin
-      o.entry["bin"] = fs::path(o.output).replace_extension(".bin").string();
-      o.entry["bin_sha256"] = file_sha256(o.entry["bin"].get<std::string>());
+    if (ext == ".gltf") written.push_back(fs::path(o.output).replace_extension(".bin").string());  // x.GLTF's buffer: x.bin
+    for (std::size_t i = 0; i < written.size(); ++i) {
+      const std::string sum = file_sha256(written[i]);
+      if (sum.empty()) {
+        o.error = "cannot read back '" + written[i] + "' to hash it";
+        return;
+      }
+      o.entry[i ? "bin_sha256" : "sha256"] = sum;
+      if (i) o.entry["bin"] = written[i];
     }
-    o.entry["most_meshes_held"] = built.most_meshes_held;
+    o.held = built.most_meshes_held;
     for (const std::optional<json>& report : built.reports)
       if (report) triangles += report->at("triangles").get<std::size_t>();
   } else {
@@ -533,7 +581,9 @@ void run_seeds(const Population& p, std::vector<Outcome>& outcomes, const std::v
       ++finished;
       if (!r.quiet)
         std::fprintf(stderr, "reefc: seed %u: %s, %.2f s [%zu/%zu]\n", o.seed,
-                     o.ok ? (std::to_string(o.entry.value("triangles", 0ULL)) + " triangles").c_str()
+                     o.ok ? (std::to_string(o.entry.value("triangles", 0ULL)) + " triangles" +
+                             (o.held ? ", at most " + std::to_string(*o.held) + " meshes held at once" : std::string()))
+                                .c_str()
                           : ("failed: " + o.error).c_str(),
                      o.entry.value("seconds", 0.0), finished, todo.size());
     }

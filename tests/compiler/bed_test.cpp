@@ -440,13 +440,24 @@ TEST(Bed, AContactBetweenInstancesOrWithTheSubstrateIsAnError) {
   ASSERT_EQ(e.size(), 1u);
   EXPECT_EQ(e[0].pointer, "/contact/0/between");
   EXPECT_EQ(e[0].position.line, 11);
-  EXPECT_NE(e[0].message.find("are both a bed's instances, which the bed places clear of each other"), std::string::npos)
+  EXPECT_NE(e[0].message.find("are instances of the bed 'bed', which places them clear of each other"), std::string::npos)
       << e[0].message;
   e = errors_of(bed_on("rock", knobs) + "contact:\n  - between: [rock, bed/knob/2]\n");
   ASSERT_EQ(e.size(), 1u);
   EXPECT_NE(e[0].message.find("'bed/knob/2' rests on its substrate 'rock', touching it at a point"), std::string::npos)
       << e[0].message;
   EXPECT_NE(e[0].message.find("expected `press` on its species"), std::string::npos) << e[0].message;
+  const std::string pressed = "      - {name: knob, template: {kind: point, radius: 0.5, centre: [0, 0.5, 0]}, count: 3, press: 0.1}\n";
+  e = errors_of(bed_on("rock", pressed) + "contact:\n  - between: [rock, bed/knob/2]\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].message.find("'bed/knob/2' is pressed into its substrate 'rock' already"), std::string::npos) << e[0].message;
+  // Two beds' instances may meet (each bed keeps only its own apart): a second bed on the rock.
+  const std::string two_beds = bed_on("rock", knobs) + "  - {kind: bed, name: other, onto: rock, species: [{name: knob, "
+                               "template: {kind: point, radius: 0.5, centre: [0, 0.5, 0]}, count: 3}]}\n";
+  EXPECT_EQ(lowered(two_beds).items.size(), 8u);
+  const LoadedSpec across = load_spec_text(two_beds + "contact:\n  - between: [bed/knob/0, other/knob/0]\n", "bed.yaml");
+  for (const Diagnostic& d : across.diagnostics.list())
+    EXPECT_EQ(d.message.find("instances of the bed"), std::string::npos) << d.message;
   // An instance and another hand-written item may be in contact.
   const CompiledSpec s = lowered(bed_on("rock", knobs) +
                                  "  - {kind: point, name: pebble, radius: 12}\ncontact:\n  - between: [pebble, bed/knob/0]\n");

@@ -164,7 +164,7 @@ TEST(Population, EachSeedStreamsItsFileHoldingAFewMeshes) {
             ", transform: {translate: [" + std::to_string(3 * i) + ", 0, 0]}}\n";
   const std::string spec = write(f, "many.yaml", many);
   for (const std::string ext : {".glb", ".GLTF"}) {
-    const CommandResult r = reefc("compile " + spec + " --seeds 1-2 --threads 2 -q -o '" + f / ("out/{seed}" + ext) + "'");
+    const CommandResult r = reefc("compile " + spec + " --seeds 1-2 --threads 2 -o '" + f / ("out/{seed}" + ext) + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     const auto lines = manifest_lines(f / "out/manifest.jsonl");
     ASSERT_EQ(lines.size(), ext == ".glb" ? 2u : 4u);
@@ -175,7 +175,13 @@ TEST(Population, EachSeedStreamsItsFileHoldingAFewMeshes) {
     const auto line = std::find_if(lines.begin(), lines.end(), [&](const nlohmann::json& l) { return l["output"] == f / ("out/2" + ext); });
     ASSERT_NE(line, lines.end());
     const nlohmann::json& j = *line;
-    EXPECT_LE(j["most_meshes_held"].get<int>(), 4);
+    // Said on stderr, not in the manifest: with more threads than seeds it varies with timing.
+    EXPECT_FALSE(j.contains("most_meshes_held"));
+    const std::size_t at = r.err.find("reefc: seed 2: ");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    const std::size_t most = r.err.find(", at most ", at);
+    ASSERT_NE(most, std::string::npos) << r.err;
+    EXPECT_LE(std::stoul(r.err.substr(most + 10)), 4u) << r.err;
     EXPECT_TRUE(read_text(f / ("out/2" + ext)) == read_text(f / ("single/2" + ext))) << ext << ": not the plain compile's bytes";
     EXPECT_EQ(run("sha256sum " + f / ("out/2" + ext)).out.substr(0, 64), j["sha256"]);
     if (ext == ".GLTF") {

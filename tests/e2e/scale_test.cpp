@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "reef/compiler/api.hpp"
+#include "reef/compiler/api/pipeline.hpp"
 #include "reef/compiler/compile.hpp"
 #include "reef/compiler/mesh_in_order.hpp"
 #include "reef/export/gltf.hpp"
@@ -319,9 +320,15 @@ TEST(Scale, MeshesHandedOutInOrderAreHeldAFewAtATimeWhereHoldingAllHoldsEveryOne
 
 // A hand-out that throws (its writer out of memory, say) on a worker thread stops the
 // meshing and reaches the caller as the exception, on one thread or two, with no slot
-// handed out after it (a thread's exception would otherwise end the process).
+// handed out after it (a thread's exception would otherwise end the process): four balls,
+// then an anemone that one thread is still meshing when the fourth ball's hand-out throws.
 TEST(Scale, AHandOutThatThrowsStopsTheMeshingAndReachesTheCaller) {
-  const compiler::CompiledSpec spec = test::compile_text(slow_first(12));
+  std::string text = "version: 1\nseed: 3\nmesh: {quality: draft}\nscene:\n";
+  for (int i = 0; i < 10; ++i)
+    text += i == 4 ? "  - {kind: stomphia_coccinea, name: slow, transform: {translate: [0, 0, 30]}}\n"
+                   : "  - {kind: point, name: ball_" + std::to_string(i) + ", radius: " + std::to_string(0.5 + 0.01 * i) +
+                         ", transform: {translate: [" + std::to_string(4 * i + 20) + ", 0, 0]}}\n";
+  const compiler::CompiledSpec spec = test::compile_text(text);
   for (unsigned threads : {1u, 2u}) {
     compiler::CompileOptions o;
     o.threads = threads;
@@ -416,7 +423,15 @@ TEST(Scale, CompileStreamsItsGlbHoldingAFewMeshesWithTheHeldBytes) {
   EXPECT_TRUE(no_tmp.out.empty());
   EXPECT_NE(no_tmp.err.find("cannot write into folder '" + (f / "none") + "': No such file or directory"), std::string::npos)
       << no_tmp.err;
-  EXPECT_EQ(no_tmp.err.find("reefc: mesh "), std::string::npos) << no_tmp.err;  // no mesh stage
+  // And in the pipeline itself: a stream that cannot open meshes nothing.
+  const compiler::LoadedSpec loaded = compiler::load_spec_text(slow_first(3), "slow_first.yaml");
+  ASSERT_TRUE(loaded.spec);
+  compiler::MeshStep step;
+  step.stream_to = f / "none/s.glb";
+  const compiler::Built built = compiler::mesh_loaded(loaded, "slow_first.yaml", step);
+  ASSERT_TRUE(built.stream);
+  EXPECT_FALSE(built.stream->status().ok());
+  EXPECT_TRUE(built.results.empty()) << built.results.size() << " items meshed for a file that cannot be written";
   // A name is read without regard to case: S.GLTF is glTF text, its buffer in S.bin.
   const test::ReefcRun text = reefc("compile " + spec + " -q --threads 2 -o " + f / "S.GLTF");
   ASSERT_EQ(text.code, 0) << text.err;

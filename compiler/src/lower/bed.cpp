@@ -614,7 +614,8 @@ std::vector<SceneItem> expand_bed(LowerContext& cx, const Value& v, const std::s
       item.substrate = bed.onto;
       item.root = add_node(cx.tree, Affine::from_matrix(*placed), {in.local}, in.pointer);
       // Pressed, it yields to the substrate as a soft item to a firm one (lower.cpp's contact).
-      if (s.press > 0) item.root = add_node(cx.tree, Difference{}, {item.root, rock}, pointer_append(in.pointer, "press"));
+      item.pressed = s.press > 0;
+      if (item.pressed) item.root = add_node(cx.tree, Difference{}, {item.root, rock}, pointer_append(in.pointer, "press"));
       out.push_back(std::move(item));
     }
   }

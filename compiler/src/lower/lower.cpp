@@ -124,16 +124,22 @@ double gap_between(const Box& a, const Box& b) {
 }
 
 // Why two items cannot be in contact because of a bed, or nothing: a bed places its
-// instances clear of each other, and one resting on its substrate touches it at a point.
+// instances clear of each other, one resting on its substrate touches it at a point, and
+// a pressed one already yields to it.
 std::string bed_contact_error(const SceneItem& a, const SceneItem& b) {
-  if (!a.bed.empty() && !b.bed.empty())
-    return "the items '" + a.name + "' and '" + b.name + "' are both a bed's instances, which the bed places clear of " +
-           "each other: they never touch, so a contact changes nothing; expected a hand-written item on one side";
-  for (const auto& [on, under] : {std::pair{&a, &b}, std::pair{&b, &a}})
-    if (!on->bed.empty() && on->substrate == under->name)
-      return "'" + on->name + "' rests on its substrate '" + under->name + "', touching it at a point, so a contact " +
-             "changes nothing: expected `press` on its species in the bed, which sets each instance into the " +
-             "substrate and makes it yield to it";
+  if (!a.bed.empty() && a.bed == b.bed)
+    return "the items '" + a.name + "' and '" + b.name + "' are instances of the bed '" + a.bed + "', which places " +
+           "them clear of each other: they never touch, so a contact changes nothing; expected an item outside the bed "
+           "on one side";
+  for (const auto& [on, under] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+    if (on->bed.empty() || on->substrate != under->name) continue;
+    if (on->pressed)
+      return "'" + on->name + "' is pressed into its substrate '" + under->name + "' already (its species' press): " +
+             "expected no contact between them";
+    return "'" + on->name + "' rests on its substrate '" + under->name + "', touching it at a point, so a contact " +
+           "changes nothing: expected `press` on its species in the bed, which sets each instance into the " +
+           "substrate and makes it yield to it";
+  }
   return {};
 }
 
@@ -357,7 +363,8 @@ std::optional<CompiledSpec> lower_spec(const Value& spec, Diagnostics& diagnosti
   std::vector<NodeId> roots;
   for (const std::vector<SceneItem>& slot : placed)
     for (const SceneItem& si : slot) {
-      roots.push_back(si.root);
+      // A pressed instance's own features, not its substrate's beside them.
+      roots.push_back(si.pressed ? out.tree.node(si.root).children[0] : si.root);
       out.items.push_back(si);
     }
   press_contacts(spec, out, diagnostics);

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -57,11 +58,14 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   // A file system without unnamed files (NFS, some FUSE ones; EISDIR from an old kernel):
   // a named one beside the target, removed unless it is committed.
   if (fd_ < 0 && (!g_unnamed_files || errno == EOPNOTSUPP || errno == EISDIR)) {
-    std::string templ = private_name(fs::path(path_), "XXXXXX").string();
-    fd_ = ::mkostemp(templ.data(), O_CLOEXEC);
-    if (fd_ >= 0) {
-      named_ = templ;
-      ::fchmod(fd_, 0644);
+    // Opened as the unnamed one is, so that the umask gives both the same permissions.
+    static std::atomic<unsigned> counter{0};
+    for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
+      const std::string name =
+          private_name(fs::path(path_), std::to_string(::getpid()) + "-" + std::to_string(counter++)).string();
+      fd_ = ::open(name.c_str(), O_CREAT | O_EXCL | O_RDWR | O_CLOEXEC, 0644);
+      if (fd_ >= 0) named_ = name;
+      else if (errno != EEXIST) break;
     }
   }
   if (fd_ < 0) status_ = io_error("write into folder", dir.string());
@@ -88,7 +92,8 @@ Status AtomicFile::read_back(const std::function<bool(std::span<const unsigned c
   for (std::size_t at = 0; at < size_;) {
     const ssize_t n = ::pread(fd_, chunk.data(), std::min(chunk.size(), size_ - at), off_t(at));
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return io_error("read back", path_);
+    if (n < 0) return io_error("read back", path_);
+    if (n == 0) return Status::error(StatusCode::io_error, "cannot read back '" + path_ + "': it is shorter than was written");
     if (!each(std::span(chunk.data(), std::size_t(n)))) break;
     at += std::size_t(n);
   }

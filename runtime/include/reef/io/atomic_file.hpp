@@ -9,15 +9,16 @@ namespace reef {
 
 // Writes the whole file or nothing: the bytes go to an unnamed file in the target's
 // folder, which only takes the target's name once complete. A crash, even kill -9,
-// leaves no partial file and the earlier file intact.
+// leaves no partial file and the earlier file intact (where unnamed files are not to be
+// had, it may leave the hidden named one that AtomicFile says, never a partial target).
 Status write_file_atomically(const std::string& path, std::span<const unsigned char> bytes);
 
 // The same written in pieces: the bytes gather in an unnamed file in the target's folder,
 // which takes the target's name at commit() and vanishes if it never comes (a failure, an
 // exception, a crash or kill -9), leaving the earlier file intact. Where the folder's file
 // system has no unnamed files (O_TMPFILE: NFS, some FUSE ones), they gather in a hidden
-// named file beside the target (.NAME.reef-XXXXXX), removed on a failure or an exception;
-// only a crash or kill -9 leaves it behind.
+// named file beside the target (.NAME.reef-PID-N), removed on a failure or an exception;
+// only a crash or a signal leaves it behind.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);

@@ -24,6 +24,7 @@ struct SceneItem {
   bool creature = false;
   std::string bed;  // the bed it is an instance of (the bed's name); empty for an item the scene writes
   std::string substrate;  // a bed instance's: the item it sits on
+  bool pressed = false;   // a bed instance set into its substrate (root: the instance minus the substrate)
 };
 
 // A feature on the tree (reef/attr/feature.hpp) in world space, with its scene item's name:
