@@ -38,12 +38,18 @@ TEST_P(FuzzRegression, KeepsEveryPromiseTheFuzzerChecks) {
   EXPECT_EQ(reef::fuzz::check_input(test::read_text(GetParam())), "");
 }
 
-// One test over the whole corpus (hundreds of small inputs), not a ctest entry each.
-TEST(FuzzCorpus, EveryInputKeepsEveryPromiseTheFuzzerChecks) {
+// The corpus (thousands of small inputs) in four quarters, not a ctest entry each: the
+// sanitizer tree's shards can run the quarters side by side.
+class FuzzCorpus : public ::testing::TestWithParam<int> {};
+
+TEST_P(FuzzCorpus, EveryInputKeepsEveryPromiseTheFuzzerChecks) {
   const std::vector<std::string> inputs = files_in("corpus");
-  EXPECT_GT(inputs.size(), 100u);
-  for (const std::string& f : inputs) EXPECT_EQ(reef::fuzz::check_input(test::read_text(f)), "") << f;
+  EXPECT_GT(inputs.size(), 1000u);
+  for (std::size_t i = static_cast<std::size_t>(GetParam()); i < inputs.size(); i += 4)
+    EXPECT_EQ(reef::fuzz::check_input(test::read_text(inputs[i])), "") << inputs[i];
 }
+
+INSTANTIATE_TEST_SUITE_P(Quarter, FuzzCorpus, ::testing::Range(0, 4));
 
 TEST_P(FuzzRegression, LoadsFromItsFileWithoutCrashingAndExplainsErrors) {
   const LoadedSpec loaded = load_spec(GetParam());
