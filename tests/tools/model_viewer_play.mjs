@@ -107,7 +107,9 @@ ws.addEventListener('message', m => {
 const send = (method, params = {}) => new Promise(r => { const i = ++id; waiting.set(i, r); ws.send(JSON.stringify({ id: i, method, params })); });
 await send('Page.navigate', { url: pathToFileURL(page).href });
 let text = '';
-for (let i = 0; i < 600; ++i) {
+// Up to 540 s, inside ctest's 600: alone it takes under a minute, but swiftshader draws
+// every frame on the CPU, and a machine busy with other builds made it over 300 s.
+for (let i = 0; i < 1080; ++i) {
   await sleep(500);
   const r = await send('Runtime.evaluate', { expression: "document.getElementById('out') ? document.getElementById('out').textContent : ''" });
   text = (r.result && r.result.result && r.result.result.value) || '';
