@@ -1,7 +1,6 @@
 #include "reef/compiler/population.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -60,9 +59,6 @@ std::optional<std::size_t> offset_of(const std::string& text, int line, int colu
   at += static_cast<std::size_t>(column - 1);
   return at <= text.size() ? std::optional(at) : std::nullopt;
 }
-
-std::string file_sha256(const std::string& path);
-
 
 }  // namespace
 
@@ -511,9 +507,7 @@ void compile_seed(const Population& p, Outcome& o, unsigned threads, std::mutex&
       return;
     }
     std::vector<std::string> written{o.output};
-    std::string ext = fs::path(o.output).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (ext == ".gltf") written.push_back(fs::path(o.output).replace_extension(".bin").string());  // x.GLTF's buffer: x.bin
+    if (const std::string bin = built.stream->companion(); !bin.empty()) written.push_back(bin);
     for (std::size_t i = 0; i < written.size(); ++i) {
       const std::string sum = file_sha256(written[i]);
       if (sum.empty()) {

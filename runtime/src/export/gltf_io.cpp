@@ -391,13 +391,14 @@ GltfBytes assemble_gltf(const std::vector<GltfPart>& parts, const std::vector<Gl
 }
 
 struct GltfStream::State {
-  std::string path, bin_uri;
+  std::string path, bin_path, bin_uri;
   bool binary;
   GltfOptions opt;
   ModelUnderWay model;
   AtomicFile bin;  // a .glb's binary chunk (never named: copied into the file at the end), or the .bin
-  State(const std::string& p, bool b, const std::string& bin_path, const GltfOptions& o)
-      : path(p), bin_uri(std::filesystem::path(bin_path).filename().string()), binary(b), opt(o), model(opt), bin(bin_path) {}
+  State(const std::string& p, bool b, const std::string& bp, const GltfOptions& o)
+      : path(p), bin_path(bp), bin_uri(std::filesystem::path(bp).filename().string()), binary(b), opt(o), model(opt),
+        bin(bp) {}
   void flush() { bin.append(model.buffer.take_bytes()); }
 };
 
@@ -411,9 +412,10 @@ std::string temporary_folder() {
 // The GLB's framing as tinygltf writes it: the JSON chunk padded with spaces, the binary
 // chunk (none when empty) with zeros.
 template <class Sink>
-Status write_glb(Sink& out, const std::string& text, const AtomicFile& bin, std::size_t length) {
+Status write_glb(Sink& out, const std::string& name, const std::string& text, const AtomicFile& bin, std::size_t length) {
   const std::uint32_t text_pad = (4 - text.size() % 4) % 4, bin_pad = (4 - length % 4) % 4;
   const std::size_t total = 12 + 8 + text.size() + text_pad + (length ? 8 + length + bin_pad : 0);
+  if (total > 0xffffffffu) return Status::error(StatusCode::io_error, "cannot write '" + name + "': over 4 GiB, the most a .glb holds");
   out.append(std::span(reinterpret_cast<const unsigned char*>("glTF"), 4));
   put_u32(out, 2);
   put_u32(out, std::uint32_t(total));
@@ -465,15 +467,15 @@ Status GltfStream::finish() {
     return write_file_atomically(s.path, gltf_text(std::move(j), s.bin_uri));
   }
   const std::string text = j.dump();
-  const std::size_t total = 12 + 8 + text.size() + (4 - text.size() % 4) % 4 + (length ? 8 + length + (4 - length % 4) % 4 : 0);
-  if (total > 0xffffffffu) return Status::error(StatusCode::io_error, "cannot write '" + s.path + "': over 4 GiB, the most a .glb holds");
   if (s.path == "-") {
     DescriptorSink out(STDOUT_FILENO, "standard output");
-    return write_glb(out, text, s.bin, length);
+    return write_glb(out, s.path, text, s.bin, length);
   }
   AtomicFile out(s.path);
-  return write_glb(out, text, s.bin, length);
+  return write_glb(out, s.path, text, s.bin, length);
 }
+
+std::string GltfStream::companion() const { return s_->binary ? std::string() : s_->bin_path; }
 
 Status write_gltf(const std::vector<NamedMesh>& nodes, const GltfOptions& options, const std::string& path) {
   namespace fs = std::filesystem;

@@ -1,7 +1,6 @@
 #include "reef/io/atomic_file.hpp"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -47,6 +46,18 @@ fs::path private_name(const fs::path& target, const std::string& tail) {
   name += ".reef-";
   name += tail;
   return folder_of(target) / name;
+}
+
+// What `from` holds appended to `to` (an AtomicFile or a DescriptorSink, whose status is
+// `status`), the first failure of either kept.
+template <class Sink>
+void copy_into(Sink& to, Status& status, const AtomicFile& from) {
+  if (!status.ok()) return;
+  const Status read = from.read_back([&](std::span<const unsigned char> bytes) {
+    to.append(bytes);
+    return status.ok();
+  });
+  if (!read.ok() && status.ok()) status = read;
 }
 }  // namespace
 
@@ -100,27 +111,13 @@ Status AtomicFile::read_back(const std::function<bool(std::span<const unsigned c
   return {};
 }
 
-void AtomicFile::append_file(const AtomicFile& from) {
-  if (!status_.ok()) return;
-  const Status read = from.read_back([&](std::span<const unsigned char> bytes) {
-    append(bytes);
-    return status_.ok();
-  });
-  if (!read.ok() && status_.ok()) status_ = read;
-}
+void AtomicFile::append_file(const AtomicFile& from) { copy_into(*this, status_, from); }
 
 void DescriptorSink::append(std::span<const unsigned char> bytes) {
   if (status_.ok() && !write_all(fd_, bytes)) status_ = io_error("write", name_);
 }
 
-void DescriptorSink::append_file(const AtomicFile& from) {
-  if (!status_.ok()) return;
-  const Status read = from.read_back([&](std::span<const unsigned char> bytes) {
-    append(bytes);
-    return status_.ok();
-  });
-  if (!read.ok() && status_.ok()) status_ = read;
-}
+void DescriptorSink::append_file(const AtomicFile& from) { copy_into(*this, status_, from); }
 
 Status AtomicFile::commit() {
   if (!status_.ok()) return status_;

@@ -31,6 +31,8 @@ class GltfStream {
   Status finish();
   // The first failure so far, or success.
   Status status() const;
+  // The file written beside `path` (a .gltf's .bin), or empty.
+  std::string companion() const;
 
  private:
   struct State;
