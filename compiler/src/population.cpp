@@ -576,7 +576,7 @@ void run_seeds(const Population& p, std::vector<Outcome>& outcomes, const std::v
       if (!r.quiet)
         std::fprintf(stderr, "reefc: seed %u: %s, %.2f s [%zu/%zu]\n", o.seed,
                      o.ok ? (std::to_string(o.entry.value("triangles", 0ULL)) + " triangles" +
-                             (o.held ? ", at most " + std::to_string(*o.held) + " meshes held at once" : std::string()))
+                             (o.held ? ", at most " + std::to_string(*o.held) + " mesh(es) held at once" : std::string()))
                                 .c_str()
                           : ("failed: " + o.error).c_str(),
                      o.entry.value("seconds", 0.0), finished, todo.size());

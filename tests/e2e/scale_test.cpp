@@ -416,7 +416,7 @@ TEST(Scale, CompileStreamsItsGlbHoldingAFewMeshesWithTheHeldBytes) {
   const std::size_t at = piped.err.find("reefc: at most ");
   ASSERT_NE(at, std::string::npos) << piped.err;
   EXPECT_LE(std::stoul(piped.err.substr(at + 15)), 2 * compiler::kMeshesAheadPerThread) << piped.err;
-  EXPECT_NE(piped.err.find(" meshes held at once, of 31 items"), std::string::npos) << piped.err;
+  EXPECT_NE(piped.err.find(" mesh(es) held at once, of 31 items"), std::string::npos) << piped.err;
   // A $TMPDIR that cannot hold the chunk is an I/O error before any meshing, with nothing on stdout.
   const test::ReefcRun no_tmp = test::run_command("CI=true TMPDIR=" + (f / "none") + " " + REEF_REEFC + " compile " + spec + " -o -");
   EXPECT_EQ(no_tmp.code, 2) << no_tmp.err;

@@ -91,7 +91,7 @@ void print_text_report(const nlohmann::ordered_json& summary, std::ostream& err)
     err << "\n";
   }
   if (summary.contains("most_meshes_held"))
-    err << "reefc: at most " << summary["most_meshes_held"] << " meshes held at once, of " << summary["items"].size()
+    err << "reefc: at most " << summary["most_meshes_held"] << " mesh(es) held at once, of " << summary["items"].size()
         << " items\n";
 }
 
